@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(seaprop VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(SEAPROP_WERROR "Treat warnings as errors" ON)
+option(SEAPROP_SANITIZE "Build with ASan + UBSan" OFF)
+option(SEAPROP_BUILD_SERVICE "Build the gRPC server, worker and client" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(SEAPROP_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(SEAPROP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Protobuf REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(GTest REQUIRED)
+
+# Directory holding the shared data (../shared next to the checkout); tests
+# read the validation data and hull geometry from there.
+set(SEAPROP_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Path to shared/")
+
+include_directories(${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+
+add_subdirectory(proto)
+add_subdirectory(engine)
+add_subdirectory(cli)
+add_subdirectory(bench)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,10 @@
+# Benchmarks: executables that print their figures; not part of ctest.
+# Run them with bench/run (builds in Release and prints each figure with its command).
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+foreach(src ${bench_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE seaprop_engine)
+  target_compile_definitions(${name} PRIVATE
+    SEAPROP_SHARED_DIR="${SEAPROP_SHARED_DIR}" SEAPROP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endforeach()

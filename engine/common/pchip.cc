@@ -1,0 +1,74 @@
+#include "engine/common/pchip.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace seaprop {
+namespace {
+
+// End-point derivative: the three-point non-centred formula, limited so the
+// end interval keeps the data's monotonicity (Fritsch & Carlson; SciPy).
+double end_slope(double h0, double h1, double d0, double d1) {
+  double s = ((2 * h0 + h1) * d0 - h0 * d1) / (h0 + h1);
+  if (std::signbit(s) != std::signbit(d0) || d0 == 0) return 0.0;
+  if (std::signbit(d0) != std::signbit(d1) && std::abs(s) > std::abs(3 * d0)) return 3 * d0;
+  return s;
+}
+
+}  // namespace
+
+Pchip::Pchip(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y_(std::move(y)) {
+  assert(x_.size() == y_.size() && x_.size() >= 2);
+  const std::size_t n = x_.size();
+  std::vector<double> h(n - 1), delta(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) {
+    h[i] = x_[i + 1] - x_[i];
+    delta[i] = (y_[i + 1] - y_[i]) / h[i];
+  }
+  slope_.assign(n, 0.0);
+  if (n == 2) {
+    slope_[0] = slope_[1] = delta[0];
+    return;
+  }
+  for (std::size_t i = 1; i + 1 < n; ++i) {
+    if (delta[i - 1] * delta[i] <= 0) continue;  // local extremum: flat
+    const double w1 = 2 * h[i] + h[i - 1];
+    const double w2 = h[i] + 2 * h[i - 1];
+    slope_[i] = (w1 + w2) / (w1 / delta[i - 1] + w2 / delta[i]);
+  }
+  slope_[0] = end_slope(h[0], h[1], delta[0], delta[1]);
+  slope_[n - 1] = end_slope(h[n - 2], h[n - 3], delta[n - 2], delta[n - 3]);
+}
+
+std::size_t Pchip::interval(double x) const {
+  auto it = std::upper_bound(x_.begin(), x_.end(), x);
+  std::size_t i = it == x_.begin() ? 0 : static_cast<std::size_t>(it - x_.begin()) - 1;
+  return std::min(i, x_.size() - 2);
+}
+
+double Pchip::operator()(double x) const {
+  x = std::clamp(x, x_.front(), x_.back());
+  const std::size_t i = interval(x);
+  const double h = x_[i + 1] - x_[i];
+  const double s = (x - x_[i]) / h;
+  const double h00 = (1 + 2 * s) * (1 - s) * (1 - s);
+  const double h10 = s * (1 - s) * (1 - s);
+  const double h01 = s * s * (3 - 2 * s);
+  const double h11 = s * s * (s - 1);
+  return h00 * y_[i] + h10 * h * slope_[i] + h01 * y_[i + 1] + h11 * h * slope_[i + 1];
+}
+
+double Pchip::derivative(double x) const {
+  x = std::clamp(x, x_.front(), x_.back());
+  const std::size_t i = interval(x);
+  const double h = x_[i + 1] - x_[i];
+  const double s = (x - x_[i]) / h;
+  const double d00 = 6 * s * s - 6 * s;
+  const double d10 = 3 * s * s - 4 * s + 1;
+  const double d01 = -6 * s * s + 6 * s;
+  const double d11 = 3 * s * s - 2 * s;
+  return (d00 * y_[i] + d01 * y_[i + 1]) / h + d10 * slope_[i] + d11 * slope_[i + 1];
+}
+
+}  // namespace seaprop

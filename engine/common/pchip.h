@@ -1,0 +1,33 @@
+// Monotone piecewise-cubic Hermite interpolation (Fritsch & Carlson 1980,
+// "Monotone piecewise cubic interpolation", SIAM J. Numer. Anal. 17(2)),
+// with the derivative rule of Fritsch & Butland (weighted harmonic mean) as
+// used by MATLAB's pchip and SciPy's PchipInterpolator.
+//
+// Through monotone data the interpolant is monotone, so a measured R(V) or
+// KT(J) never gains a spurious wiggle between points.
+#pragma once
+
+#include <vector>
+
+namespace seaprop {
+
+class Pchip {
+ public:
+  Pchip() = default;
+  // x strictly increasing, same size as y, at least 2 points (the caller
+  // validates; violating this is a programming error).
+  Pchip(std::vector<double> x, std::vector<double> y);
+
+  double operator()(double x) const;   // x within [front, back]; clamps outside
+  double derivative(double x) const;
+  double front() const { return x_.front(); }
+  double back() const { return x_.back(); }
+  const std::vector<double>& x() const { return x_; }
+  const std::vector<double>& y() const { return y_; }
+
+ private:
+  std::size_t interval(double x) const;
+  std::vector<double> x_, y_, slope_;
+};
+
+}  // namespace seaprop

@@ -1,0 +1,69 @@
+// Status and Result<T>: errors as values.
+//
+// A Status is either OK or an error with a code and a message. Result<T> holds
+// either a value or a non-OK Status. Engine functions that can fail on user
+// input return one of these; they never throw for bad input.
+#pragma once
+
+#include <cassert>
+#include <string>
+#include <utility>
+#include <variant>
+
+namespace seaprop {
+
+enum class StatusCode {
+  kOk = 0,
+  kInvalidArgument,   // bad case or bad parameter (message names the field)
+  kOutOfRange,        // e.g. advance ratio outside an open-water table
+  kFailedPrecondition,
+  kNotFound,
+  kDataLoss,          // corrupt checkpoint or file
+  kInternal,
+};
+
+class Status {
+ public:
+  Status() = default;
+  static Status ok() { return Status(); }
+  static Status invalid_argument(std::string msg) { return Status(StatusCode::kInvalidArgument, std::move(msg)); }
+  static Status out_of_range(std::string msg) { return Status(StatusCode::kOutOfRange, std::move(msg)); }
+  static Status failed_precondition(std::string msg) { return Status(StatusCode::kFailedPrecondition, std::move(msg)); }
+  static Status not_found(std::string msg) { return Status(StatusCode::kNotFound, std::move(msg)); }
+  static Status data_loss(std::string msg) { return Status(StatusCode::kDataLoss, std::move(msg)); }
+  static Status internal(std::string msg) { return Status(StatusCode::kInternal, std::move(msg)); }
+
+  bool is_ok() const { return code_ == StatusCode::kOk; }
+  StatusCode code() const { return code_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  Status(StatusCode code, std::string msg) : code_(code), message_(std::move(msg)) {}
+  StatusCode code_ = StatusCode::kOk;
+  std::string message_;
+};
+
+template <typename T>
+class Result {
+ public:
+  Result(T value) : data_(std::move(value)) {}  // NOLINT: implicit by design
+  Result(Status status) : data_(std::move(status)) { assert(!std::get<Status>(data_).is_ok()); }  // NOLINT
+
+  bool is_ok() const { return std::holds_alternative<T>(data_); }
+  const Status& status() const {
+    static const Status kOk;
+    return is_ok() ? kOk : std::get<Status>(data_);
+  }
+  T& value() & { return std::get<T>(data_); }
+  const T& value() const& { return std::get<T>(data_); }
+  T&& value() && { return std::get<T>(std::move(data_)); }
+  T* operator->() { return &value(); }
+  const T* operator->() const { return &value(); }
+  T& operator*() & { return value(); }
+  const T& operator*() const& { return value(); }
+
+ private:
+  std::variant<T, Status> data_;
+};
+
+}  // namespace seaprop

@@ -1,0 +1,24 @@
+include(GoogleTest)
+
+# One executable per *_test.cc so that a module's tests build and fail on
+# their own. LABEL is unit, validation or integration (ctest -L).
+function(seaprop_add_tests dir label)
+  file(GLOB test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*_test.cc)
+  foreach(src ${test_sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main GTest::gmock)
+    target_compile_definitions(${name} PRIVATE
+      SEAPROP_SHARED_DIR="${SEAPROP_SHARED_DIR}"
+      SEAPROP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+      SEAPROP_BINARY_DIR="${CMAKE_BINARY_DIR}")
+    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30
+      PROPERTIES LABELS ${label} TIMEOUT 600)
+  endforeach()
+endfunction()
+
+seaprop_add_tests(unit unit seaprop_engine)
+seaprop_add_tests(validation validation seaprop_engine)
+if(SEAPROP_BUILD_SERVICE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
+  add_subdirectory(integration)
+endif()
