@@ -20,6 +20,13 @@ enum class StatusCode {
   kNotFound,
   kDataLoss,          // corrupt checkpoint or file
   kInternal,
+  // Service-side codes (server/worker; the engine does not produce them).
+  kResourceExhausted,  // a configured limit was exceeded (message names it)
+  kAlreadyExists,
+  kAborted,            // e.g. a lease that is no longer held
+  kUnauthenticated,
+  kPermissionDenied,
+  kUnavailable,
 };
 
 class Status {
@@ -32,6 +39,12 @@ class Status {
   static Status not_found(std::string msg) { return Status(StatusCode::kNotFound, std::move(msg)); }
   static Status data_loss(std::string msg) { return Status(StatusCode::kDataLoss, std::move(msg)); }
   static Status internal(std::string msg) { return Status(StatusCode::kInternal, std::move(msg)); }
+  static Status resource_exhausted(std::string msg) { return Status(StatusCode::kResourceExhausted, std::move(msg)); }
+  static Status already_exists(std::string msg) { return Status(StatusCode::kAlreadyExists, std::move(msg)); }
+  static Status aborted(std::string msg) { return Status(StatusCode::kAborted, std::move(msg)); }
+  static Status unauthenticated(std::string msg) { return Status(StatusCode::kUnauthenticated, std::move(msg)); }
+  static Status permission_denied(std::string msg) { return Status(StatusCode::kPermissionDenied, std::move(msg)); }
+  static Status unavailable(std::string msg) { return Status(StatusCode::kUnavailable, std::move(msg)); }
 
   bool is_ok() const { return code_ == StatusCode::kOk; }
   StatusCode code() const { return code_; }
