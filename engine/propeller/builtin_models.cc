@@ -1,0 +1,37 @@
+// The propeller models built into the engine, registered by name. A static
+// library would drop self-registering translation units, so the list is here.
+#include "engine/propeller/builtin_models.h"
+
+#include "engine/propeller/actuator_disk.h"
+
+namespace seaprop {
+namespace {
+
+ActuatorDiskSettings actuator_disk_settings_from(const v1::ActuatorDiskParameters& p) {
+  ActuatorDiskSettings s;
+  if (p.has_radial_cells()) s.radial_cells = p.radial_cells();
+  if (p.has_circumferential_cells()) s.circumferential_cells = p.circumferential_cells();
+  if (p.has_axial_cells()) s.axial_cells = p.axial_cells();
+  if (p.has_thickness_over_diameter()) s.thickness_over_diameter = p.thickness_over_diameter();
+  if (p.has_max_corrector_iterations()) s.max_corrector_iterations = p.max_corrector_iterations();
+  if (p.has_corrector_tolerance()) s.corrector_tolerance = p.corrector_tolerance();
+  return s;
+}
+
+bool register_all() {
+  PropellerModelRegistry::add("ad", [](const PropellerModelContext& context) -> Result<std::unique_ptr<PropellerModel>> {
+    auto disk = ActuatorDisk::create(context, actuator_disk_settings_from(context.parameters.actuator_disk()));
+    if (!disk.is_ok()) return disk.status();
+    return std::unique_ptr<PropellerModel>(std::move(*disk));
+  });
+  return true;
+}
+
+}  // namespace
+
+void ensure_builtin_propeller_models() {
+  static const bool registered = register_all();
+  (void)registered;
+}
+
+}  // namespace seaprop

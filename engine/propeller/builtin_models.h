@@ -1,0 +1,10 @@
+#pragma once
+
+#include "engine/propeller/propeller_model.h"
+
+namespace seaprop {
+
+// Registers the built-in models ("ad", later "blade") once; thread-safe.
+void ensure_builtin_propeller_models();
+
+}  // namespace seaprop

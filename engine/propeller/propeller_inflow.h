@@ -1,0 +1,58 @@
+// Undisturbed water velocity at the propeller (ENGINE.md §5.2): what the disk
+// would see without its own induction.
+//
+// At a point p of the disk (body frame), the water velocity relative to p is
+//   v_rel = R_ship·(−U (1 − w(r, θ)) e_x)   nominal wake, hull-bound
+//         + v_orbital(p_ref, t) · ramp      wave orbital velocity at p's
+//                                            instantaneous position
+//         − v_rigid(p)                      heave/pitch (and surge
+//                                            fluctuation) of the point
+// and the axial inflow is −v_rel · a with a the current thrust axis. The
+// propeller models add their own induction (the actuator disk: momentum
+// theory; the blade-resolved model: its blade loading).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "engine/common/pose.h"
+#include "engine/propeller/wake_field.h"
+#include "engine/waves/wave_field.h"
+
+namespace seaprop {
+
+// Sample points on the disk: body-frame position and polar coordinates.
+struct DiskPoint {
+  Eigen::Vector3d body_m;
+  double radius_ratio = 0;  // r / R
+  double theta_rad = 0;     // from the top towards starboard
+};
+
+struct InflowConditions {
+  double time_s = 0;
+  double ship_speed_mps = 0;  // actual forward speed U(t)
+  double wave_scale = 1;      // ramp factor applied to the orbital velocity
+  RigidBodyState pose;        // origin includes the surge offset from the wave frame
+};
+
+class PropellerInflow {
+ public:
+  // `waves` may be null (calm water); it must outlive this object.
+  PropellerInflow(NominalWakeField wake, const WaveField* waves) : wake_(std::move(wake)), waves_(waves) {}
+
+  // Axial inflow (positive from ahead) at each point, m/s.
+  void axial_inflow_mps(const std::vector<DiskPoint>& points, const Eigen::Vector3d& axis_body,
+                        const InflowConditions& conditions, std::vector<double>& out) const;
+
+  // Full relative velocity at one point (reference-frame components), m/s.
+  Eigen::Vector3d relative_velocity_mps(const DiskPoint& point, const InflowConditions& conditions) const;
+
+  NominalWakeField& wake() { return wake_; }
+  const NominalWakeField& wake() const { return wake_; }
+
+ private:
+  NominalWakeField wake_;
+  const WaveField* waves_;
+};
+
+}  // namespace seaprop

@@ -1,0 +1,78 @@
+// The propeller-model interface: the actuator disk (thesis Section 3.1) and
+// the blade-resolved propeller (Section 3.2) both turn the inflow and the
+// propeller speed setting into thrust and torque at each time step.
+//
+// Models are created by name from the PropellerModelRegistry, so adding a
+// model never edits the simulation.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/common/fluid.h"
+#include "engine/common/state_codec.h"
+#include "engine/common/status.h"
+#include "engine/propeller/open_water_curve.h"
+#include "engine/propeller/propeller_geometry.h"
+#include "engine/propeller/propeller_inflow.h"
+#include "engine/propeller/speed_governor.h"
+#include "engine/simulation/sample_sink.h"
+#include "seaprop/v1/case.pb.h"
+
+namespace seaprop {
+
+struct PropellerLoads {
+  double thrust_n = 0;
+  double torque_nm = 0;
+  double rps = 0;
+  double advance_ratio = 0;
+  double kt = 0;
+  double kq = 0;
+  double va_mps = 0;   // advance velocity after the model's correction
+  double vad_mps = 0;  // raw sampled inflow (AD: volume-weighted mean, Eq. 44's V_AD)
+  int iterations = 0;  // corrector iterations this step (AD)
+};
+
+// What every model is built from.
+struct PropellerModelContext {
+  PropellerGeometry geometry;
+  FluidProperties fluid;
+  const OpenWaterCurve* open_water = nullptr;  // outlives the model
+  const PropellerInflow* inflow = nullptr;     // outlives the model
+  v1::PropulsionModel parameters;              // the case's model section
+};
+
+class PropellerModel {
+ public:
+  virtual ~PropellerModel() = default;
+  virtual std::string name() const = 0;
+
+  // Loads at one time step. `active` false (before the activation time):
+  // no load, but the inflow channels are still reported.
+  virtual Result<PropellerLoads> solve(const InflowConditions& conditions, const SpeedGovernor& governor,
+                                       bool active) = 0;
+
+  // Model-specific output channels (e.g. per-blade loads) and their values
+  // for the last solve(), appended in channel order.
+  virtual std::vector<ChannelInfo> extra_channels() const { return {}; }
+  virtual void append_extra_values(std::vector<double>& /*row*/) const {}
+  // Summary facts the model wants stated (e.g. "eta_R = 1 by construction").
+  virtual std::vector<std::string> notes() const { return {}; }
+
+  // Warm-start and filter state, for checkpoints.
+  virtual void save_state(StateWriter& out) const = 0;
+  virtual bool load_state(StateReader& in) = 0;
+};
+
+class PropellerModelRegistry {
+ public:
+  using Factory = std::function<Result<std::unique_ptr<PropellerModel>>(const PropellerModelContext&)>;
+  static bool add(const std::string& name, Factory factory);
+  static Result<std::unique_ptr<PropellerModel>> create(const std::string& name, const PropellerModelContext& context);
+  static std::vector<std::string> names();
+};
+
+}  // namespace seaprop

@@ -1,0 +1,85 @@
+#include "engine/propeller/wake_field.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "engine/common/constants.h"
+
+namespace seaprop {
+
+NominalWakeField NominalWakeField::uniform() { return NominalWakeField(); }
+
+NominalWakeField NominalWakeField::single_screw(std::vector<double> cosine_harmonics, double radial_decay) {
+  NominalWakeField field;
+  field.kind_ = Shape::kSingleScrew;
+  field.harmonics_ = std::move(cosine_harmonics);
+  field.radial_decay_ = radial_decay;
+  return field;
+}
+
+Result<NominalWakeField> NominalWakeField::table(std::vector<double> radius_ratio, std::vector<double> angle_deg,
+                                                 std::vector<double> wake_fraction) {
+  if (radius_ratio.size() < 2 || angle_deg.size() < 2)
+    return Status::invalid_argument("propeller.wake.table: needs >= 2 radii and >= 2 angles");
+  if (wake_fraction.size() != radius_ratio.size() * angle_deg.size())
+    return Status::invalid_argument("propeller.wake.table.wake_fraction: must have radius_ratio × angle_deg values, got " +
+                                    std::to_string(wake_fraction.size()));
+  NominalWakeField field;
+  field.kind_ = Shape::kTable;
+  field.table_r_ = std::move(radius_ratio);
+  for (double a : angle_deg) field.table_theta_rad_.push_back(a * kPi / 180.0);
+  field.table_w_ = std::move(wake_fraction);
+  return field;
+}
+
+double NominalWakeField::shape(double radius_ratio, double theta_rad) const {
+  switch (kind_) {
+    case Shape::kUniform:
+      return 1.0;
+    case Shape::kSingleScrew: {
+      double circumferential = 1.0;
+      for (std::size_t k = 0; k < harmonics_.size(); ++k)
+        circumferential += harmonics_[k] * std::cos(static_cast<double>(k + 1) * theta_rad);
+      return std::pow(std::max(radius_ratio, 1e-6), -radial_decay_) * circumferential;
+    }
+    case Shape::kTable:
+      break;
+  }
+  // Bilinear: clamped in radius, periodic in angle.
+  const auto& rs = table_r_;
+  const auto& ts = table_theta_rad_;
+  const double r = std::clamp(radius_ratio, rs.front(), rs.back());
+  std::size_t i = std::min<std::size_t>(std::upper_bound(rs.begin(), rs.end(), r) - rs.begin(), rs.size() - 1);
+  i = i == 0 ? 0 : i - 1;
+  const std::size_t i1 = std::min(i + 1, rs.size() - 1);
+  const double fr = i1 == i ? 0.0 : (r - rs[i]) / (rs[i1] - rs[i]);
+  double theta = std::fmod(theta_rad, kTwoPi);
+  if (theta < 0) theta += kTwoPi;
+  const std::size_t nt = ts.size();
+  std::size_t j = std::upper_bound(ts.begin(), ts.end(), theta) - ts.begin();
+  std::size_t j0 = (j == 0) ? nt - 1 : j - 1;
+  std::size_t j1 = (j == nt) ? 0 : j;
+  double t0 = ts[j0], t1 = ts[j1];
+  if (t1 <= t0) t1 += kTwoPi;
+  double th = theta;
+  if (th < t0) th += kTwoPi;
+  const double ft = (th - t0) / (t1 - t0);
+  auto w = [&](std::size_t ri, std::size_t ti) { return table_w_[ri * nt + ti]; };
+  const double lo = w(i, j0) * (1 - ft) + w(i, j1) * ft;
+  const double hi = w(i1, j0) * (1 - ft) + w(i1, j1) * ft;
+  return lo * (1 - fr) + hi * fr;
+}
+
+void NominalWakeField::scale_to_mean(double mean_wake_fraction, const std::vector<double>& radius_ratio,
+                                     const std::vector<double>& theta_rad, const std::vector<double>& weight) {
+  double weighted = 0, total = 0;
+  for (std::size_t i = 0; i < weight.size(); ++i) {
+    weighted += weight[i] * shape(radius_ratio[i], theta_rad[i]);
+    total += weight[i];
+  }
+  const double mean_shape = weighted / total;
+  scale_ = std::abs(mean_shape) > 1e-12 ? mean_wake_fraction / mean_shape : 0.0;
+}
+
+}  // namespace seaprop
