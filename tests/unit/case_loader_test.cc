@@ -1,0 +1,192 @@
+// Case files → CaseSpec: the fixtures load, YAML and JSON agree, the canonical
+// writers round-trip, and the loader's shape errors name the field.
+#include "engine/case/case_loader.h"
+
+#include <google/protobuf/util/message_differencer.h>
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "engine/case/case_validation.h"
+
+namespace seaprop {
+namespace {
+
+using google::protobuf::util::MessageDifferencer;
+
+std::string fixture_path(const std::string& name) {
+  return std::string(SEAPROP_SOURCE_DIR) + "/tests/data/cases/" + name;
+}
+
+v1::CaseSpec load_ok(std::string_view text) {
+  v1::CaseSpec spec;
+  std::vector<FieldError> errors;
+  const Status s = load_case_text(text, &spec, &errors);
+  EXPECT_TRUE(s.is_ok()) << s.message();
+  EXPECT_TRUE(errors.empty());
+  return spec;
+}
+
+std::vector<FieldError> load_errors(std::string_view text, const CaseLoadLimits& limits = {}) {
+  v1::CaseSpec spec;
+  std::vector<FieldError> errors;
+  const Status s = load_case_text(text, &spec, &errors, limits);
+  EXPECT_FALSE(s.is_ok());
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(s.message(), join_errors(errors));
+  return errors;
+}
+
+TEST(CaseLoader, MinimalYamlFixtureLoadsWithTheThesisDtcParticulars) {
+  v1::CaseSpec spec;
+  std::vector<FieldError> errors;
+  ASSERT_TRUE(load_case_file(fixture_path("minimal_valid.yaml"), &spec, &errors).is_ok()) << join_errors(errors);
+  // THESIS_CASES.md B, Table 9.
+  EXPECT_DOUBLE_EQ(spec.hull().lpp_m(), 5.577);
+  EXPECT_DOUBLE_EQ(spec.hull().beam_m(), 0.801);
+  EXPECT_DOUBLE_EQ(spec.hull().block_coefficient(), 0.661);
+  EXPECT_DOUBLE_EQ(spec.hull().scale_ratio(), 63.65);
+  EXPECT_EQ(spec.propeller().blade_count(), 5);
+  EXPECT_EQ(spec.propeller().rotation(), v1::RIGHT_HANDED);
+  EXPECT_DOUBLE_EQ(spec.operation().froude_number(), 0.139);
+  EXPECT_DOUBLE_EQ(spec.operation().propeller_speed().fixed_rps(), 11.5);
+  EXPECT_TRUE(spec.environment().has_calm());
+  ASSERT_EQ(spec.hull().resistance().table().speed_mps_size(), 6);
+  EXPECT_DOUBLE_EQ(spec.hull().resistance().table().speed_mps(5), 1.668);
+  EXPECT_TRUE(spec.hull().resistance().table().extrapolate_low_speed());
+  EXPECT_TRUE(validate_case(spec).empty()) << join_errors(validate_case(spec));
+}
+
+TEST(CaseLoader, JsonFixtureGivesTheSameCaseAsTheYamlFixture) {
+  v1::CaseSpec from_yaml;
+  v1::CaseSpec from_json;
+  ASSERT_TRUE(load_case_file(fixture_path("minimal_valid.yaml"), &from_yaml, nullptr).is_ok());
+  const Status s = load_case_file(fixture_path("minimal_valid.json"), &from_json, nullptr);
+  ASSERT_TRUE(s.is_ok()) << s.message();
+  EXPECT_TRUE(MessageDifferencer::Equals(from_yaml, from_json));
+}
+
+TEST(CaseLoader, MissingFileIsNotFoundNamingThePath) {
+  v1::CaseSpec spec;
+  std::vector<FieldError> errors;
+  const Status s = load_case_file("/nonexistent/dir/case.yaml", &spec, &errors);
+  EXPECT_EQ(s.code(), StatusCode::kNotFound);
+  EXPECT_NE(s.message().find("/nonexistent/dir/case.yaml"), std::string::npos);
+  ASSERT_EQ(errors.size(), 1u);
+}
+
+// A case that sets every kind of field: nested messages, oneofs, optional
+// presence, repeated doubles, enums, bools, int32, uint64 and awkward text.
+v1::CaseSpec rich_case() {
+  return load_ok(R"(
+name: "rich: case # with 'quotes' and \"double\" ones"
+hull:
+  lpp_m: 5.577
+  beam_m: 0.801
+  draught_aft_m: 0.228
+  draught_fore_m: 0.228
+  block_coefficient: 0.661
+  scale_ratio: 1
+  lcb_percent_lpp: 0.0
+  resistance: {ittc57: {form_factor: 0.094, wave_resistance_coefficient: 1.932e-4}}
+propeller:
+  diameter_m: 0.14
+  blade_count: 5
+  hub_diameter_ratio: 0.176
+  pitch_ratio: 0.959
+  expanded_area_ratio: 0.8
+  rotation: left
+  centre_x_m: 0.1
+  centre_z_m: -0.13
+  open_water: {bseries: {reynolds_correction: false}}
+  wake: {single_screw: {cosine_harmonics: [0.3, -0.1, 0.05]}}
+model: {kind: blade, actuator_disk: {radial_cells: 20}}
+operation:
+  speed_kn: 3.0
+  surge: free
+  propeller_speed: {self_propulsion: {}}
+environment:
+  irregular:
+    spectrum: {jonswap: {significant_height_m: 0.05, peak_period_s: 1.2, gamma: 3.3}}
+    component_count: 200
+    spacing: EQUAL_ENERGY
+    seed: 18446744073709551615
+numerics: {angle_increment_deg: 2, duration_s: 30, output_rate_hz: 100}
+)");
+}
+
+TEST(CaseLoader, YamlWriterRoundTripsEveryFieldKind) {
+  const v1::CaseSpec spec = rich_case();
+  EXPECT_EQ(spec.environment().irregular().seed(), 18446744073709551615ull);
+  EXPECT_EQ(spec.model().kind(), v1::BLADE_RESOLVED);
+  EXPECT_TRUE(spec.propeller().open_water().bseries().has_reynolds_correction());
+  EXPECT_TRUE(spec.hull().has_lcb_percent_lpp());  // presence of an explicit 0
+  const std::string yaml = case_to_yaml(spec);
+  EXPECT_TRUE(MessageDifferencer::Equals(load_ok(yaml), spec)) << yaml;
+  const v1::CaseSpec minimal = [] {
+    v1::CaseSpec s;
+    EXPECT_TRUE(load_case_file(fixture_path("minimal_valid.yaml"), &s, nullptr).is_ok());
+    return s;
+  }();
+  EXPECT_TRUE(MessageDifferencer::Equals(load_ok(case_to_yaml(minimal)), minimal));
+}
+
+TEST(CaseLoader, JsonWriterRoundTripsEveryFieldKind) {
+  const v1::CaseSpec spec = rich_case();
+  const std::string json = case_to_json(spec);
+  EXPECT_NE(json.find("\"block_coefficient\""), std::string::npos);  // proto names, not camelCase
+  EXPECT_TRUE(MessageDifferencer::Equals(load_ok(json), spec)) << json;
+}
+
+TEST(CaseLoader, AcceptsJsonCamelCaseNamesAndCaseInsensitiveEnumsAndAliases) {
+  const v1::CaseSpec spec = load_ok(R"({"hull": {"lppM": 5.5, "blockCoefficient": 0.6},
+      "model": {"kind": "ad"}, "operation": {"surge": "Surge_Free", "propellerSpeed": {"fixedRpm": 600}},
+      "environment": {"calm": null}})");
+  EXPECT_DOUBLE_EQ(spec.hull().lpp_m(), 5.5);
+  EXPECT_DOUBLE_EQ(spec.hull().block_coefficient(), 0.6);
+  EXPECT_EQ(spec.model().kind(), v1::ACTUATOR_DISK);
+  EXPECT_EQ(spec.operation().surge(), v1::SURGE_FREE);
+  EXPECT_DOUBLE_EQ(spec.operation().propeller_speed().fixed_rpm(), 600.0);
+  EXPECT_TRUE(spec.environment().has_calm());  // an empty value selects the member
+}
+
+TEST(CaseLoader, IntegralFloatingTextIsAnIntegerButFractionalIsNot) {
+  EXPECT_EQ(load_ok("propeller: {blade_count: 5.0}").propeller().blade_count(), 5);
+  EXPECT_EQ(load_ok("environment: {irregular: {component_count: 1e3}}").environment().irregular().component_count(),
+            1000);
+  const auto errors = load_errors("propeller: {blade_count: 2.5}");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].to_string(), "propeller.blade_count: must be an integer (no fractional part), got 2.5");
+  const auto too_big = load_errors("environment: {irregular: {component_count: 3000000000}}");
+  ASSERT_EQ(too_big.size(), 1u);
+  EXPECT_NE(too_big[0].rule.find("-2147483648..2147483647"), std::string::npos);
+}
+
+TEST(CaseLoader, CollectsEveryErrorInsteadOfStoppingAtTheFirst) {
+  const auto errors = load_errors(R"(
+hull: {lpp_m: -.inf, beam_m: abc, blok_coefficient: 0.6}
+propeller: {diameter_m: [1], blade_count: x}
+colour: red
+)");
+  ASSERT_EQ(errors.size(), 6u) << join_errors(errors);
+  EXPECT_EQ(errors[0].path, "hull.lpp_m");
+  EXPECT_EQ(errors[1].path, "hull.beam_m");
+  EXPECT_EQ(errors[2].to_string(), "hull.blok_coefficient: unknown field; did you mean block_coefficient?");
+  EXPECT_EQ(errors[3].to_string(), "propeller.diameter_m: must be a number, got a sequence");
+  EXPECT_EQ(errors[4].to_string(), "propeller.blade_count: must be an integer, got x");
+  EXPECT_EQ(errors[5].to_string(), "colour: unknown field");
+}
+
+TEST(CaseLoader, CustomLimitsApply) {
+  CaseLoadLimits limits;
+  limits.max_sequence_length = 3;
+  const auto errors = load_errors("hull: {resistance: {table: {speed_mps: [1, 2, 3, 4]}}}", limits);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].to_string(), "hull.resistance.table.speed_mps: must have at most 3 elements, got 4 elements");
+  limits.max_text_bytes = 10;
+  EXPECT_EQ(load_errors("name: longer than ten bytes", limits)[0].rule, "case text must be at most 10 bytes");
+}
+
+}  // namespace
+}  // namespace seaprop
