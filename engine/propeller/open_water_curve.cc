@@ -18,6 +18,9 @@ constexpr int kScanIntervals = 400;
 // Target accuracy in J; far below any physical resolution, so the round trip
 // J → KT → J is exact to plotting and statistics precision.
 constexpr double kAdvanceRatioTolerance = 1e-13;
+// A kt this close to the KT at an end of the range is that end point (the
+// caller's kt was typically computed from that very end value).
+constexpr double kEndKtTolerance = 1e-12;
 
 }  // namespace
 
@@ -50,6 +53,9 @@ Result<double> OpenWaterCurve::advance_ratio_for_kt(double kt) const {
     return Status::internal("thrust identity on " + source() + ": " + failure.message());
   }
   if (!bracket) {
+    for (double j_end : {j_lo, j_hi}) {
+      if (std::abs(residual(j_end)) <= kEndKtTolerance && failure.is_ok()) return j_end;
+    }
     std::ostringstream msg;
     msg << "thrust coefficient kt = " << kt << ": not attainable by " << source()
         << " (KT spans [" << kt_min << ", " << kt_max << "] for J in [" << j_lo << ", " << j_hi
