@@ -61,15 +61,18 @@ double sum_terms(std::span<const BSeriesTerm> terms, double j, double p, double 
     zp[k] = zp[k - 1] * z;
   }
   double sum = 0;
-  for (const BSeriesTerm& term : terms) sum += term.c * jp[term.s] * pp[term.t] * ap[term.u] * zp[term.v];
+  for (const BSeriesTerm& term : terms) {
+    sum += term.c * jp[term.s] * pp[term.t] * ap[term.u] * zp[term.v];
+  }
   return sum;
 }
 
 // KT, KQ with the Reynolds correction where it applies (Rn > 2·10⁶).
-OpenWaterPoint corrected(int z, double p, double a, std::optional<double> rn, double j) {
-  OpenWaterPoint k = bseries_polynomial(z, p, a, j);
-  if (rn && *rn > kReferenceReynolds) {
-    const BSeriesReynoldsCorrection d = bseries_reynolds_correction(z, p, a, j, *rn);
+OpenWaterPoint corrected(const BSeriesParameters& b, double j) {
+  OpenWaterPoint k = bseries_polynomial(b.blade_count, b.pitch_ratio, b.expanded_area_ratio, j);
+  if (b.reynolds_number_075 && *b.reynolds_number_075 > kReferenceReynolds) {
+    const BSeriesReynoldsCorrection d = bseries_reynolds_correction(
+        b.blade_count, b.pitch_ratio, b.expanded_area_ratio, j, *b.reynolds_number_075);
     k.kt += d.delta_kt;
     k.kq += d.delta_kq;
   }
@@ -80,8 +83,9 @@ OpenWaterPoint corrected(int z, double p, double a, std::optional<double> rn, do
 
 OpenWaterPoint bseries_polynomial(int blade_count, double pitch_ratio, double expanded_area_ratio,
                                   double advance_ratio) {
-  return {sum_terms(bseries_kt_terms(), advance_ratio, pitch_ratio, expanded_area_ratio, blade_count),
-          sum_terms(bseries_kq_terms(), advance_ratio, pitch_ratio, expanded_area_ratio, blade_count)};
+  return {
+      sum_terms(bseries_kt_terms(), advance_ratio, pitch_ratio, expanded_area_ratio, blade_count),
+      sum_terms(bseries_kq_terms(), advance_ratio, pitch_ratio, expanded_area_ratio, blade_count)};
 }
 
 BSeriesReynoldsCorrection bseries_reynolds_correction(int blade_count, double pitch_ratio,
@@ -100,8 +104,8 @@ BSeriesReynoldsCorrection bseries_reynolds_correction(int blade_count, double pi
   d.delta_kq = -0.000591412 + 0.00696898 * p - 0.0000666654 * z * p6 + 0.0160818 * a2 -
                0.000938091 * l * p - 0.00059593 * l * p2 + 0.0000782099 * l2 * p2 +
                0.0000052199 * l * z * a * j2 - 0.00000088528 * l2 * z * a * p * j +
-               0.0000230171 * l * z * p6 - 0.00000184341 * l2 * z * p6 -
-               0.00400252 * l * a2 + 0.000220915 * l2 * a2;
+               0.0000230171 * l * z * p6 - 0.00000184341 * l2 * z * p6 - 0.00400252 * l * a2 +
+               0.000220915 * l2 * a2;
   return d;
 }
 
@@ -113,10 +117,9 @@ Result<std::unique_ptr<BSeriesOpenWater>> BSeriesOpenWater::create(const BSeries
   }
   if (Status s = validate_pitch(p.pitch_ratio); !s.is_ok()) return s;
   std::unique_ptr<BSeriesOpenWater> curve(new BSeriesOpenWater(p));
-  auto kt = [&p](double j) {
-    return corrected(p.blade_count, p.pitch_ratio, p.expanded_area_ratio, p.reynolds_number_075, j).kt;
-  };
-  const std::optional<RootBracket> bracket = find_sign_change(kt, 0.0, kZeroThrustSearchMax, kScanIntervals);
+  auto kt = [&p](double j) { return corrected(p, j).kt; };
+  const std::optional<RootBracket> bracket =
+      find_sign_change(kt, 0.0, kZeroThrustSearchMax, kScanIntervals);
   if (!(kt(0.0) > 0) || !bracket) {
     return Status::internal("B-series: no zero-thrust advance ratio in (0, 2] for " +
                             curve->source());
@@ -133,8 +136,7 @@ Result<OpenWaterPoint> BSeriesOpenWater::at(double advance_ratio) const {
         << zero_thrust_advance_ratio_ << "] (0 to zero thrust)";
     return Status::out_of_range(msg.str());
   }
-  const BSeriesParameters& p = parameters_;
-  return corrected(p.blade_count, p.pitch_ratio, p.expanded_area_ratio, p.reynolds_number_075, j);
+  return corrected(parameters_, j);
 }
 
 std::string BSeriesOpenWater::source() const {
@@ -160,7 +162,9 @@ Result<double> reynolds_number_075(double diameter_m, int blade_count, double ex
     return Status::invalid_argument(msg.str());
   };
   if (!(diameter_m > 0)) return positive("diameter_m", diameter_m);
-  if (!(kinematic_viscosity_m2ps > 0)) return positive("kinematic_viscosity_m2ps", kinematic_viscosity_m2ps);
+  if (!(kinematic_viscosity_m2ps > 0)) {
+    return positive("kinematic_viscosity_m2ps", kinematic_viscosity_m2ps);
+  }
   double chord_m = 0;
   if (chord_075_m) {
     if (!(*chord_075_m > 0)) return positive("chord_075_m", *chord_075_m);
@@ -183,7 +187,8 @@ Result<double> reynolds_number_075(double diameter_m, int blade_count, double ex
 Result<double> bseries_pitch_ratio_for_kt(int blade_count, double expanded_area_ratio,
                                           double advance_ratio, double kt,
                                           std::optional<double> reynolds_number_075) {
-  if (Status s = validate_blades_area_reynolds(blade_count, expanded_area_ratio, reynolds_number_075);
+  if (Status s =
+          validate_blades_area_reynolds(blade_count, expanded_area_ratio, reynolds_number_075);
       !s.is_ok()) {
     return s;
   }
@@ -194,7 +199,9 @@ Result<double> bseries_pitch_ratio_for_kt(int blade_count, double expanded_area_
     return Status::invalid_argument(msg.str());
   }
   auto kt_at = [&](double pitch_ratio) {
-    return corrected(blade_count, pitch_ratio, expanded_area_ratio, reynolds_number_075, advance_ratio).kt;
+    const BSeriesParameters trial{blade_count, pitch_ratio, expanded_area_ratio,
+                                  reynolds_number_075};
+    return corrected(trial, advance_ratio).kt;
   };
   auto residual = [&](double pitch_ratio) { return kt_at(pitch_ratio) - kt; };
   const std::optional<RootBracket> bracket =

@@ -1,5 +1,6 @@
 // OpenWaterTable on the DTC propeller's open-water test (THESIS_CASES.md A:
 // el Moctar, Shigunov & Zorn 2012, SVA Potsdam, model scale 1:59.407).
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <vector>
@@ -84,8 +85,8 @@ TEST(OpenWaterTable, DtcEfficiencyColumnAgreesWithKtAndKqColumns) {
     const double difference = *eta - r.eta0;
     if (std::abs(difference) > 0.002) {
       std::cout << "J " << r.j << ": eta0 from KT, KQ = " << *eta << ", printed " << r.eta0
-                << ", difference " << difference << " > 0.002; tolerance = propagated rounding of the"
-                << " printed KT/10KQ (±" << rounding << ")\n";
+                << ", difference " << difference << " > 0.002; tolerance = propagated"
+                << " rounding of the printed KT/10KQ (±" << rounding << ")\n";
     }
     EXPECT_NEAR(*eta, r.eta0, std::max(0.002, rounding)) << "J = " << r.j;
   }
