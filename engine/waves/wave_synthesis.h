@@ -1,0 +1,58 @@
+// Discretisation of a wave spectrum into linear components (thesis Eqs. 60–61).
+//
+// Constant Δω (Eq. 60): N bins of width Δω = (ω_max − ω_min)/N, each component
+// at its bin centre with a = √(2 S(ω) Δω). The sea repeats after 2π/Δω.
+// Equal energy: N bins that each hold 1/N of the band's m0; the component sits
+// at the bin's energy centroid (m1/m0 of the bin) with a = √(2 m0,bin), so the
+// band's m0 and m1 are reproduced exactly and the frequencies are not
+// commensurate (no exact repetition).
+// Phases (Eq. 61): uniform in [0, 2π), one draw per component in increasing
+// frequency from std::mt19937_64(seed), mapped with our own bit arithmetic
+// ((x >> 11) · 2⁻⁵³ · 2π) so that the result is bit-identical on every
+// platform (std::uniform_real_distribution is implementation-defined).
+//
+// Usage:
+//   auto comps = discretise(spectrum, {.component_count = 200, .omega_min_radps = 0.3,
+//                                      .omega_max_radps = 3.0, .seed = 42}, g, std::nullopt);
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "engine/common/status.h"
+#include "engine/waves/wave_field.h"
+#include "engine/waves/wave_spectrum.h"
+
+namespace seaprop {
+
+enum class FrequencySpacing { kConstant, kEqualEnergy };
+
+struct DiscretisationOptions {
+  int component_count = 200;
+  FrequencySpacing spacing = FrequencySpacing::kConstant;
+  double omega_min_radps = 0.0;
+  double omega_max_radps = 0.0;
+  std::uint64_t seed = 0;
+};
+
+// Errors (kInvalidArgument): component_count < 1 or > 100000, ω_min < 0,
+// ω_max ≤ ω_min, non-finite bounds, non-positive gravity or depth, or a band
+// holding no energy.
+Result<std::vector<WaveComponent>> discretise(const WaveSpectrum& spectrum,
+                                              const DiscretisationOptions& options,
+                                              double gravity_mps2,
+                                              std::optional<double> depth_m = std::nullopt);
+
+// Uniform phase in [0, 2π) from one 64-bit draw: (x >> 11) · 2⁻⁵³ · 2π.
+double phase_from_bits(std::uint64_t bits);
+
+// 2π/Δω if the components' frequencies are equally spaced (relative tolerance
+// 1e-9), else std::nullopt (no exact repetition). A record longer than this
+// repeats itself at a fixed point; callers should warn.
+std::optional<double> repetition_period_s(const std::vector<WaveComponent>& components);
+
+// Σ a²/2: the variance of the synthesised elevation (its m0).
+double component_variance_m2(const std::vector<WaveComponent>& components);
+
+}  // namespace seaprop
