@@ -2,6 +2,7 @@
 
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/util/json_util.h>
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
@@ -125,7 +126,7 @@ class NodeMapper {
       return;
     }
     if (!value.IsSequence()) {
-      add(path, describe(value), "must be a sequence of " + expected_kind(field) + " values");
+      add(path, describe(value), "must be a sequence, each element " + expected_kind(field));
       return;
     }
     if (value.size() > limits_.max_sequence_length) {
@@ -133,9 +134,9 @@ class NodeMapper {
           "must have at most " + std::to_string(limits_.max_sequence_length) + " elements");
       return;
     }
-    for (size_t i = 0; i < value.size(); ++i) {
-      const YAML::Node element = value[i];
-      const std::string element_at = element_path(path, i);
+    size_t i = 0;
+    for (const YAML::Node& element : value) {  // iterate: value[i] is not O(1) in yaml-cpp
+      const std::string element_at = element_path(path, i++);
       if (!element.IsScalar()) {
         add(element_at, describe(element), "must be " + expected_kind(field));
         continue;
@@ -209,6 +210,10 @@ bool parse_document(std::string_view text, YAML::Node* root, std::vector<FieldEr
       return false;
     }
     *root = docs.empty() ? YAML::Node() : docs.front();
+  } catch (const YAML::DeepRecursion& e) {
+    errors->push_back({"", "", "nesting is deeper than the YAML parser allows (" + std::to_string(e.depth()) +
+                                   " levels at line " + std::to_string(e.mark.line + 1) + ")"});
+    return false;
   } catch (const YAML::Exception& e) {
     const std::string where = e.mark.is_null() ? std::string()
                                                : " at line " + std::to_string(e.mark.line + 1) + ", column " +

@@ -106,11 +106,15 @@ constexpr std::array<EnumAlias, 9> kEnumAliases{{
 }};
 
 std::string enum_choices(const EnumDescriptor& type) {
-  std::string out = "one of ";
+  // The *_UNSPECIFIED values are accepted but not advertised.
+  std::string names;
   for (int i = 0; i < type.value_count(); ++i) {
-    if (i > 0) out += ", ";
-    out += type.value(i)->name();
+    const std::string& name = type.value(i)->name();
+    if (name.ends_with("_UNSPECIFIED")) continue;
+    if (!names.empty()) names += ", ";
+    names += name;
   }
+  std::string out = "one of " + names;
   std::string aliases;
   for (const EnumAlias& a : kEnumAliases) {
     if (a.enum_type != type.full_name()) continue;
