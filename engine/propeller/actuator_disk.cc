@@ -170,6 +170,15 @@ std::vector<std::string> ActuatorDisk::notes() const {
           "advance ratio, so the relative rotative efficiency eta_R is 1 by construction (thesis Section 4.2)"};
 }
 
+void ActuatorDisk::disk_sample_points(std::vector<DiskPoint>& points, std::vector<double>& weights) const {
+  points.clear();
+  weights.clear();
+  for (const auto& cell : cells_) {
+    points.push_back(cell.point);
+    weights.push_back(cell.volume_m3);
+  }
+}
+
 void ActuatorDisk::save_state(StateWriter& out) const {
   out.f64(previous_thrust_n_);
   out.i64(last_iterations_);

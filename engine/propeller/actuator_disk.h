@@ -77,6 +77,7 @@ class ActuatorDisk final : public PropellerModel {
   std::vector<ChannelInfo> extra_channels() const override;
   void append_extra_values(std::vector<double>& row) const override;
   std::vector<std::string> notes() const override;
+  void disk_sample_points(std::vector<DiskPoint>& points, std::vector<double>& weights) const override;
   void save_state(StateWriter& out) const override;
   bool load_state(StateReader& in) override;
 

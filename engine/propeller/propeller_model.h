@@ -62,6 +62,11 @@ class PropellerModel {
   // Summary facts the model wants stated (e.g. "eta_R = 1 by construction").
   virtual std::vector<std::string> notes() const { return {}; }
 
+  // Points (with weights) over which the model samples the inflow; the
+  // nominal wake shape is scaled so that its weighted mean over them equals
+  // the effective wake fraction.
+  virtual void disk_sample_points(std::vector<DiskPoint>& points, std::vector<double>& weights) const = 0;
+
   // Warm-start and filter state, for checkpoints.
   virtual void save_state(StateWriter& out) const = 0;
   virtual bool load_state(StateReader& in) = 0;

@@ -1,0 +1,114 @@
+// `seaprop run CASE`: runs a case locally with the built-in engine and writes
+// DIR/summary.json and DIR/series.csv.
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "cli/command_registry.h"
+#include "cli/summary_table.h"
+#include "engine/case/case_loader.h"
+#include "engine/case/case_overrides.h"
+#include "engine/io/series_csv.h"
+#include "engine/simulation/simulation.h"
+
+namespace seaprop::cli {
+namespace {
+
+struct RunOptions {
+  std::string case_path;
+  std::string model;
+  std::vector<std::string> overrides;
+  std::string out_dir = "out";
+  bool quiet = false;
+};
+
+class CsvFileSink final : public SampleSink {
+ public:
+  explicit CsvFileSink(std::ofstream& out) : out_(out) {}
+  Status write(const SampleBatch& batch) override {
+    write_series_csv_rows(out_, batch);
+    return out_ ? Status::ok() : Status::internal("series.csv: write failed");
+  }
+  Status event(const RunEvent& e) override {
+    events_.push_back(e);
+    return Status::ok();
+  }
+  std::vector<RunEvent> events_;
+
+ private:
+  std::ofstream& out_;
+};
+
+// Loads the case, applies --model and --set; prints every error.
+bool load_case(const RunOptions& options, v1::CaseSpec* spec) {
+  std::vector<FieldError> errors;
+  Status status = load_case_file(options.case_path, spec, &errors);
+  if (!status.is_ok() || !errors.empty()) {
+    std::cerr << "seaprop run: " << options.case_path << ": " << status.message() << "\n";
+    for (const auto& e : errors) std::cerr << "  " << e.to_string() << "\n";
+    return false;
+  }
+  std::vector<std::string> assignments = options.overrides;
+  if (!options.model.empty()) assignments.insert(assignments.begin(), "model.kind=" + options.model);
+  for (const auto& assignment : assignments) {
+    if (Status s = apply_override(spec, assignment); !s.is_ok()) {
+      std::cerr << "seaprop run: --set " << assignment << ": " << s.message() << "\n";
+      return false;
+    }
+  }
+  return true;
+}
+
+int run(const RunOptions& options) {
+  v1::CaseSpec spec;
+  if (!load_case(options, &spec)) return kExitInvalidCase;
+  auto sim = Simulation::create(spec);
+  if (!sim.is_ok()) {
+    std::cerr << "seaprop run: " << sim.status().message() << "\n";
+    return sim.status().code() == StatusCode::kInvalidArgument ? kExitInvalidCase : kExitFailure;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(options.out_dir, ec);
+  std::ofstream series(options.out_dir + "/series.csv", std::ios::binary);
+  if (!series) {
+    std::cerr << "seaprop run: cannot write " << options.out_dir << "/series.csv\n";
+    return kExitFailure;
+  }
+  Simulation& s = **sim;
+  write_series_csv_header(series, s.channels());
+  CsvFileSink sink(series);
+  const bool progress = !options.quiet && isatty(STDERR_FILENO);
+  while (!s.finished()) {
+    if (Status status = s.advance(4096, sink); !status.is_ok()) {
+      std::cerr << "\nseaprop run: failed at t = " << s.time_s() << " s: " << status.message() << "\n";
+      return kExitFailure;
+    }
+    if (progress) std::cerr << "\r" << static_cast<int>(100.0 * s.time_s() / s.duration_s()) << " %" << std::flush;
+  }
+  if (progress) std::cerr << "\r      \r";
+  auto summary = s.summary_json();
+  if (!summary.is_ok()) {
+    std::cerr << "seaprop run: " << summary.status().message() << "\n";
+    return kExitFailure;
+  }
+  std::ofstream(options.out_dir + "/summary.json") << *summary << "\n";
+  if (!options.quiet) std::cout << render_summary_table(*summary);
+  std::cerr << "wrote " << options.out_dir << "/summary.json and " << options.out_dir << "/series.csv\n";
+  return kExitOk;
+}
+
+const bool registered = CommandRegistry::add("run", [](CLI::App& app) {
+  auto options = std::make_shared<RunOptions>();
+  auto* cmd = app.add_subcommand("run", "Run a case locally with the built-in engine (no server)");
+  cmd->add_option("case", options->case_path, "Case file (YAML or JSON)")->required();
+  cmd->add_option("--model", options->model, "Propeller model: ad (actuator disk) or blade (blade-resolved)");
+  cmd->add_option("--set", options->overrides, "Override a case field: field.path=value (repeatable)");
+  cmd->add_option("--out", options->out_dir, "Output directory for summary.json and series.csv")->capture_default_str();
+  cmd->add_flag("--quiet", options->quiet, "Print no summary table");
+  cmd->callback([options] { set_exit_code(run(*options)); });
+});
+
+}  // namespace
+}  // namespace seaprop::cli

@@ -1,0 +1,190 @@
+#include "engine/simulation/builtin_simulation.h"
+
+#include <cmath>
+
+#include "engine/common/constants.h"
+#include "engine/propeller/builtin_models.h"
+#include "engine/resistance/air_resistance.h"
+
+namespace seaprop {
+namespace {
+
+// Event kinds, each reported once; the bit index is the position here.
+constexpr const char* kEventKinds[] = {"propeller_active", "self_propulsion_converged", "surge_released",
+                                       "wave_ramp_start",  "wave_ramp_end",             "analysis_window_start"};
+
+std::vector<ChannelInfo> base_channels() {
+  return {
+      {"thrust", "N", "propeller thrust, + forward"},
+      {"torque", "Nm", "propeller shaft torque, + absorbing"},
+      {"n", "rps", "propeller revolution rate"},
+      {"J", "-", "advance ratio VA/(nD), thesis Eq. 40"},
+      {"KT", "-", "thrust coefficient, thesis Eq. 38"},
+      {"KQ", "-", "torque coefficient, thesis Eq. 39"},
+      {"VA", "mps", "advance velocity after the model's correction (AD: thesis Eq. 44)"},
+      {"VAD", "mps", "sampled inflow, volume-weighted mean over the disk (AD: V_AD of Eq. 44)"},
+      {"power", "W", "delivered power PD = 2 pi n Q, thesis Eq. 55"},
+      {"speed", "mps", "ship speed through the water, + forward"},
+      {"surge", "m", "surge displacement from the frame advancing at the case speed, + forward"},
+      {"resistance_towed", "N", "calm-water towed resistance R(V)"},
+      {"resistance_air", "N", "superstructure air resistance"},
+      {"resistance_with_propeller", "N", "hull resistance with running propeller R_towed + t T (R_T,AP of Eq. 48)"},
+      {"resistance_total", "N", "total resistance in the surge balance: R_towed + t T + R_air"},
+      {"wave_cg", "m", "wave elevation at the longitudinal centre of gravity, + up"},
+      {"wave_fp", "m", "wave elevation at the forward perpendicular, + up"},
+  };
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Simulation>> Simulation::create(const v1::CaseSpec& spec) {
+  auto model = build_case_model(spec);
+  if (!model.is_ok()) return model.status();
+  auto sim = BuiltinSimulation::create(std::move(*model));
+  if (!sim.is_ok()) return sim.status();
+  return std::unique_ptr<Simulation>(std::move(*sim));
+}
+
+BuiltinSimulation::BuiltinSimulation(std::shared_ptr<const CaseModel> model) : model_(std::move(model)) {}
+
+Result<std::unique_ptr<BuiltinSimulation>> BuiltinSimulation::create(std::shared_ptr<const CaseModel> model) {
+  std::unique_ptr<BuiltinSimulation> sim(new BuiltinSimulation(model));
+  if (model->sea != SeaKind::kCalm)
+    sim->waves_ = std::make_unique<LinearWaveField>(model->components, model->speed_mps, model->fluid.water_depth_m);
+  sim->inflow_ = std::make_unique<PropellerInflow>(model->wake_shape, sim->waves_.get());
+  ensure_builtin_propeller_models();
+  PropellerModelContext context{model->geometry, model->fluid, model->open_water.get(), sim->inflow_.get(),
+                                model->spec.model()};
+  auto propeller = PropellerModelRegistry::create(model->model_name, context);
+  if (!propeller.is_ok()) return propeller.status();
+  sim->propeller_ = std::move(*propeller);
+  std::vector<DiskPoint> points;
+  std::vector<double> weights, radius_ratio, theta;
+  sim->propeller_->disk_sample_points(points, weights);
+  for (const auto& p : points) {
+    radius_ratio.push_back(p.radius_ratio);
+    theta.push_back(p.theta_rad);
+  }
+  sim->inflow_->wake().scale_to_mean(model->wake_fraction, radius_ratio, theta, weights);
+  sim->series_.channels = base_channels();
+  for (auto& extra : sim->propeller_->extra_channels()) sim->series_.channels.push_back(extra);
+  sim->speed_mps_ = model->speed_mps;
+  sim->governor_ = model->governor;
+  return sim;
+}
+
+double BuiltinSimulation::wave_scale(double t) const {
+  if (!waves_ || t < model_->calm_run_in_s) return 0.0;
+  if (model_->wave_ramp_s <= 0 || t >= model_->calm_run_in_s + model_->wave_ramp_s) return 1.0;
+  return 0.5 * (1.0 - std::cos(kPi * (t - model_->calm_run_in_s) / model_->wave_ramp_s));  // half-cosine ramp
+}
+
+void BuiltinSimulation::note_event(const char* kind, std::string detail, std::vector<RunEvent>& pending) {
+  for (std::size_t bit = 0; bit < std::size(kEventKinds); ++bit) {
+    if (std::string_view(kEventKinds[bit]) != kind) continue;
+    if (events_emitted_ & (1ull << bit)) return;
+    events_emitted_ |= 1ull << bit;
+    RunEvent event{static_cast<std::int64_t>(series_.rows()), step_ * model_->time_step_s, kind, std::move(detail)};
+    events_.push_back(event);
+    pending.push_back(std::move(event));
+    return;
+  }
+}
+
+// Self-propulsion: the thrust that balances towed and air resistance,
+// T (1 − t) = R_towed + R_air.
+Result<double> BuiltinSimulation::required_thrust_n(double speed) const {
+  auto towed = model_->resistance->towed_resistance_n(speed);
+  if (!towed.is_ok()) return towed.status();
+  auto air = air_resistance_n(model_->air, model_->fluid.air_density_kgpm3, speed, model_->head_wind_mps);
+  if (!air.is_ok()) return air.status();
+  return (*towed + *air) / (1.0 - model_->thrust_deduction);
+}
+
+Status BuiltinSimulation::step_once(std::vector<double>* row) {
+  const CaseModel& m = *model_;
+  const double t = step_ * m.time_step_s;
+  const bool active = t >= m.activation_time_s;
+  std::vector<RunEvent>& pending = *pending_events_;
+  if (active) note_event("propeller_active", "", pending);
+  if (waves_ && t >= m.calm_run_in_s) note_event("wave_ramp_start", "", pending);
+  if (waves_ && t >= m.calm_run_in_s + m.wave_ramp_s) note_event("wave_ramp_end", "", pending);
+  if (t >= m.analysis_start_s) note_event("analysis_window_start", "", pending);
+
+  const bool searching = m.self_propulsion && !self_propulsion_done_;
+  if (searching) {
+    auto target = required_thrust_n(speed_mps_);
+    if (!target.is_ok()) return target.status();
+    governor_.set(SpeedGovernor::Mode::kThrustTarget, *target);
+  }
+  InflowConditions conditions;
+  conditions.time_s = t;
+  conditions.ship_speed_mps = speed_mps_;
+  conditions.wave_scale = wave_scale(t);
+  conditions.pose.origin_m = Eigen::Vector3d(surge_offset_m_, 0, 0);
+  auto loads = propeller_->solve(conditions, governor_, active);
+  if (!loads.is_ok()) return loads.status();
+  if (searching && active) {
+    self_propulsion_done_ = true;
+    governor_.set(SpeedGovernor::Mode::kFixedRps, loads->rps);
+    note_event("self_propulsion_converged", "n = " + std::to_string(loads->rps) + " rps (" +
+                                                std::to_string(60.0 * loads->rps) + " rpm), held from here on",
+               pending);
+  }
+  auto towed = m.resistance->towed_resistance_n(speed_mps_);
+  if (!towed.is_ok()) return towed.status();
+  auto air = air_resistance_n(m.air, m.fluid.air_density_kgpm3, speed_mps_, m.head_wind_mps);
+  if (!air.is_ok()) return air.status();
+  const double with_propeller = *towed + m.thrust_deduction * loads->thrust_n;
+
+  if (row != nullptr) {
+    const double wave_x = surge_offset_m_;
+    const double scale = conditions.wave_scale;
+    *row = {loads->thrust_n, loads->torque_nm, loads->rps, loads->advance_ratio, loads->kt, loads->kq,
+            loads->va_mps, loads->vad_mps, kTwoPi * loads->rps * loads->torque_nm, speed_mps_, surge_offset_m_,
+            *towed, *air, with_propeller, with_propeller + *air,
+            waves_ ? scale * waves_->elevation_m(m.lcg_m + wave_x, t) : 0.0,
+            waves_ ? scale * waves_->elevation_m(m.lpp_m + wave_x, t) : 0.0};
+    propeller_->append_extra_values(*row);
+  }
+
+  const bool surge_free = m.free_surge && active && !(m.self_propulsion && !self_propulsion_done_);
+  if (surge_free) {
+    note_event("surge_released", "", pending);
+    const double net = loads->thrust_n - with_propeller - *air;  // T(1 − t) − R_towed − R_air
+    speed_mps_ += m.time_step_s * net / (m.mass_kg + m.surge_added_mass_kg);
+    surge_offset_m_ += m.time_step_s * (speed_mps_ - m.speed_mps);
+  }
+  ++step_;
+  return Status::ok();
+}
+
+Status BuiltinSimulation::advance(std::size_t max_samples, SampleSink& sink) {
+  SampleBatch batch;
+  batch.channel_count = series_.channels.size();
+  std::vector<RunEvent> pending;
+  pending_events_ = &pending;
+  std::vector<double> row;
+  while (!finished() && batch.size() < max_samples) {
+    const bool output = step_ % model_->output_every_steps == 0;
+    const double t = step_ * model_->time_step_s;
+    if (Status s = step_once(output ? &row : nullptr); !s.is_ok()) {
+      pending_events_ = nullptr;
+      return s;
+    }
+    if (!output) continue;
+    batch.steps.push_back(static_cast<std::int64_t>(series_.rows()));
+    batch.times_s.push_back(t);
+    batch.values.insert(batch.values.end(), row.begin(), row.end());
+    series_.times_s.push_back(t);
+    series_.values.insert(series_.values.end(), row.begin(), row.end());
+  }
+  pending_events_ = nullptr;
+  if (batch.size() > 0)
+    if (Status s = sink.write(batch); !s.is_ok()) return s;
+  for (const auto& event : pending)
+    if (Status s = sink.event(event); !s.is_ok()) return s;
+  return Status::ok();
+}
+
+}  // namespace seaprop

@@ -1,0 +1,74 @@
+// BuiltinSimulation: the built-in engine's time loop (ENGINE.md §6) for one
+// case. Created through Simulation::create(); see simulation.h for the
+// contract.
+//
+// Per time step t_k = k·Δt (never accumulated):
+//   phases      propeller active from the activation time; waves ramped in
+//               with a half cosine from calm_run_in_s over wave_ramp_s;
+//   pose        identity in heave and pitch; the surge offset from the
+//               frame that advances at the case speed moves the disk through
+//               the waves;
+//   propeller   the model's solve() under the speed governor (self-
+//               propulsion: thrust target (R_towed + R_air)/(1 − t) until
+//               converged, then n held);
+//   surge       fixed, or free once the propeller is active and the search
+//               done: (m + A11) dU/dt = T(1 − t) − R_towed(U) − R_air(U)
+//               (semi-implicit Euler).
+// Every output_every_steps-th step is a sample; all samples are also kept
+// for the summary (and for checkpoints).
+#pragma once
+
+#include <memory>
+
+#include "engine/propeller/propeller_model.h"
+#include "engine/simulation/case_model.h"
+#include "engine/simulation/simulation.h"
+#include "engine/summary/series.h"
+#include "engine/waves/linear_wave_field.h"
+
+namespace seaprop {
+
+class BuiltinSimulation final : public Simulation {
+ public:
+  static Result<std::unique_ptr<BuiltinSimulation>> create(std::shared_ptr<const CaseModel> model);
+
+  const std::vector<ChannelInfo>& channels() const override { return series_.channels; }
+  double duration_s() const override { return model_->step_count * model_->time_step_s; }
+  double time_s() const override { return step_ * model_->time_step_s; }
+  std::int64_t next_output_step() const override { return static_cast<std::int64_t>(series_.rows()); }
+  std::int64_t total_output_steps() const override { return model_->output_step_count(); }
+  bool finished() const override { return step_ > model_->step_count; }
+  Status advance(std::size_t max_samples, SampleSink& sink) override;
+  std::string checkpoint() const override;
+  Status restore(std::string_view blob) override;
+  Result<std::string> summary_json() const override;
+
+  const CaseModel& model() const { return *model_; }
+  const Series& series() const { return series_; }
+  const std::vector<RunEvent>& events() const { return events_; }
+
+ private:
+  explicit BuiltinSimulation(std::shared_ptr<const CaseModel> model);
+  Status step_once(std::vector<double>* row);
+  double wave_scale(double t_s) const;
+  void note_event(const char* kind, std::string detail, std::vector<RunEvent>& pending);
+  Result<double> required_thrust_n(double speed_mps) const;
+
+  std::shared_ptr<const CaseModel> model_;
+  std::unique_ptr<LinearWaveField> waves_;
+  std::unique_ptr<PropellerInflow> inflow_;
+  std::unique_ptr<PropellerModel> propeller_;
+  Series series_;
+
+  // State (all of it goes into checkpoints).
+  std::int64_t step_ = 0;
+  double speed_mps_ = 0;
+  double surge_offset_m_ = 0;
+  SpeedGovernor governor_;
+  bool self_propulsion_done_ = false;
+  std::uint64_t events_emitted_ = 0;  // bit per event kind
+  std::vector<RunEvent> events_;
+  std::vector<RunEvent>* pending_events_ = nullptr;
+};
+
+}  // namespace seaprop

@@ -1,0 +1,18 @@
+// Internal: the pieces of build_case_model(), one per part of the case.
+#pragma once
+
+#include "engine/resistance/holtrop_mennen.h"
+#include "engine/simulation/case_model.h"
+
+namespace seaprop::case_model_internal {
+
+HoltropParticulars holtrop_particulars(const v1::CaseSpec& spec, const CaseModel& model);
+Status build_mass(const v1::CaseSpec& spec, CaseModel& model);
+Status build_resistance(const v1::CaseSpec& spec, CaseModel& model);
+Status build_interaction(const v1::CaseSpec& spec, CaseModel& model);  // needs speed_mps
+void build_air(const v1::CaseSpec& spec, CaseModel& model);
+Status build_propeller(const v1::CaseSpec& spec, CaseModel& model);    // needs speed and wake
+Status build_environment(const v1::CaseSpec& spec, CaseModel& model);  // needs speed
+Status build_numerics(const v1::CaseSpec& spec, CaseModel& model);     // needs environment
+
+}  // namespace seaprop::case_model_internal

@@ -1,0 +1,146 @@
+#include "engine/summary/run_summary.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "engine/analysis/harmonics.h"
+#include "engine/analysis/record_statistics.h"
+#include "engine/common/constants.h"
+#include "engine/summary/propulsive_factors.h"
+
+namespace seaprop {
+namespace {
+
+using nlohmann::ordered_json;
+
+constexpr const char* kLimits =
+    "built-in engine: potential-flow and quasi-steady propeller models; it does not solve the viscous flow, so the "
+    "wake fraction and thrust deduction are inputs or empirical estimates (not predicted in waves), the wake field "
+    "behind the hull and vortex structures are not resolved; heave and pitch are held in this version";
+
+ordered_json channel_json(const Series& series, std::size_t channel, std::size_t first, const CaseModel& model) {
+  const auto values = series.column(channel, first);
+  const SignalStatistics s = signal_statistics(values);
+  ordered_json j = {{"unit", series.channels[channel].unit},
+                    {"description", series.channels[channel].description},
+                    {"mean", s.mean},
+                    {"std", s.standard_deviation},
+                    {"min", s.min},
+                    {"max", s.max},
+                    {"p2p", s.peak_to_peak}};
+  if (model.sea == SeaKind::kRegular) {
+    const double we = model.encounter_frequency_radps;
+    const double t_end = series.times_s.back();
+    const double start = whole_period_window_start(series.times_s[first], t_end, we);
+    const std::size_t row = series.first_row_at(start - 1e-9);
+    std::vector<double> times(series.times_s.begin() + static_cast<std::ptrdiff_t>(row), series.times_s.end());
+    const Harmonic h = harmonic_at(times, series.column(channel, row), we);
+    j["first_harmonic"] = {{"amplitude", h.amplitude},
+                           {"phase_deg", h.phase_rad * 180.0 / kPi},
+                           {"omega_e_radps", we},
+                           {"window_start_s", start},
+                           {"encounter_periods", std::round((t_end - start) * we / kTwoPi)}};
+  }
+  return j;
+}
+
+ordered_json factors_json(const PropulsiveFactors& f, const CaseModel& model) {
+  return {{"window_start_s", f.window_start_s},
+          {"window_end_s", f.window_end_s},
+          {"towed_resistance_N", f.towed_resistance_n},
+          {"resistance_with_propeller_N", f.resistance_with_propeller_n},
+          {"thrust_N", f.thrust_n},
+          {"torque_Nm", f.torque_nm},
+          {"n_rps", f.rps},
+          {"speed_mps", f.speed_mps},
+          {"KT", f.kt},
+          {"KQ", f.kq},
+          {"J_thrust_identity", f.advance_ratio},
+          {"t", f.thrust_deduction},
+          {"w", f.wake_fraction},
+          {"eta0", f.eta0},
+          {"etaH", f.eta_h},
+          {"etaR", f.eta_r},
+          {"etaD", f.eta_d},
+          {"t_input", model.thrust_deduction},
+          {"w_input", model.wake_fraction},
+          {"method", "thrust identity, thesis Eqs. 45-50: instantaneous w, eta0, etaR averaged; t from window means "
+                     "(Eq. 48); etaH = (1 - t)/(1 - w)"}};
+}
+
+ordered_json environment_json(const CaseModel& model, const Series& series, std::size_t first) {
+  ordered_json env;
+  if (model.sea == SeaKind::kCalm) return {{"kind", "calm"}};
+  if (model.regular) {
+    const RegularWave& w = *model.regular;
+    env = {{"kind", "regular"},
+           {"height_m", w.height_m()},
+           {"period_s", w.period_s()},
+           {"wavelength_m", w.wavelength_m()},
+           {"wavelength_over_lpp", w.wavelength_m() / model.lpp_m},
+           {"given", w.given() == RegularWave::GivenQuantity::kPeriod ? "period" : "wavelength"},
+           {"omega_e_radps", model.encounter_frequency_radps},
+           {"encounter_period_s", kTwoPi / model.encounter_frequency_radps}};
+  } else {
+    const WaveSpectrum& s = *model.spectrum;
+    env = {{"kind", "irregular"},
+           {"spectrum", s.description()},
+           {"components", model.components.size()},
+           {"theory", {{"H13_m", s.significant_height_m()}, {"Tz_s", s.zero_crossing_period_s()}}}};
+    if (model.repetition_period_s) env["repetition_period_s"] = *model.repetition_period_s;
+  }
+  if (auto c = series.channel_index("wave_cg")) {
+    const double dt = model.time_step_s * model.output_every_steps;
+    auto record = record_statistics(series.column(*c, first), dt);
+    if (record.is_ok())
+      env["record_at_cg"] = {{"H13_m", record->significant_height_m}, {"Tz_s", record->zero_crossing_period_s},
+                             {"duration_s", record->duration_s}};
+  }
+  return env;
+}
+
+}  // namespace
+
+Result<std::string> run_summary_json(const SummaryInputs& in) {
+  const CaseModel& model = *in.model;
+  const Series& series = *in.series;
+  if (series.rows() == 0) return Status::failed_precondition("summary: no samples");
+  const std::size_t first = series.first_row_at(model.analysis_start_s - 1e-9);
+  if (first >= series.rows()) return Status::failed_precondition("summary: the analysis window holds no samples");
+  ordered_json j;
+  j["engine"] = {{"backend", "builtin"}, {"version", SEAPROP_VERSION}, {"model", in.model_name}};
+  j["case"] = {{"name", model.spec.name()}};
+  j["numerics"] = {{"time_step_s", model.time_step_s},       {"duration_s", model.step_count * model.time_step_s},
+                   {"output_every_steps", model.output_every_steps}, {"samples", series.rows()},
+                   {"analysis_start_s", series.times_s[first]},     {"analysis_end_s", series.times_s.back()}};
+  ordered_json channels = ordered_json::object();
+  for (std::size_t c = 0; c < series.channels.size(); ++c)
+    channels[series.channels[c].name] = channel_json(series, c, first, model);
+  j["channels"] = channels;
+
+  const double rho = model.fluid.water_density_kgpm3, d = model.geometry.diameter_m;
+  auto waves = thrust_identity_factors(series, first, series.rows(), *model.open_water, rho, d);
+  if (waves.is_ok()) j["propulsive_factors"] = factors_json(*waves, model);
+  else j["propulsive_factors"] = {{"error", waves.status().message()}};
+  if (model.sea != SeaKind::kCalm && model.calm_run_in_s > model.activation_time_s) {
+    const std::size_t calm_first = series.first_row_at(model.activation_time_s + 0.5 * (model.calm_run_in_s - model.activation_time_s));
+    const std::size_t calm_last = series.first_row_at(model.calm_run_in_s);
+    auto calm = thrust_identity_factors(series, calm_first, calm_last, *model.open_water, rho, d);
+    if (calm.is_ok()) j["propulsive_factors_calm"] = factors_json(*calm, model);
+  }
+  j["environment"] = environment_json(model, series, first);
+  ordered_json events = ordered_json::array();
+  for (const auto& e : *in.events) events.push_back({{"kind", e.kind}, {"time_s", e.time_s}, {"step", e.step}, {"detail", e.detail}});
+  j["events"] = events;
+  ordered_json estimates = ordered_json::array();
+  for (const auto& e : model.estimates) estimates.push_back({{"field", e.field}, {"value", e.value}, {"rule", e.rule}});
+  j["inputs_estimated"] = estimates;
+  j["sources"] = {{"resistance", model.resistance->source()}, {"open_water", model.open_water->source()}};
+  ordered_json notes = in.model_notes;
+  notes.push_back(kLimits);
+  j["notes"] = notes;
+  j["warnings"] = model.warnings;
+  return j.dump(2);
+}
+
+}  // namespace seaprop

@@ -1,0 +1,27 @@
+// The run summary (ENGINE.md §7) as JSON: channel statistics over the
+// analysis window, first harmonics at the encounter frequency (regular
+// waves), propulsive factors by the thrust identity method for the calm
+// phase and the wave window side by side, wave-record statistics against
+// theory, the events, and the source of every estimated input.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/common/status.h"
+#include "engine/simulation/case_model.h"
+#include "engine/summary/series.h"
+
+namespace seaprop {
+
+struct SummaryInputs {
+  const CaseModel* model = nullptr;
+  const Series* series = nullptr;
+  const std::vector<RunEvent>* events = nullptr;
+  std::string model_name;
+  std::vector<std::string> model_notes;
+};
+
+Result<std::string> run_summary_json(const SummaryInputs& inputs);
+
+}  // namespace seaprop
