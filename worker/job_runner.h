@@ -1,0 +1,49 @@
+// JobRunner: executes one leased run from AcquireJob to its end.
+//
+// It creates the run's engine backend by model name, restores the lease's
+// checkpoint when there is one, and runs three threads until the job ends:
+// the EnginePump (engine → batches), the SampleUploader (batches → server,
+// durable acks) and a heartbeat (renews the lease, learns of cancellation).
+// Endings:
+//   finished        → CompleteJob(summary, final_steps) → SUCCEEDED
+//   cancelled       → FailJob(not retryable); the server ends it CANCELLED
+//   engine error    → FailJob(not retryable, the engine's message) → FAILED
+//   worker shutdown → last batch + checkpoint, FailJob(retryable, "released")
+//   lease lost      → nothing more is sent (another attempt owns the run)
+#pragma once
+
+#include <atomic>
+#include <string>
+
+#include "seaprop/v1/worker_service.grpc.pb.h"
+#include "worker/job_state.h"
+#include "worker/worker_config.h"
+
+namespace seaprop::worker {
+
+struct JobOutcome {
+  StopReason reason = StopReason::kNone;
+  std::string message;
+};
+
+class JobRunner {
+ public:
+  JobRunner(const WorkerConfig& config, const std::string& token, v1::WorkerService::Stub& stub,
+            const std::atomic<bool>& shutdown);
+
+  JobOutcome run(const v1::AcquireJobResponse& job);
+
+ private:
+  void heartbeat_loop(JobState& state, const v1::Lease& lease, const std::atomic<bool>& done);
+  void finish(JobState& state, const v1::Lease& lease, const std::string& summary_json, std::int64_t final_steps);
+  void fail(const v1::Lease& lease, const std::string& reason, bool retryable);
+  template <typename Call>
+  grpc::Status call_with_retry(Call call);
+
+  const WorkerConfig& config_;
+  const std::string& token_;
+  v1::WorkerService::Stub& stub_;
+  const std::atomic<bool>& shutdown_;
+};
+
+}  // namespace seaprop::worker

@@ -1,0 +1,102 @@
+// seaprop-worker: leases runs from a seaprop server and runs them.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <fstream>
+#include <iostream>
+#include <thread>
+
+#include "worker/worker.h"
+
+namespace {
+
+std::atomic<bool>* g_shutdown = nullptr;
+extern "C" void on_signal(int) {
+  if (g_shutdown) g_shutdown->store(true);
+}
+
+std::string default_name() {
+  char host[256] = {0};
+  gethostname(host, sizeof host - 1);
+  return std::string(host) + "-" + std::to_string(getpid());
+}
+
+void add_flags(CLI::App& app, seaprop::worker::WorkerConfig& c) {
+  app.add_option("--server", c.server, "server address host:port");
+  app.add_option("--token", c.token, "bearer token with role worker (or env SEAPROP_WORKER_TOKEN)");
+  app.add_option("--token-file", c.token_file, "file holding the token (first line)");
+  app.add_flag("--tls", c.tls, "use TLS to the server");
+  app.add_option("--ca-file", c.ca_file, "PEM roots for TLS");
+  app.add_option("--name", c.name, "worker id shown on runs (default hostname-pid)");
+  app.add_option("--concurrency", c.concurrency, "runs executed at the same time (1..256)");
+  app.add_option("--models", c.models, "models to accept (default: every model a backend runs)")->delimiter(',');
+  app.add_option("--batch-samples", c.batch_samples, "send a batch at this many samples");
+  app.add_option("--batch-max-ms", c.batch_max_ms, "... or when its oldest sample is this old (ms)");
+  app.add_option("--heartbeat-ms", c.heartbeat_ms, "heartbeat period; 0 = the lease's suggestion");
+  app.add_option("--checkpoint-interval-s", c.checkpoint_interval_s, "wall seconds between checkpoints");
+  app.add_option("--checkpoint-samples", c.checkpoint_samples, "also checkpoint after this many samples (0 = off)");
+  app.add_option("--acquire-wait-ms", c.acquire_wait_ms, "long-poll budget per AcquireJob");
+  app.add_option("--backoff-initial-ms", c.backoff_initial_ms, "first retry delay when the server is down");
+  app.add_option("--backoff-max-ms", c.backoff_max_ms, "retry delay cap");
+  app.add_option("--max-in-flight-batches", c.max_in_flight_batches, "unacknowledged batches before the engine waits");
+  app.add_option("--max-samples-per-s", c.max_samples_per_s, "throttle the engine (demos, tests); 0 = off");
+  app.add_option("--log-level", c.log_level, "trace|debug|info|warn|error");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  seaprop::worker::WorkerConfig config;
+  CLI::App app{"seaprop-worker: leases runs from a seaprop server, runs the engine and streams the samples"};
+  std::string config_path;
+  app.add_option("--config", config_path, "YAML config file (deploy/worker.example.yaml); flags override it");
+  app.set_version_flag("--version", std::string("seaprop-worker ") + SEAPROP_VERSION);
+  // Parse twice: once for --config, then the flags over the file's values.
+  add_flags(app, config);
+  app.allow_extras(false);
+  try {
+    app.parse(argc, argv);
+    if (!config_path.empty()) {
+      const auto loaded = seaprop::worker::load_worker_config_file(config_path, &config);
+      if (!loaded.is_ok()) {
+        std::cerr << "seaprop-worker: " << loaded.message() << "\n";
+        return 2;
+      }
+      app.parse(argc, argv);
+    }
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;
+  }
+  if (config.token.empty() && !config.token_file.empty()) {
+    std::ifstream in(config.token_file);
+    std::getline(in, config.token);
+  }
+  if (config.token.empty())
+    if (const char* env = std::getenv("SEAPROP_WORKER_TOKEN")) config.token = env;
+  if (config.name.empty()) config.name = default_name();
+  if (const auto valid = seaprop::worker::validate_worker_config(config); !valid.is_ok()) {
+    std::cerr << "seaprop-worker: " << valid.message() << "\n";
+    return 2;
+  }
+  spdlog::set_level(spdlog::level::from_str(config.log_level));
+
+  seaprop::worker::Worker worker(config);
+  g_shutdown = &worker.shutdown_flag();
+  std::signal(SIGTERM, on_signal);
+  std::signal(SIGINT, on_signal);
+  std::atomic<bool> finished{false};
+  // Signal handlers only set a flag; this thread does the rest.
+  std::thread watcher([&] {
+    while (!finished && !worker.shutdown_flag()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    if (worker.shutdown_flag()) {
+      spdlog::info("event=shutdown_requested worker={}", config.name);
+      worker.request_shutdown();
+    }
+  });
+  const int code = worker.run();
+  finished = true;
+  watcher.join();
+  return code;
+}

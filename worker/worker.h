@@ -1,0 +1,49 @@
+// Worker: the seaprop-worker daemon's main loop.
+//
+// `concurrency` slots each long-poll AcquireJob (advertising the models of
+// the registered backends, the engine version and the concurrency), run the
+// leased job with a JobRunner and poll again. While the server is down the
+// slots back off exponentially (backoff_initial_ms doubling up to
+// backoff_max_ms). request_shutdown() (SIGTERM) stops acquiring, lets the
+// running jobs finish their current batch and give their leases back, and
+// makes run() return.
+#pragma once
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "seaprop/v1/worker_service.grpc.pb.h"
+#include "worker/worker_config.h"
+
+namespace seaprop::worker {
+
+class Worker {
+ public:
+  explicit Worker(WorkerConfig config);
+
+  // Runs the slots until request_shutdown(); returns the process exit code.
+  int run();
+  // Safe to call from any thread (not from a signal handler: use
+  // shutdown_flag() there and let the caller's watcher call this).
+  void request_shutdown();
+  std::atomic<bool>& shutdown_flag() { return shutdown_; }
+
+  const WorkerConfig& config() const { return config_; }
+
+ private:
+  void slot_loop(int slot);
+  bool acquire(v1::AcquireJobResponse* job);
+
+  WorkerConfig config_;
+  std::vector<std::string> models_;
+  std::unique_ptr<v1::WorkerService::Stub> stub_;
+  std::atomic<bool> shutdown_{false};
+  std::mutex contexts_mutex_;
+  std::set<grpc::ClientContext*> acquiring_;  // cancelled on shutdown
+};
+
+}  // namespace seaprop::worker

@@ -1,0 +1,90 @@
+#include "worker/worker_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <map>
+
+namespace seaprop::worker {
+namespace {
+
+using Setter = std::function<void(const YAML::Node&, WorkerConfig&)>;
+
+template <typename T>
+Setter set(T WorkerConfig::*member) {
+  return [member](const YAML::Node& node, WorkerConfig& config) { config.*member = node.as<T>(); };
+}
+
+const std::map<std::string, Setter>& setters() {
+  static const std::map<std::string, Setter> table = {
+      {"server", set(&WorkerConfig::server)},
+      {"token", set(&WorkerConfig::token)},
+      {"token_file", set(&WorkerConfig::token_file)},
+      {"tls", set(&WorkerConfig::tls)},
+      {"ca_file", set(&WorkerConfig::ca_file)},
+      {"name", set(&WorkerConfig::name)},
+      {"concurrency", set(&WorkerConfig::concurrency)},
+      {"models", set(&WorkerConfig::models)},
+      {"batch_samples", set(&WorkerConfig::batch_samples)},
+      {"batch_max_ms", set(&WorkerConfig::batch_max_ms)},
+      {"heartbeat_ms", set(&WorkerConfig::heartbeat_ms)},
+      {"checkpoint_interval_s", set(&WorkerConfig::checkpoint_interval_s)},
+      {"checkpoint_samples", set(&WorkerConfig::checkpoint_samples)},
+      {"acquire_wait_ms", set(&WorkerConfig::acquire_wait_ms)},
+      {"backoff_initial_ms", set(&WorkerConfig::backoff_initial_ms)},
+      {"backoff_max_ms", set(&WorkerConfig::backoff_max_ms)},
+      {"max_in_flight_batches", set(&WorkerConfig::max_in_flight_batches)},
+      {"max_samples_per_s", set(&WorkerConfig::max_samples_per_s)},
+      {"log_level", set(&WorkerConfig::log_level)},
+  };
+  return table;
+}
+
+Status check(bool ok, const std::string& option, const std::string& value, const std::string& rule) {
+  return ok ? Status::ok() : Status::invalid_argument(option + ": " + rule + ", got " + value);
+}
+
+}  // namespace
+
+Status load_worker_config_file(const std::string& path, WorkerConfig* config) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    return Status::invalid_argument(path + ": cannot read as YAML: " + e.what());
+  }
+  if (root.IsNull()) return Status::ok();
+  if (!root.IsMap()) return Status::invalid_argument(path + ": must be a mapping of option: value");
+  for (const auto& item : root) {
+    const auto key = item.first.as<std::string>();
+    const auto it = setters().find(key);
+    if (it == setters().end()) return Status::invalid_argument(path + ": unknown option \"" + key + "\"");
+    try {
+      it->second(item.second, *config);
+    } catch (const YAML::Exception& e) {
+      return Status::invalid_argument(path + ": " + key + ": wrong type: " + e.what());
+    }
+  }
+  return Status::ok();
+}
+
+Status validate_worker_config(const WorkerConfig& c) {
+  for (const Status& s : {
+           check(!c.server.empty(), "server", "\"\"", "must be host:port"),
+           check(c.concurrency >= 1 && c.concurrency <= 256, "concurrency", std::to_string(c.concurrency), "must be 1..256"),
+           check(c.batch_samples >= 1 && c.batch_samples <= 1000000, "batch_samples", std::to_string(c.batch_samples), "must be 1..1000000"),
+           check(c.batch_max_ms >= 1 && c.batch_max_ms <= 60000, "batch_max_ms", std::to_string(c.batch_max_ms), "must be 1..60000"),
+           check(c.heartbeat_ms >= 0 && c.heartbeat_ms <= 600000, "heartbeat_ms", std::to_string(c.heartbeat_ms), "must be 0..600000"),
+           check(c.checkpoint_interval_s > 0, "checkpoint_interval_s", std::to_string(c.checkpoint_interval_s), "must be > 0"),
+           check(c.checkpoint_samples >= 0, "checkpoint_samples", std::to_string(c.checkpoint_samples), "must be >= 0"),
+           check(c.acquire_wait_ms >= 0, "acquire_wait_ms", std::to_string(c.acquire_wait_ms), "must be >= 0"),
+           check(c.backoff_initial_ms >= 1 && c.backoff_max_ms >= c.backoff_initial_ms, "backoff_max_ms",
+                 std::to_string(c.backoff_max_ms), "must be >= backoff_initial_ms >= 1"),
+           check(c.max_in_flight_batches >= 1, "max_in_flight_batches", std::to_string(c.max_in_flight_batches), "must be >= 1"),
+           check(c.max_samples_per_s >= 0, "max_samples_per_s", std::to_string(c.max_samples_per_s), "must be >= 0"),
+       })
+    if (!s.is_ok()) return s;
+  return Status::ok();
+}
+
+}  // namespace seaprop::worker

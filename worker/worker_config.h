@@ -1,0 +1,41 @@
+// The worker's settings: a YAML file (deploy/worker.example.yaml) with
+// command-line overrides. Every option is documented by `seaprop-worker --help`.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/common/status.h"
+
+namespace seaprop::worker {
+
+struct WorkerConfig {
+  std::string server = "127.0.0.1:50051";
+  std::string token;                 // role worker
+  std::string token_file;            // read when token is empty
+  bool tls = false;
+  std::string ca_file;
+  std::string name;                  // worker id; default hostname-pid
+  int concurrency = 1;               // runs executed at the same time
+  std::vector<std::string> models;   // empty = every model a backend runs
+  int batch_samples = 1000;          // send a batch at this many rows ...
+  int batch_max_ms = 200;            // ... or when its oldest row is this old
+  int heartbeat_ms = 0;              // 0 = the lease's suggested interval
+  double checkpoint_interval_s = 10; // wall time between checkpoints
+  long checkpoint_samples = 0;       // also after this many samples (0 = off)
+  int acquire_wait_ms = 10000;       // long-poll budget per AcquireJob
+  int backoff_initial_ms = 100;      // reconnect backoff while the server is down
+  int backoff_max_ms = 5000;
+  int max_in_flight_batches = 32;    // unacknowledged batches before the engine waits
+  double max_samples_per_s = 0;      // throttle the engine (demos, tests); 0 = off
+  std::string log_level = "info";
+};
+
+// Reads `path` (YAML, keys as the struct's fields); unknown keys and wrong
+// types are errors naming the key.
+Status load_worker_config_file(const std::string& path, WorkerConfig* config);
+
+// Checks ranges; the message names the option, the value and the rule.
+Status validate_worker_config(const WorkerConfig& config);
+
+}  // namespace seaprop::worker
