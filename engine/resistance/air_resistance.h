@@ -12,9 +12,9 @@
 namespace seaprop {
 
 struct AirResistanceSpec {
-  double drag_coefficient_cx = 0.0;   // Cx on A_T; the caller supplies it (head-wind values of
-                                      // merchant ships lie roughly between 0.5 and 1.0)
-  double transverse_area_m2 = 0.0;    // A_T, projected area above the waterline
+  double drag_coefficient_cx = 0.0;  // Cx on A_T; the caller supplies it (head-wind values of
+                                     // merchant ships lie roughly between 0.5 and 1.0)
+  double transverse_area_m2 = 0.0;   // A_T, projected area above the waterline
 };
 
 // Errors name the parameter: Cx and A_T finite and >= 0, air density > 0,

@@ -70,8 +70,8 @@ Status validate_shape(const HoltropHull& h, const HoltropOptions& o) {
     return invalid("1 - CP - 0.0225 lcb = " + format_value(1.0 - h.CP - 0.0225 * h.lcb) + " must be > 0 (iE)");
   }
   if (o.form_factor == HoltropFormFactor::k1982 && (h.CP >= 0.95 || 1.0 - h.CP + 0.0225 * h.lcb <= 0)) {
-    return invalid("the 1982 form factor needs CP < 0.95 and 1 - CP + 0.0225 lcb > 0; CP = " +
-                   format_value(h.CP) + ", lcb = " + format_value(h.lcb));
+    return invalid("the 1982 form factor needs CP < 0.95 and 1 - CP + 0.0225 lcb > 0; CP = " + format_value(h.CP) +
+                   ", lcb = " + format_value(h.lcb));
   }
   if (h.LR <= 0) return invalid("the length of run LR = " + format_value(h.LR) + " m must be > 0");
   if (h.ABT > 0 && h.TF - h.hB - 0.25 * std::sqrt(h.ABT) <= 0) {
@@ -79,8 +79,7 @@ Status validate_shape(const HoltropHull& h, const HoltropOptions& o) {
                    format_value(h.TF - h.hB - 0.25 * std::sqrt(h.ABT)) + " m must be > 0 (bulb submerged)");
   }
   if (h.AT >= h.B * h.T * h.CM) {
-    return invalid("transom_area_m2 = " + format_value(h.AT) + " must be < B T CM = " +
-                   format_value(h.B * h.T * h.CM));
+    return invalid("transom_area_m2 = " + format_value(h.AT) + " must be < B T CM = " + format_value(h.B * h.T * h.CM));
   }
   return Status::ok();
 }
@@ -148,7 +147,7 @@ double form_factor_1984(const HoltropHull& h) {
 double form_factor_1982(const HoltropHull& h) {
   const double c13 = 1 + 0.003 * h.Cstern;
   const double tl = h.T / h.L;
-  const double c12 = tl > 0.05 ? std::pow(tl, 0.2228446)
+  const double c12 = tl > 0.05   ? std::pow(tl, 0.2228446)
                      : tl > 0.02 ? 48.20 * std::pow(tl - 0.02, 2.078) + 0.479948
                                  : 0.479948;
   return c13 * (0.93 + c12 * std::pow(h.B / h.LR, 0.92497) * std::pow(0.95 - h.CP, -0.521448) *
@@ -173,8 +172,7 @@ WaveTerms wave_terms(const HoltropHull& h) {
   const double bl = h.B / h.L, lb = h.L / h.B;
   const double c7 = bl < 0.11 ? 0.229577 * std::pow(bl, 0.33333) : bl < 0.25 ? bl : 0.5 - 0.0625 * lb;
   const double iE = 1 + 89 * std::exp(-std::pow(lb, 0.80856) * std::pow(1 - h.CWP, 0.30484) *
-                                      std::pow(1 - h.CP - 0.0225 * h.lcb, 0.6367) *
-                                      std::pow(h.LR / h.B, 0.34574) *
+                                      std::pow(1 - h.CP - 0.0225 * h.lcb, 0.6367) * std::pow(h.LR / h.B, 0.34574) *
                                       std::pow(100 * h.volume / (h.L * h.L * h.L), 0.16302));
   w.c1 = 2223105 * std::pow(c7, 3.78613) * std::pow(h.T / h.B, 1.07961) * std::pow(90 - iE, -1.37565);
   w.c2 = bulb_wave_factor_c2(h);
@@ -186,17 +184,16 @@ WaveTerms wave_terms(const HoltropHull& h) {
   w.c15 = l3v < 512 ? -1.69385 : l3v < 1726.91 ? -1.69385 + (h.L / std::cbrt(h.volume) - 8) / 2.36 : 0.0;
   w.lambda = lb < 12 ? 1.446 * cp - 0.03 * lb : 1.446 * cp - 0.36;
   // Holtrop (1984), Fn ≥ 0.55
-  w.c17 = 6919.3 * std::pow(h.CM, -1.3346) * std::pow(h.volume / (h.L * h.L * h.L), 2.00977) *
-          std::pow(lb - 2, 1.40692);
+  w.c17 =
+      6919.3 * std::pow(h.CM, -1.3346) * std::pow(h.volume / (h.L * h.L * h.L), 2.00977) * std::pow(lb - 2, 1.40692);
   w.m3 = -7.2035 * std::pow(bl, 0.326869) * std::pow(h.T / h.B, 0.605375);
   return w;
 }
 
 // RW at Fn ≤ 0.40 (low = true, c1/m1, m4 or m2) or Fn ≥ 0.55 (c17/m3, m4).
-double wave_branch(const HoltropHull& h, const WaveTerms& w, double fn, double rho_g, bool low,
-                   HoltropWaveTerm term) {
+double wave_branch(const HoltropHull& h, const WaveTerms& w, double fn, double rho_g, bool low, HoltropWaveTerm term) {
   const double m4 = 0.4 * w.c15 * std::exp(-0.034 * std::pow(fn, -3.29));  // Holtrop 1984
-  const double m2 = w.c15 * h.CP * h.CP * std::exp(-0.1 / (fn * fn));        // Holtrop & Mennen 1982
+  const double m2 = w.c15 * h.CP * h.CP * std::exp(-0.1 / (fn * fn));      // Holtrop & Mennen 1982
   const double m_cos = (low && term == HoltropWaveTerm::kM2_1982) ? m2 : m4;
   const double c = low ? w.c1 : w.c17;
   const double m = low ? w.m1 : w.m3;

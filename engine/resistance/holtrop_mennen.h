@@ -35,26 +35,26 @@
 namespace seaprop {
 
 struct HoltropParticulars {
-  double length_waterline_m = 0.0;      // L
-  double length_pp_m = 0.0;             // Lpp (not used by the regressions)
-  double breadth_m = 0.0;               // B
-  double draught_aft_m = 0.0;           // TA
-  double draught_fore_m = 0.0;          // TF; T = (TA + TF)/2
-  double displacement_volume_m3 = 0.0;  // ∇
-  double lcb_percent_l = 0.0;           // lcb, % of L forward of midship
+  double length_waterline_m = 0.0;              // L
+  double length_pp_m = 0.0;                     // Lpp (not used by the regressions)
+  double breadth_m = 0.0;                       // B
+  double draught_aft_m = 0.0;                   // TA
+  double draught_fore_m = 0.0;                  // TF; T = (TA + TF)/2
+  double displacement_volume_m3 = 0.0;          // ∇
+  double lcb_percent_l = 0.0;                   // lcb, % of L forward of midship
   std::optional<double> prismatic_coefficient;  // CP on L; give CP or CB (or both, consistent)
   std::optional<double> block_coefficient;      // CB on L, = CP·CM
-  double midship_coefficient = 0.0;     // CM
-  double waterplane_coefficient = 0.0;  // CWP
-  double bulb_area_m2 = 0.0;            // ABT, transverse bulb area at the forward perpendicular
-  double bulb_centre_height_m = 0.0;    // hB, centre of ABT above the keel
-  double transom_area_m2 = 0.0;         // AT, immersed transom area at rest
-  double appendage_area_m2 = 0.0;       // SAPP
-  double appendage_form_factor = 1.5;   // (1+k2)eq of the appendages
-  double stern_coefficient = 0.0;       // Cstern: −25 pram+gondola, −10 V, 0 normal, +10 U/Hogner
-  std::optional<double> wetted_surface_m2;     // S of the bare hull; estimated when empty
-  std::optional<double> propeller_diameter_m;  // D, for the propulsion factors
-  std::optional<double> expanded_area_ratio;   // AE/A0, for ηR
+  double midship_coefficient = 0.0;             // CM
+  double waterplane_coefficient = 0.0;          // CWP
+  double bulb_area_m2 = 0.0;                    // ABT, transverse bulb area at the forward perpendicular
+  double bulb_centre_height_m = 0.0;            // hB, centre of ABT above the keel
+  double transom_area_m2 = 0.0;                 // AT, immersed transom area at rest
+  double appendage_area_m2 = 0.0;               // SAPP
+  double appendage_form_factor = 1.5;           // (1+k2)eq of the appendages
+  double stern_coefficient = 0.0;               // Cstern: −25 pram+gondola, −10 V, 0 normal, +10 U/Hogner
+  std::optional<double> wetted_surface_m2;      // S of the bare hull; estimated when empty
+  std::optional<double> propeller_diameter_m;   // D, for the propulsion factors
+  std::optional<double> expanded_area_ratio;    // AE/A0, for ηR
 };
 
 enum class HoltropFormFactor { k1984, k1982 };
@@ -70,17 +70,17 @@ struct HoltropOptions {
 // Every component at one speed (SI: N, m², W).
 struct HoltropBreakdown {
   double speed_mps = 0.0;
-  double froude_number = 0.0;       // V/√(gL)
-  double reynolds_number = 0.0;     // V L/ν
-  double cf = 0.0;                  // ITTC-57
-  double form_factor_1k1 = 0.0;     // 1+k1 of the hull
-  double form_factor_1k = 0.0;      // hull with appendages: 1+k1 + [(1+k2) − (1+k1)] SAPP/(S + SAPP)
-  double wetted_surface_m2 = 0.0;   // S used (given or estimated)
-  double ca = 0.0;                  // correlation allowance
-  double rf_n = 0.0;                // RF (without 1+k1)
+  double froude_number = 0.0;      // V/√(gL)
+  double reynolds_number = 0.0;    // V L/ν
+  double cf = 0.0;                 // ITTC-57
+  double form_factor_1k1 = 0.0;    // 1+k1 of the hull
+  double form_factor_1k = 0.0;     // hull with appendages: 1+k1 + [(1+k2) − (1+k1)] SAPP/(S + SAPP)
+  double wetted_surface_m2 = 0.0;  // S used (given or estimated)
+  double ca = 0.0;                 // correlation allowance
+  double rf_n = 0.0;               // RF (without 1+k1)
   double rapp_n = 0.0, rw_n = 0.0, rb_n = 0.0, rtr_n = 0.0, ra_n = 0.0;
   double rt_n = 0.0;
-  double effective_power_w = 0.0;   // PE = RT·V
+  double effective_power_w = 0.0;  // PE = RT·V
 };
 
 // Wetted surface of the bare hull, Holtrop & Mennen (1982):

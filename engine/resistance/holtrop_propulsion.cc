@@ -26,9 +26,8 @@ void wake_coefficients(const HoltropHull& h, double d, HoltropPropulsionFactors*
 
 }  // namespace
 
-Result<HoltropPropulsionFactors> holtrop_single_screw_factors(const HoltropParticulars& p,
-                                                              const FluidProperties& fluid, double speed_mps,
-                                                              const HoltropOptions& options) {
+Result<HoltropPropulsionFactors> holtrop_single_screw_factors(const HoltropParticulars& p, const FluidProperties& fluid,
+                                                              double speed_mps, const HoltropOptions& options) {
   if (!p.propeller_diameter_m) {
     return Status::invalid_argument("Holtrop propulsion factors: propeller_diameter_m is empty; it is required");
   }
@@ -43,8 +42,8 @@ Result<HoltropPropulsionFactors> holtrop_single_screw_factors(const HoltropParti
   f.cv = b->form_factor_1k * b->cf + b->ca;
   f.cp1 = 1.45 * h.CP - 0.315 - 0.0225 * h.lcb;
   if (f.cp1 >= 1) {
-    return Status::invalid_argument("Holtrop propulsion factors: CP1 = 1.45 CP - 0.315 - 0.0225 lcb = " +
-                                    format_value(f.cp1) + " must be < 1");
+    return Status::invalid_argument(
+        "Holtrop propulsion factors: CP1 = 1.45 CP - 0.315 - 0.0225 lcb = " + format_value(f.cp1) + " must be < 1");
   }
   if (1 - h.CP + 0.0225 * h.lcb <= 0) {
     return Status::invalid_argument("Holtrop propulsion factors: 1 - CP + 0.0225 lcb = " +

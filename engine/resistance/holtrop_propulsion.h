@@ -21,8 +21,8 @@
 namespace seaprop {
 
 struct HoltropPropulsionFactors {
-  double wake_fraction = 0.0;       // w (Taylor), 1984
-  double thrust_deduction = 0.0;    // t, 1984
+  double wake_fraction = 0.0;                          // w (Taylor), 1984
+  double thrust_deduction = 0.0;                       // t, 1984
   std::optional<double> relative_rotative_efficiency;  // ηR, 1982; empty without expanded_area_ratio
   // Intermediate terms, for the record and for tests.
   double cv = 0.0, cp1 = 0.0, c8 = 0.0, c9 = 0.0, c11 = 0.0, c19 = 0.0, c20 = 0.0;
@@ -30,8 +30,7 @@ struct HoltropPropulsionFactors {
 
 // Errors: the particulars' (validate_holtrop_particulars), a missing
 // propeller_diameter_m, or 1 − CP1 <= 0 (CP1 = 1.45CP − 0.315 − 0.0225lcb).
-Result<HoltropPropulsionFactors> holtrop_single_screw_factors(const HoltropParticulars& p,
-                                                              const FluidProperties& fluid, double speed_mps,
-                                                              const HoltropOptions& options);
+Result<HoltropPropulsionFactors> holtrop_single_screw_factors(const HoltropParticulars& p, const FluidProperties& fluid,
+                                                              double speed_mps, const HoltropOptions& options);
 
 }  // namespace seaprop

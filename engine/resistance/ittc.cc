@@ -28,8 +28,7 @@ Result<double> roughness_allowance_ittc78(double length_m, double roughness_m) {
 }
 
 Result<double> air_resistance_allowance_ittc78(double transverse_area_m2, double wetted_surface_m2) {
-  SEAPROP_RETURN_IF_ERROR(
-      require_non_negative("ITTC-78 air allowance", "transverse_area_m2", transverse_area_m2));
+  SEAPROP_RETURN_IF_ERROR(require_non_negative("ITTC-78 air allowance", "transverse_area_m2", transverse_area_m2));
   SEAPROP_RETURN_IF_ERROR(require_positive("ITTC-78 air allowance", "wetted_surface_m2", wetted_surface_m2));
   return 0.001 * transverse_area_m2 / wetted_surface_m2;  // ITTC-78: CAA = 0.001 AT/S
 }
@@ -109,8 +108,7 @@ Result<ScaledResistance> scale_resistance_ittc78(double speed_from_mps, double r
   const double one_k = 1.0 + options.form_factor_k;
   r.cf_from = *cf_from;
   r.cf_to = *cf_to;
-  r.ct_from = resistance_from_n / (0.5 * from.density_kgpm3 * speed_from_mps * speed_from_mps *
-                                   from.wetted_surface_m2);
+  r.ct_from = resistance_from_n / (0.5 * from.density_kgpm3 * speed_from_mps * speed_from_mps * from.wetted_surface_m2);
   r.cr = r.ct_from - one_k * r.cf_from - dcf_from - caa_from;  // ITTC-78: CR = CTM − (1+k)CFM
   r.ct_to = one_k * r.cf_to + r.cr + dcf_to + caa_to;          // CTS = (1+k)CFS + CR + ΔCF + CAA
   r.delta_cf = from.is_full_scale() ? dcf_from : dcf_to;
@@ -119,12 +117,11 @@ Result<ScaledResistance> scale_resistance_ittc78(double speed_from_mps, double r
   return r;
 }
 
-Result<double> scale_wake_ittc78(double wake_from, double thrust_deduction, double form_factor_k,
-                                 double cf_from, double cf_to, double delta_cf) {
+Result<double> scale_wake_ittc78(double wake_from, double thrust_deduction, double form_factor_k, double cf_from,
+                                 double cf_to, double delta_cf) {
   const std::string ctx = "ITTC-78 wake scaling";
   SEAPROP_RETURN_IF_ERROR(resistance_checks::require_in_range(ctx, "wake_from", wake_from, 0.0, 1.0));
-  SEAPROP_RETURN_IF_ERROR(
-      resistance_checks::require_in_range(ctx, "thrust_deduction", thrust_deduction, 0.0, 1.0));
+  SEAPROP_RETURN_IF_ERROR(resistance_checks::require_in_range(ctx, "thrust_deduction", thrust_deduction, 0.0, 1.0));
   SEAPROP_RETURN_IF_ERROR(require_non_negative(ctx, "form_factor_k", form_factor_k));
   SEAPROP_RETURN_IF_ERROR(require_positive(ctx, "cf_from", cf_from));
   SEAPROP_RETURN_IF_ERROR(require_positive(ctx, "cf_to", cf_to));
@@ -138,8 +135,7 @@ Result<double> scale_wake_ittc78(double wake_from, double thrust_deduction, doub
 }
 
 Result<double> scale_wake_ittc78(double wake_from, double thrust_deduction, double speed_from_mps,
-                                 const ScaleConditions& from, const ScaleConditions& to,
-                                 const Ittc78Options& options) {
+                                 const ScaleConditions& from, const ScaleConditions& to, const Ittc78Options& options) {
   SEAPROP_RETURN_IF_ERROR(validate_scale_pair(from, to));
   SEAPROP_RETURN_IF_ERROR(require_positive("ITTC-78 wake scaling", "speed_from_mps", speed_from_mps));
   if (from.is_full_scale()) {

@@ -44,8 +44,8 @@ Result<double> air_resistance_allowance_ittc78(double transverse_area_m2, double
 
 // One scale of a hull: the model (scale_ratio > 1) or the ship (exactly 1).
 struct ScaleConditions {
-  double scale_ratio = 1.0;                // λ = L_ship / L_this
-  double length_m = 0.0;                   // Lpp (or LWL) at this scale: Froude and Re length
+  double scale_ratio = 1.0;  // λ = L_ship / L_this
+  double length_m = 0.0;     // Lpp (or LWL) at this scale: Froude and Re length
   double wetted_surface_m2 = 0.0;
   double density_kgpm3 = 1025.0;
   double kinematic_viscosity_m2ps = 1.1892e-6;
@@ -59,20 +59,20 @@ Status validate_scale(const ScaleConditions& s, const char* name);
 Status validate_scale_pair(const ScaleConditions& from, const ScaleConditions& to);
 
 struct Ittc78Options {
-  double form_factor_k = 0.0;               // k in 1+k, the same at both scales
+  double form_factor_k = 0.0;                 // k in 1+k, the same at both scales
   double roughness_m = kIttcHullRoughness_m;  // for ΔCF at full scale
-  double transverse_area_m2 = 0.0;          // AT for CAA at full scale (0: none)
+  double transverse_area_m2 = 0.0;            // AT for CAA at full scale (0: none)
 };
 
 // What one conversion produced; every coefficient is on its own scale's S.
 struct ScaledResistance {
-  double speed_mps = 0.0;         // at the "to" scale (Froude-scaled)
-  double resistance_n = 0.0;      // at the "to" scale
+  double speed_mps = 0.0;     // at the "to" scale (Froude-scaled)
+  double resistance_n = 0.0;  // at the "to" scale
   double ct_from = 0.0, ct_to = 0.0;
   double cf_from = 0.0, cf_to = 0.0;
-  double cr = 0.0;                // residuary, the same at both scales
-  double delta_cf = 0.0;          // ΔCF applied at the full-scale side (0 if none)
-  double caa = 0.0;               // CAA applied at the full-scale side (0 if none)
+  double cr = 0.0;        // residuary, the same at both scales
+  double delta_cf = 0.0;  // ΔCF applied at the full-scale side (0 if none)
+  double caa = 0.0;       // CAA applied at the full-scale side (0 if none)
 };
 
 // Converts a total resistance resistance_from_n at speed_from_mps, measured
@@ -88,14 +88,13 @@ double froude_scaled_speed_mps(double speed_from_mps, const ScaleConditions& fro
 // ITTC-78 wake scaling with given coefficients (see the header comment).
 // wake_from is the Taylor wake at the "from" scale, thrust_deduction t; pass
 // delta_cf = 0 between two model scales.
-Result<double> scale_wake_ittc78(double wake_from, double thrust_deduction, double form_factor_k,
-                                 double cf_from, double cf_to, double delta_cf);
+Result<double> scale_wake_ittc78(double wake_from, double thrust_deduction, double form_factor_k, double cf_from,
+                                 double cf_to, double delta_cf);
 
 // The same, computing CF at each scale from the Froude-scaled speed and
 // ΔCF only when `to` is full scale. speed_from_mps is at the "from" scale,
 // which must be a model scale (scale_ratio > 1).
 Result<double> scale_wake_ittc78(double wake_from, double thrust_deduction, double speed_from_mps,
-                                 const ScaleConditions& from, const ScaleConditions& to,
-                                 const Ittc78Options& options);
+                                 const ScaleConditions& from, const ScaleConditions& to, const Ittc78Options& options);
 
 }  // namespace seaprop

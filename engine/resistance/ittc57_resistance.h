@@ -19,7 +19,7 @@
 namespace seaprop {
 
 struct Ittc57ResistanceSpec {
-  double length_m = 0.0;             // Re length (LWL or Lpp)
+  double length_m = 0.0;  // Re length (LWL or Lpp)
   double wetted_surface_m2 = 0.0;
   double form_factor_k = 0.0;        // k >= 0
   double wave_coefficient_cw = 0.0;  // CW >= 0, on S

@@ -28,12 +28,11 @@ Status validate_points(const ResistanceTableSpec& spec) {
   }
   for (std::size_t i = 0; i < v.size(); ++i) {
     SEAPROP_RETURN_IF_ERROR(resistance_checks::require_positive(ctx, indexed("speeds_mps", i).c_str(), v[i]));
-    SEAPROP_RETURN_IF_ERROR(
-        resistance_checks::require_positive(ctx, indexed("resistances_n", i).c_str(), r[i]));
+    SEAPROP_RETURN_IF_ERROR(resistance_checks::require_positive(ctx, indexed("resistances_n", i).c_str(), r[i]));
     if (i > 0 && !(v[i] > v[i - 1])) {
       return Status::invalid_argument(ctx + ": " + indexed("speeds_mps", i) + " = " + format_value(v[i]) +
-                                      " must be > " + indexed("speeds_mps", i - 1) + " = " +
-                                      format_value(v[i - 1]) + " (speeds strictly increasing)");
+                                      " must be > " + indexed("speeds_mps", i - 1) + " = " + format_value(v[i - 1]) +
+                                      " (speeds strictly increasing)");
     }
   }
   return Status::ok();
@@ -46,9 +45,8 @@ Result<ResistanceTable> ResistanceTable::create(ResistanceTableSpec spec) {
   if (spec.scaling) {
     SEAPROP_RETURN_IF_ERROR(validate_scale_pair(spec.scaling->table, spec.scaling->hull));
     // A dry run at the first point checks the options (k, roughness, AT) once.
-    Result<ScaledResistance> probe = scale_resistance_ittc78(spec.speeds_mps[0], spec.resistances_n[0],
-                                                             spec.scaling->table, spec.scaling->hull,
-                                                             spec.scaling->options);
+    Result<ScaledResistance> probe = scale_resistance_ittc78(
+        spec.speeds_mps[0], spec.resistances_n[0], spec.scaling->table, spec.scaling->hull, spec.scaling->options);
     if (!probe.is_ok()) return probe.status();
   }
   return ResistanceTable(std::move(spec));
@@ -89,13 +87,12 @@ Result<double> ResistanceTable::towed_resistance_n(double speed_mps) const {
   // Relative slack so that a table speed mapped to the hull and back is inside.
   const double slack = 1e-12 * curve_.back();
   if (vt > curve_.back() + slack) {
-    return Status::out_of_range("resistance table (" + spec_.source + "): speed_mps = " +
-                                format_value(speed_mps) + " is above the table's range " + range);
+    return Status::out_of_range("resistance table (" + spec_.source + "): speed_mps = " + format_value(speed_mps) +
+                                " is above the table's range " + range);
   }
   if (vt < curve_.front() - slack && !spec_.extrapolate_below) {
-    return Status::out_of_range("resistance table (" + spec_.source + "): speed_mps = " +
-                                format_value(speed_mps) + " is below the table's range " + range +
-                                " and extrapolate_below is off");
+    return Status::out_of_range("resistance table (" + spec_.source + "): speed_mps = " + format_value(speed_mps) +
+                                " is below the table's range " + range + " and extrapolate_below is off");
   }
   const double r_table = table_resistance_n(vt);
   if (!spec_.scaling) return r_table;
@@ -106,11 +103,11 @@ Result<double> ResistanceTable::towed_resistance_n(double speed_mps) const {
 }
 
 std::string ResistanceTable::source() const {
-  std::string s = "resistance table (" + std::to_string(spec_.speeds_mps.size()) + " points, PCHIP): " +
-                  (spec_.source.empty() ? std::string("unnamed") : spec_.source);
+  std::string s = "resistance table (" + std::to_string(spec_.speeds_mps.size()) +
+                  " points, PCHIP): " + (spec_.source.empty() ? std::string("unnamed") : spec_.source);
   if (spec_.scaling) {
-    s += "; ITTC-78 scaled from 1:" + format_value(spec_.scaling->table.scale_ratio) + " to 1:" +
-         format_value(spec_.scaling->hull.scale_ratio) +
+    s += "; ITTC-78 scaled from 1:" + format_value(spec_.scaling->table.scale_ratio) +
+         " to 1:" + format_value(spec_.scaling->hull.scale_ratio) +
          " with k = " + format_value(spec_.scaling->options.form_factor_k);
   }
   if (spec_.extrapolate_below) s += "; constant-CT extrapolation below the first speed";

@@ -40,16 +40,16 @@
 namespace seaprop {
 
 struct ResistanceTableScaling {
-  ScaleConditions table;   // where the table was measured (its ν, ρ, S, L, λ)
-  ScaleConditions hull;    // the hull being simulated
-  Ittc78Options options;   // k (kept between scales), roughness, AT
+  ScaleConditions table;  // where the table was measured (its ν, ρ, S, L, λ)
+  ScaleConditions hull;   // the hull being simulated
+  Ittc78Options options;  // k (kept between scales), roughness, AT
 };
 
 struct ResistanceTableSpec {
-  std::vector<double> speeds_mps;     // strictly increasing, > 0, at least 2
-  std::vector<double> resistances_n;  // same size, > 0
-  std::string source;                 // where the numbers come from (for source())
-  bool extrapolate_below = false;     // constant-CT extrapolation below speeds_mps[0]
+  std::vector<double> speeds_mps;                 // strictly increasing, > 0, at least 2
+  std::vector<double> resistances_n;              // same size, > 0
+  std::string source;                             // where the numbers come from (for source())
+  bool extrapolate_below = false;                 // constant-CT extrapolation below speeds_mps[0]
   std::optional<ResistanceTableScaling> scaling;  // empty: the table is at the hull's scale
 };
 

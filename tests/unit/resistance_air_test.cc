@@ -1,7 +1,7 @@
 // Air resistance in head wind (engine/resistance/air_resistance.h).
-#include "engine/resistance/air_resistance.h"
-
 #include <gtest/gtest.h>
+
+#include "engine/resistance/air_resistance.h"
 
 namespace seaprop {
 namespace {

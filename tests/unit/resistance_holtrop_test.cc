@@ -1,9 +1,9 @@
 // Holtrop & Mennen resistance and Holtrop's propulsion factors
 // (engine/resistance/holtrop_mennen.h, holtrop_propulsion.h).
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
-
-#include <gtest/gtest.h>
 
 #include "engine/common/constants.h"
 #include "engine/resistance/holtrop_mennen.h"
@@ -51,13 +51,14 @@ void print(const char* label, const HoltropBreakdown& b) {
   std::printf(
       "%s: Fn %.4f Re %.4e CF %.6f 1+k1 %.4f 1+k %.4f S %.1f m2 CA %.6f | RF %.1f RAPP %.2f RW %.1f RB %.3f "
       "RTR %.2f RA %.1f RT %.1f kN, PE %.0f kW\n",
-      label, b.froude_number, b.reynolds_number, b.cf, b.form_factor_1k1, b.form_factor_1k, b.wetted_surface_m2,
-      b.ca, b.rf_n / 1e3, b.rapp_n / 1e3, b.rw_n / 1e3, b.rb_n / 1e3, b.rtr_n / 1e3, b.ra_n / 1e3, b.rt_n / 1e3,
+      label, b.froude_number, b.reynolds_number, b.cf, b.form_factor_1k1, b.form_factor_1k, b.wetted_surface_m2, b.ca,
+      b.rf_n / 1e3, b.rapp_n / 1e3, b.rw_n / 1e3, b.rb_n / 1e3, b.rtr_n / 1e3, b.ra_n / 1e3, b.rt_n / 1e3,
       b.effective_power_w / 1e3);
 }
 
 TEST(HoltropMennen, PaperExample1982GivesThePublishedTotalResistance) {
-  Result<HoltropMennen> model = HoltropMennen::create(paper_1982_example(), paper_water(), HoltropOptions::paper_1982());
+  Result<HoltropMennen> model =
+      HoltropMennen::create(paper_1982_example(), paper_water(), HoltropOptions::paper_1982());
   ASSERT_TRUE(model.is_ok()) << model.status().message();
   Result<HoltropBreakdown> b = model->breakdown(kV25kn);
   ASSERT_TRUE(b.is_ok()) << b.status().message();
@@ -161,7 +162,8 @@ TEST(HoltropMennen, InvalidParticularsNameTheParameter) {
 TEST(HoltropPropulsion, PaperExampleFactorsAreInThePublishedRanges) {
   HoltropParticulars p = paper_1982_example();
   p.expanded_area_ratio = 0.75;
-  Result<HoltropPropulsionFactors> f = holtrop_single_screw_factors(p, paper_water(), kV25kn, HoltropOptions::paper_1982());
+  Result<HoltropPropulsionFactors> f =
+      holtrop_single_screw_factors(p, paper_water(), kV25kn, HoltropOptions::paper_1982());
   ASSERT_TRUE(f.is_ok()) << f.status().message();
   std::printf("Holtrop factors: w %.4f t %.4f etaR %.4f (CV %.6f CP1 %.4f c8 %.3f c19 %.4f)\n", f->wake_fraction,
               f->thrust_deduction, *f->relative_rotative_efficiency, f->cv, f->cp1, f->c8, f->c19);
@@ -178,7 +180,8 @@ TEST(HoltropPropulsion, PaperExampleFactorsAreInThePublishedRanges) {
 TEST(HoltropPropulsion, FactorsMatchAHandEvaluationOfTheFormulas) {
   HoltropParticulars p = paper_1982_example();
   p.expanded_area_ratio = 0.75;
-  Result<HoltropPropulsionFactors> f = holtrop_single_screw_factors(p, paper_water(), kV25kn, HoltropOptions::paper_1982());
+  Result<HoltropPropulsionFactors> f =
+      holtrop_single_screw_factors(p, paper_water(), kV25kn, HoltropOptions::paper_1982());
   ASSERT_TRUE(f.is_ok());
   // Independent hand evaluation (separate script) of REFERENCE_FORMULAS.md:
   // 1+k1 = 1.156439 (T/L = 0.0488: the middle c12 branch), 1+k = 1.158751,

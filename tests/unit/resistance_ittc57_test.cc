@@ -1,7 +1,7 @@
 // Ittc57Resistance: CT = (1+k)CF + CW + CA (engine/resistance/ittc57_resistance.h).
-#include "engine/resistance/ittc57_resistance.h"
-
 #include <gtest/gtest.h>
+
+#include "engine/resistance/ittc57_resistance.h"
 
 namespace seaprop {
 namespace {
@@ -16,8 +16,7 @@ FluidProperties sva_tank() {
 TEST(Ittc57Resistance, ReproducesTheDtcMeasuredResistanceFromItsOwnCoefficients) {
   // el Moctar et al. (2012), DTC row vM = 1.335 m/s: CW·1e4 = 1.932, k = 0.094,
   // S = 6.243 m², Lpp 5.976 m; measured RT = 20.34 N, CT·1e3 = 3.661.
-  Result<Ittc57Resistance> m =
-      Ittc57Resistance::create({5.976, 6.243, 0.094, 1.932e-4, 0.0, "DTC row 1"}, sva_tank());
+  Result<Ittc57Resistance> m = Ittc57Resistance::create({5.976, 6.243, 0.094, 1.932e-4, 0.0, "DTC row 1"}, sva_tank());
   ASSERT_TRUE(m.is_ok()) << m.status().message();
   EXPECT_NEAR(*m->total_coefficient(1.335), 3.661e-3, 0.002 * 3.661e-3);
   EXPECT_NEAR(*m->towed_resistance_n(1.335), 20.34, 0.002 * 20.34);

@@ -1,9 +1,9 @@
 // ITTC-57 friction line, ITTC-78 allowances and scaling (engine/resistance/ittc.h).
-#include "engine/resistance/ittc.h"
+#include <gtest/gtest.h>
 
 #include <cmath>
 
-#include <gtest/gtest.h>
+#include "engine/resistance/ittc.h"
 
 namespace seaprop {
 namespace {
@@ -47,7 +47,7 @@ TEST(Ittc78Allowances, RoughnessAndAirAllowancesMatchHandValues) {
 }
 
 const ScaleConditions kDtcModel{59.407, 5.976, 6.243, 998.8, 1.090e-6};  // THESIS_CASES.md A
-const ScaleConditions kDtcShip{1.0, 355.0, 22032.0, 1025.0, 1.1892e-6};   // full scale, sea water
+const ScaleConditions kDtcShip{1.0, 355.0, 22032.0, 1025.0, 1.1892e-6};  // full scale, sea water
 
 TEST(Ittc78Scaling, DtcModelPointToFullScaleMatchesHandComputation) {
   // Hand computation (independent script), first DTC row, k = 0.094, AT = 1000 m²:

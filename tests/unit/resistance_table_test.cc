@@ -2,10 +2,10 @@
 // scale, range errors (engine/resistance/resistance_table.h).
 #include "engine/resistance/resistance_table.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
-
-#include <gtest/gtest.h>
 
 namespace seaprop {
 namespace {
@@ -138,8 +138,8 @@ TEST(ResistanceTable, ThesisCalmWaterSpeedNeedsExtrapolationAndIsPrinted) {
   std::printf("thesis model, Fn 0.139, V = %.4f m/s: RT = %.3f N (%s)\n", v, *r, t->source().c_str());
   // Bounds: between the pure Froude-scaled value (the lowest possible: CF
   // only rises at lower Re) and twice it.
-  const double froude_only = 20.34 * std::pow(v / (1.335 * std::sqrt(5.577 / 5.976)), 2) *
-                             std::pow(63.65 / 59.407, -3) * 999.1 / 998.8;
+  const double froude_only =
+      20.34 * std::pow(v / (1.335 * std::sqrt(5.577 / 5.976)), 2) * std::pow(63.65 / 59.407, -3) * 999.1 / 998.8;
   EXPECT_GT(*r, froude_only);
   EXPECT_LT(*r, 2 * froude_only);
 }
