@@ -159,6 +159,60 @@ TEST(HoltropMennen, InvalidParticularsNameTheParameter) {
   EXPECT_FALSE(HoltropMennen::create(paper_1982_example(), paper_water())->towed_resistance_n(0.0).is_ok());
 }
 
+// Hulls chosen to reach the other regression branches, checked against an
+// independent hand evaluation (separate script) of REFERENCE_FORMULAS.md with
+// the 1984 options; ρ 1025, ν 1.1883e-6, g 9.81.
+HoltropParticulars branch_hull(double l, double b, double t, double cb, double cm, double cwp, double lcb,
+                               double transom_m2, double d) {
+  HoltropParticulars p;
+  p.length_waterline_m = p.length_pp_m = l;
+  p.breadth_m = b;
+  p.draught_aft_m = p.draught_fore_m = t;
+  p.displacement_volume_m3 = cb * l * b * t;
+  p.lcb_percent_l = lcb;
+  p.block_coefficient = cb;
+  p.midship_coefficient = cm;
+  p.waterplane_coefficient = cwp;
+  p.transom_area_m2 = transom_m2;
+  p.appendage_area_m2 = 0.0;
+  p.propeller_diameter_m = d;
+  return p;
+}
+
+TEST(HoltropMennen, FullHullBranchesMatchHandEvaluation) {
+  // Tanker-like: CP = 0.824 (c16 for CP >= 0.8, c19 for CP >= 0.7), B/TA = 7.25
+  // (c8's second branch), c8 = 107 (c9 = 32 - 16/(c8 - 24)), a deliberately
+  // small propeller so TA/D = 2.29 (c11's cubic branch). Fn 0.15.
+  const HoltropParticulars p = branch_hull(320, 58, 8, 0.82, 0.995, 0.90, 3.0, 0.0, 3.5);
+  const double v = 0.15 * std::sqrt(9.81 * 320);
+  Result<HoltropBreakdown> b = holtrop_mennen_resistance(p, paper_water(), v, {});
+  Result<HoltropPropulsionFactors> f = holtrop_single_screw_factors(p, paper_water(), v, {});
+  ASSERT_TRUE(b.is_ok() && f.is_ok()) << b.status().message() << f.status().message();
+  EXPECT_NEAR(b->form_factor_1k1, 1.305577, 1e-5);
+  EXPECT_NEAR(b->rw_n, 307937.7, 1.0);
+  EXPECT_NEAR(b->rt_n, 1867990.3, 5.0);
+  EXPECT_NEAR(f->c8, 107.15458, 1e-3);
+  EXPECT_NEAR(f->c9, 31.807587, 1e-5);
+  EXPECT_NEAR(f->c11, 2.328471, 1e-5);
+  EXPECT_NEAR(f->c19, 0.118505, 1e-6);
+  EXPECT_NEAR(f->wake_fraction, 0.603354, 1e-5);
+  EXPECT_NEAR(f->thrust_deduction, 0.251946, 1e-5);
+}
+
+TEST(HoltropMennen, SlenderFastHullBranchesMatchHandEvaluation) {
+  // B/L = 0.08 (c7 = 0.229577 (B/L)^0.33333), L³/∇ = 1042 (c15's middle
+  // branch), L/B = 12.5 (λ's second branch), a transom; Fn 0.6 is on the
+  // high-speed c17/m3 branch and Fn 0.475 on the 0.40-0.55 blend.
+  const HoltropParticulars p = branch_hull(150, 12, 4, 0.45, 0.80, 0.70, -2.0, 8.0, 3.0);
+  Result<HoltropBreakdown> fast = holtrop_mennen_resistance(p, paper_water(), 0.6 * std::sqrt(9.81 * 150), {});
+  Result<HoltropBreakdown> mid = holtrop_mennen_resistance(p, paper_water(), 0.475 * std::sqrt(9.81 * 150), {});
+  ASSERT_TRUE(fast.is_ok() && mid.is_ok()) << fast.status().message();
+  EXPECT_NEAR(fast->rw_n, 420850.1, 1.0);
+  EXPECT_NEAR(fast->rt_n, 1342401.7, 5.0);
+  EXPECT_NEAR(mid->rw_n, 319524.5, 1.0);
+  EXPECT_NEAR(mid->rt_n, 909401.2, 5.0);
+}
+
 TEST(HoltropPropulsion, PaperExampleFactorsAreInThePublishedRanges) {
   HoltropParticulars p = paper_1982_example();
   p.expanded_area_ratio = 0.75;
