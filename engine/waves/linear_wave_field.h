@@ -17,6 +17,7 @@
 #pragma once
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "engine/common/status.h"
@@ -64,12 +65,14 @@ class WeightedMeanOrbitalVelocity {
                                                     const std::vector<Eigen::Vector3d>& points_m,
                                                     const std::vector<double>& weights);
 
-  Eigen::Vector3d mean_velocity_mps(double t_s) const;
+  // x_offset_m shifts every point by the same distance along x (the ship's
+  // surge offset from the frame advancing at the mean speed).
+  Eigen::Vector3d mean_velocity_mps(double t_s, double x_offset_m = 0.0) const;
 
  private:
   struct Term {
     double u_cos, u_sin, w_cos, w_sin;  // Σ w_j F(z_j) {cos,sin}(k x_j) / Σ w_j, times −aω
-    double omega_e, phase;
+    double omega_e, phase, wavenumber;
   };
   explicit WeightedMeanOrbitalVelocity(std::vector<Term> terms) : terms_(std::move(terms)) {}
   std::vector<Term> terms_;

@@ -17,9 +17,13 @@ std::string format_value(const char* name, double v, const char* rule) {
   return buf;
 }
 
-Status check_common(double height_m, double gravity_mps2, std::optional<double> depth_m) {
+// Checks H, the given period or wavelength (named `given_name`), g and h.
+Status check_inputs(double height_m, const char* given_name, double given_value, double gravity_mps2,
+                    std::optional<double> depth_m) {
   if (!positive_finite(height_m))
     return Status::invalid_argument(format_value("height_m", height_m, "must be positive and finite"));
+  if (!positive_finite(given_value))
+    return Status::invalid_argument(format_value(given_name, given_value, "must be positive and finite"));
   if (!positive_finite(gravity_mps2))
     return Status::invalid_argument(format_value("gravity_mps2", gravity_mps2, "must be positive and finite"));
   if (depth_m && !positive_finite(*depth_m))
@@ -32,9 +36,7 @@ Status check_common(double height_m, double gravity_mps2, std::optional<double> 
 Result<RegularWave> RegularWave::from_height_and_period(double height_m, double period_s,
                                                         double gravity_mps2,
                                                         std::optional<double> depth_m) {
-  if (Status s = check_common(height_m, gravity_mps2, depth_m); !s.is_ok()) return s;
-  if (!positive_finite(period_s))
-    return Status::invalid_argument(format_value("period_s", period_s, "must be positive and finite"));
+  if (Status s = check_inputs(height_m, "period_s", period_s, gravity_mps2, depth_m); !s.is_ok()) return s;
   const double wavelength = wavelength_for_period_m(period_s, gravity_mps2, depth_m);
   return validated(RegularWave(height_m, period_s, wavelength, depth_m, GivenQuantity::kPeriod));
 }
@@ -42,9 +44,8 @@ Result<RegularWave> RegularWave::from_height_and_period(double height_m, double 
 Result<RegularWave> RegularWave::from_height_and_wavelength(double height_m, double wavelength_m,
                                                             double gravity_mps2,
                                                             std::optional<double> depth_m) {
-  if (Status s = check_common(height_m, gravity_mps2, depth_m); !s.is_ok()) return s;
-  if (!positive_finite(wavelength_m))
-    return Status::invalid_argument(format_value("wavelength_m", wavelength_m, "must be positive and finite"));
+  if (Status s = check_inputs(height_m, "wavelength_m", wavelength_m, gravity_mps2, depth_m); !s.is_ok())
+    return s;
   const double period = period_for_wavelength_s(wavelength_m, gravity_mps2, depth_m);
   return validated(RegularWave(height_m, period, wavelength_m, depth_m, GivenQuantity::kWavelength));
 }

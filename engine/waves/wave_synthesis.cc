@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include "engine/common/constants.h"
@@ -95,6 +96,30 @@ std::vector<Bin> equal_energy_bins(const WaveSpectrum& s, const DiscretisationOp
 }
 
 }  // namespace
+
+Result<std::pair<double, double>> energy_band_radps(const WaveSpectrum& spectrum, double lost_fraction) {
+  if (!(lost_fraction > 0.0 && lost_fraction < 0.5)) {
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "energy band: lost_fraction = %.6g; must be in (0, 0.5)", lost_fraction);
+    return Status::invalid_argument(buf);
+  }
+  const double m0 = spectrum.moment(0), target = 0.5 * lost_fraction * m0;
+  const double wp = spectrum.peak_frequency_radps();
+  const double inf = std::numeric_limits<double>::infinity();
+  // Bisection for the ω at which `too_high` switches from false to true.
+  const auto bisect = [](auto too_high, double lo, double hi) {
+    for (int i = 0; i < 100 && hi - lo > 1e-12 * hi; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (too_high(mid) ? hi : lo) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  const double w_lo = bisect([&](double w) { return spectrum.band_moment(0, 0.0, w) > target; }, 0.0, wp);
+  double top = 2.0 * wp;
+  while (spectrum.band_moment(0, top, inf) > target) top *= 2.0;
+  const double w_hi = bisect([&](double w) { return spectrum.band_moment(0, w, inf) < target; }, wp, top);
+  return std::pair{w_lo, w_hi};
+}
 
 double phase_from_bits(std::uint64_t bits) { return static_cast<double>(bits >> 11) * 0x1.0p-53 * kTwoPi; }
 

@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "engine/common/status.h"
@@ -43,6 +44,12 @@ Result<std::vector<WaveComponent>> discretise(const WaveSpectrum& spectrum,
                                               const DiscretisationOptions& options,
                                               double gravity_mps2,
                                               std::optional<double> depth_m = std::nullopt);
+
+// The band [ω_lo, ω_hi] outside which the spectrum holds `lost_fraction` of
+// its m0, half below and half above (bisection on band moments), e.g. 0.002
+// for a band that keeps Hs within 0.1 %. Beware that m2 (hence Tz) loses
+// more from the ω⁻⁵ tail than m0 does. Errors: lost_fraction not in (0, 0.5).
+Result<std::pair<double, double>> energy_band_radps(const WaveSpectrum& spectrum, double lost_fraction);
 
 // Uniform phase in [0, 2π) from one 64-bit draw: (x >> 11) · 2⁻⁵³ · 2π.
 double phase_from_bits(std::uint64_t bits);

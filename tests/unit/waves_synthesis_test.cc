@@ -116,6 +116,19 @@ TEST(WaveSynthesis, LongRecordReproducesHsAndTzWithinStatisticalError) {
   EXPECT_NEAR(stats->zero_crossing_period_s, tz_band, 4 * rel_tz * tz_band);
 }
 
+TEST(WaveSynthesis, EnergyBandOfPiersonMoskowitzMatchesClosedForm) {
+  // PM energy below ω is m0 exp(−B ω⁻⁴) (integrate A ω⁻⁵ e^{−Bω⁻⁴}), so the
+  // band losing 0.1 % below and 0.1 % above is ω_lo = (B/ln(1/0.001))^{1/4},
+  // ω_hi = (B/−ln(1−0.001))^{1/4}; B = (5/4) ωp⁴.
+  const WaveSpectrum s = rss_spectrum();
+  auto band = energy_band_radps(s, 0.002);
+  ASSERT_TRUE(band.is_ok());
+  const double b = 1.25 * std::pow(s.peak_frequency_radps(), 4);
+  EXPECT_NEAR(band->first, std::pow(b / std::log(1000.0), 0.25), 1e-9);
+  EXPECT_NEAR(band->second, std::pow(b / -std::log1p(-0.001), 0.25), 1e-8);
+  EXPECT_FALSE(energy_band_radps(s, 0.0).is_ok());
+}
+
 TEST(WaveSynthesis, RejectsBadOptions) {
   const WaveSpectrum s = rss_spectrum();
   auto n = discretise(s, {.component_count = 0, .omega_min_radps = 0.1, .omega_max_radps = 2.0}, kG);
