@@ -2,7 +2,6 @@
 
 #include <google/protobuf/descriptor.h>
 
-#include <cctype>
 #include <string>
 
 #include "engine/case/field_path.h"
@@ -13,12 +12,6 @@ namespace {
 
 using google::protobuf::FieldDescriptor;
 using google::protobuf::Message;
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
 
 Status field_error(std::string path, std::string_view value, std::string rule) {
   return Status::invalid_argument(FieldError{std::move(path), std::string(value), std::move(rule)}.to_string());
@@ -43,7 +36,7 @@ Status assign(Message* msg, const FieldDescriptor* f, const std::string& path, s
   size_t index = 0;
   for (size_t start = 0; start <= value.size(); ++index) {
     const size_t comma = std::min(value.find(',', start), value.size());
-    const std::string_view item = trim(value.substr(start, comma - start));
+    const std::string_view item = trim_whitespace(value.substr(start, comma - start));
     const std::string rule = set_field_from_text(msg, f, item);
     if (!rule.empty()) return field_error(element_path(path, index), item, rule);
     start = comma + 1;
@@ -58,8 +51,8 @@ Status apply_override(v1::CaseSpec* spec, std::string_view assignment) {
   if (eq == std::string_view::npos) {
     return Status::invalid_argument("override '" + std::string(assignment) + "': expected field.path=value");
   }
-  const std::string_view key = trim(assignment.substr(0, eq));
-  const std::string_view value = trim(assignment.substr(eq + 1));
+  const std::string_view key = trim_whitespace(assignment.substr(0, eq));
+  const std::string_view value = trim_whitespace(assignment.substr(eq + 1));
   v1::CaseSpec updated = *spec;
   Message* msg = &updated;
   std::string path;

@@ -27,7 +27,7 @@ inline constexpr int kMaxWaveComponents = 5'000;
 inline constexpr double kMaxDurationS = 1e5;
 inline constexpr double kMaxTimeSteps = 5e7;
 
-// Every violation in `spec`, in field order; empty when the case is valid.
+// Every violation in `spec`, grouped by section; empty when the case is valid.
 std::vector<FieldError> validate_case(const v1::CaseSpec& spec);
 
 }  // namespace seaprop

@@ -21,12 +21,6 @@ using google::protobuf::FieldDescriptor;
 using google::protobuf::Message;
 using google::protobuf::Reflection;
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-  return s;
-}
-
 std::string lower(std::string_view s) {
   std::string out(s);
   for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -42,7 +36,7 @@ struct ParsedNumber {
 
 // Decimal/exponent text, or one of the YAML/JSON spellings of inf and nan.
 ParsedNumber parse_number(std::string_view text) {
-  text = trim(text);
+  text = trim_whitespace(text);
   std::string_view body = text;
   if (!body.empty() && (body.front() == '+' || body.front() == '-')) body.remove_prefix(1);
   const std::string word = lower(body);
@@ -61,7 +55,7 @@ ParsedNumber parse_number(std::string_view text) {
 // An integer in [lo, hi]; "5.0" and "1e3" are integers, "2.5" is not.
 template <typename Int>
 std::optional<Int> parse_integer(std::string_view text, std::string* rule) {
-  text = trim(text);
+  text = trim_whitespace(text);
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
   constexpr Int lo = std::numeric_limits<Int>::min();
   constexpr Int hi = std::numeric_limits<Int>::max();
@@ -126,7 +120,7 @@ std::string enum_choices(const EnumDescriptor& type) {
 }
 
 const EnumValueDescriptor* find_enum_value(const EnumDescriptor& type, std::string_view text) {
-  text = trim(text);
+  text = trim_whitespace(text);
   const std::string wanted = lower(text);
   for (int i = 0; i < type.value_count(); ++i) {
     if (lower(type.value(i)->name()) == wanted) return type.value(i);
@@ -170,7 +164,7 @@ std::string set_integer(Message* m, const FieldDescriptor* f, std::string_view t
 }
 
 std::string set_bool(Message* m, const FieldDescriptor* f, std::string_view text) {
-  const std::string word = lower(trim(text));
+  const std::string word = lower(trim_whitespace(text));
   if (word != "true" && word != "false") return "must be true or false";
   const Reflection* r = m->GetReflection();
   f->is_repeated() ? r->AddBool(m, f, word == "true") : r->SetBool(m, f, word == "true");
@@ -192,6 +186,12 @@ std::string set_string(Message* m, const FieldDescriptor* f, std::string_view te
 }
 
 }  // namespace
+
+std::string_view trim_whitespace(std::string_view s) {
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+  while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+  return s;
+}
 
 std::string set_field_from_text(Message* m, const FieldDescriptor* f, std::string_view text) {
   switch (f->cpp_type()) {

@@ -35,6 +35,9 @@ namespace seaprop {
 std::string set_field_from_text(google::protobuf::Message* message,
                                 const google::protobuf::FieldDescriptor* field, std::string_view text);
 
+// `s` without leading and trailing white space.
+std::string_view trim_whitespace(std::string_view s);
+
 // "a number", "an integer", "true or false", "one of A, B", "text": what the
 // field expects, for messages about a wrong YAML node kind.
 std::string expected_kind(const google::protobuf::FieldDescriptor* field);
