@@ -2,6 +2,26 @@
 
 namespace seaprop {
 
+Status PropellerInflow::prepare_disk_mean(const std::vector<DiskPoint>& points, const std::vector<double>& weights) {
+  if (waves_ == nullptr) return Status::ok();
+  std::vector<Eigen::Vector3d> positions;
+  positions.reserve(points.size());
+  for (const auto& p : points) positions.push_back(p.body_m);
+  auto mean = WeightedMeanOrbitalVelocity::create(*waves_, positions, weights);
+  if (!mean.is_ok()) return mean.status();
+  disk_mean_ = std::move(*mean);
+  disk_mean_points_ = points.size();
+  return Status::ok();
+}
+
+// The disk mean was built at the body positions, so it holds while the body
+// is only shifted along x (surge) and not rotating or heaving.
+bool PropellerInflow::fast_path_applies(const std::vector<DiskPoint>& points, const InflowConditions& c) const {
+  return disk_mean_.has_value() && points.size() == disk_mean_points_ &&
+         c.pose.orientation.coeffs() == Eigen::Quaterniond::Identity().coeffs() && c.pose.origin_m.y() == 0 &&
+         c.pose.origin_m.z() == 0 && c.pose.linear_velocity_mps.isZero(0) && c.pose.angular_velocity_radps.isZero(0);
+}
+
 Eigen::Vector3d PropellerInflow::relative_velocity_mps(const DiskPoint& point, const InflowConditions& c) const {
   const double w = wake_.wake_fraction(point.radius_ratio, point.theta_rad);
   Eigen::Vector3d v = c.pose.rotate(Eigen::Vector3d(-c.ship_speed_mps * (1.0 - w), 0, 0));
@@ -15,7 +35,16 @@ void PropellerInflow::axial_inflow_mps(const std::vector<DiskPoint>& points, con
                                        const InflowConditions& c, std::vector<double>& out) const {
   out.resize(points.size());
   const Eigen::Vector3d axis = c.pose.rotate(axis_body);
-  for (std::size_t i = 0; i < points.size(); ++i) out[i] = -relative_velocity_mps(points[i], c).dot(axis);
+  if (!fast_path_applies(points, c)) {
+    for (std::size_t i = 0; i < points.size(); ++i) out[i] = -relative_velocity_mps(points[i], c).dot(axis);
+    return;
+  }
+  const double orbital_axial =
+      c.wave_scale == 0.0 ? 0.0 : -c.wave_scale * disk_mean_->mean_velocity_mps(c.time_s, c.pose.origin_m.x()).dot(axis);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double w = wake_.wake_fraction(points[i].radius_ratio, points[i].theta_rad);
+    out[i] = c.ship_speed_mps * (1.0 - w) * axis.x() + orbital_axial;
+  }
 }
 
 }  // namespace seaprop

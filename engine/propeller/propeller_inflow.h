@@ -13,11 +13,12 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "engine/common/pose.h"
 #include "engine/propeller/wake_field.h"
-#include "engine/waves/wave_field.h"
+#include "engine/waves/linear_wave_field.h"
 
 namespace seaprop {
 
@@ -38,7 +39,15 @@ struct InflowConditions {
 class PropellerInflow {
  public:
   // `waves` may be null (calm water); it must outlive this object.
-  PropellerInflow(NominalWakeField wake, const WaveField* waves) : wake_(std::move(wake)), waves_(waves) {}
+  PropellerInflow(NominalWakeField wake, const LinearWaveField* waves) : wake_(std::move(wake)), waves_(waves) {}
+
+  // Registers the model's fixed disk points so that, while the ship is held
+  // in heave and pitch, the orbital velocity over them is taken as its
+  // weighted disk mean at O(components) per step (WeightedMeanOrbitalVelocity)
+  // instead of O(points × components). The mean of the axial inflow is then
+  // exact; only the models' local induction sees the mean orbital velocity
+  // instead of the local one. Other poses use the exact per-point path.
+  Status prepare_disk_mean(const std::vector<DiskPoint>& points, const std::vector<double>& weights);
 
   // Axial inflow (positive from ahead) at each point, m/s.
   void axial_inflow_mps(const std::vector<DiskPoint>& points, const Eigen::Vector3d& axis_body,
@@ -51,8 +60,12 @@ class PropellerInflow {
   const NominalWakeField& wake() const { return wake_; }
 
  private:
+  bool fast_path_applies(const std::vector<DiskPoint>& points, const InflowConditions& conditions) const;
+
   NominalWakeField wake_;
-  const WaveField* waves_;
+  const LinearWaveField* waves_;
+  std::optional<WeightedMeanOrbitalVelocity> disk_mean_;
+  std::size_t disk_mean_points_ = 0;
 };
 
 }  // namespace seaprop

@@ -32,6 +32,7 @@ std::vector<ChannelInfo> base_channels() {
       {"resistance_total", "N", "total resistance in the surge balance: R_towed + t T + R_air"},
       {"wave_cg", "m", "wave elevation at the longitudinal centre of gravity, + up"},
       {"wave_fp", "m", "wave elevation at the forward perpendicular, + up"},
+      {"wave_probe", "m", "wave elevation at an earth-fixed probe (at the CG at t = 0), + up: absolute frequencies"},
   };
 }
 
@@ -66,6 +67,7 @@ Result<std::unique_ptr<BuiltinSimulation>> BuiltinSimulation::create(std::shared
     theta.push_back(p.theta_rad);
   }
   sim->inflow_->wake().scale_to_mean(model->wake_fraction, radius_ratio, theta, weights);
+  if (Status s = sim->inflow_->prepare_disk_mean(points, weights); !s.is_ok()) return s;
   sim->series_.channels = base_channels();
   for (auto& extra : sim->propeller_->extra_channels()) sim->series_.channels.push_back(extra);
   sim->speed_mps_ = model->speed_mps;
@@ -144,7 +146,8 @@ Status BuiltinSimulation::step_once(std::vector<double>* row) {
             loads->va_mps, loads->vad_mps, kTwoPi * loads->rps * loads->torque_nm, speed_mps_, surge_offset_m_,
             *towed, *air, with_propeller, with_propeller + *air,
             waves_ ? scale * waves_->elevation_m(m.lcg_m + wave_x, t) : 0.0,
-            waves_ ? scale * waves_->elevation_m(m.lpp_m + wave_x, t) : 0.0};
+            waves_ ? scale * waves_->elevation_m(m.lpp_m + wave_x, t) : 0.0,
+            waves_ ? scale * waves_->elevation_m(m.lcg_m - m.speed_mps * t, t) : 0.0};
     propeller_->append_extra_values(*row);
   }
 

@@ -87,13 +87,21 @@ ordered_json environment_json(const CaseModel& model, const Series& series, std:
            {"spectrum", s.description()},
            {"components", model.components.size()},
            {"theory", {{"H13_m", s.significant_height_m()}, {"Tz_s", s.zero_crossing_period_s()}}}};
+    double m0 = 0, m2 = 0;  // of the discretised components: Σ a²/2, Σ ω² a²/2
+    for (const auto& c : model.components) {
+      m0 += 0.5 * c.amplitude_m * c.amplitude_m;
+      m2 += 0.5 * c.omega_radps * c.omega_radps * c.amplitude_m * c.amplitude_m;
+    }
+    env["discretised"] = {{"H13_m", 4.0 * std::sqrt(m0)}, {"Tz_s", kTwoPi * std::sqrt(m0 / m2)}};
     if (model.repetition_period_s) env["repetition_period_s"] = *model.repetition_period_s;
   }
-  if (auto c = series.channel_index("wave_cg")) {
+  // Table 5 layout: the record's H1/3 and Tz against the spectrum's. The
+  // earth-fixed probe sees absolute frequencies, as the thesis's 2-D tank.
+  if (auto c = series.channel_index("wave_probe")) {
     const double dt = model.time_step_s * model.output_every_steps;
     auto record = record_statistics(series.column(*c, first), dt);
     if (record.is_ok())
-      env["record_at_cg"] = {{"H13_m", record->significant_height_m}, {"Tz_s", record->zero_crossing_period_s},
+      env["record_at_probe"] = {{"H13_m", record->significant_height_m}, {"Tz_s", record->zero_crossing_period_s},
                              {"duration_s", record->duration_s}};
   }
   return env;

@@ -75,7 +75,7 @@ Result<WeightedMeanOrbitalVelocity> WeightedMeanOrbitalVelocity::create(
   std::vector<Term> terms;
   const auto& comps = field.components();
   for (std::size_t i = 0; i < comps.size(); ++i) {
-    Term t{0, 0, 0, 0, field.encounter_frequency_radps(i), comps[i].phase_rad};
+    Term t{0, 0, 0, 0, field.encounter_frequency_radps(i), comps[i].phase_rad, comps[i].wavenumber_radpm};
     for (std::size_t j = 0; j < points.size(); ++j) {
       const auto [fu, fw] = field.attenuation(i, points[j].z());
       const double kx = comps[i].wavenumber_radpm * points[j].x();
@@ -95,10 +95,10 @@ Result<WeightedMeanOrbitalVelocity> WeightedMeanOrbitalVelocity::create(
   return WeightedMeanOrbitalVelocity(std::move(terms));
 }
 
-Eigen::Vector3d WeightedMeanOrbitalVelocity::mean_velocity_mps(double t_s) const {
+Eigen::Vector3d WeightedMeanOrbitalVelocity::mean_velocity_mps(double t_s, double x_offset_m) const {
   double u = 0.0, w = 0.0;
   for (const Term& t : terms_) {
-    const double psi = t.omega_e * t_s + t.phase;
+    const double psi = t.omega_e * t_s + t.phase + t.wavenumber * x_offset_m;
     const double cp = std::cos(psi), sp = std::sin(psi);
     u += t.u_cos * cp - t.u_sin * sp;  // cos(kx + ψ)
     w += t.w_sin * cp + t.w_cos * sp;  // sin(kx + ψ)

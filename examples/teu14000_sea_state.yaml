@@ -1,0 +1,82 @@
+# 14 000 TEU container ship at full scale in the representative sea state
+# (thesis Section 5.4, Tables 5-8): long-crested head seas, Pierson-Moskowitz
+# spectrum from H1/3 1.31 m and Tz 5.5 s (the weather service's values the
+# thesis used as input), six minutes after a one-minute calm run-in;
+# TA 15.35 m, TF 14.5 m, 191 000 t, 19.8 kn.
+# Measured: 83 rpm, shaft power 33 028.79 kW (sigma 195.9, p-p 722.0).
+#
+# Inputs by the rules of teu14000_sea_trial.yaml, at these draughts:
+# - mass from Table 6 (191 000 t), CB 0.698 on Lpp follows from it;
+# - bulb 0.08 B T_F, hB 0.4 T_F; transom taken dry (not known);
+# - rudder 2 × 0.015 L T; superstructure with deck cargo: B × (29.9 − T) +
+#   eight container tiers of 2.6 m, 51.2 × 35.8 ≈ 1 830 m², no wind given;
+# - the same B5-43 propeller (P/D 0.95214 through the thesis's Table 2
+#   point), centre 0.6 D above the keel;
+# - propeller speed: self-propulsion search in the calm run-in, then held
+#   through the waves (compare n with the measured 83 rpm).
+# Heave and pitch are held in this engine version: the power fluctuation
+# comes from the wave orbital velocity at the propeller only.
+name: teu14000-sea-state
+description: 14 000 TEU container ship in the representative sea state, PM H1/3 1.31 m Tz 5.5 s, 19.8 kn
+fluid:
+  water_density_kgpm3: 1025.0
+  kinematic_viscosity_m2ps: 1.1883e-6
+  gravity_mps2: 9.81
+hull:
+  lpp_m: 349.5
+  beam_m: 51.2
+  draught_aft_m: 15.35
+  draught_fore_m: 14.5
+  mass_kg: 1.91e8
+  block_coefficient: 0.698
+  midship_coefficient: 0.983
+  waterplane_coefficient: 0.86
+  lcb_percent_lpp: 0.0
+  bulb_transverse_area_m2: 59.4       # 0.08 × 51.2 × 14.5
+  bulb_centre_height_m: 5.8           # 0.4 × 14.5
+  transom_area_m2: 0.0
+  stern_shape_coefficient: 0
+  appendage_area_m2: 156.5            # 2 × 0.015 × 349.5 × 14.925
+  appendage_form_factor: 1.5
+  scale_ratio: 1
+  resistance:
+    holtrop:
+      variant: "1984"
+  superstructure:
+    frontal_area_m2: 1830
+    drag_coefficient: 0.8
+propeller:
+  diameter_m: 9.4
+  blade_count: 5
+  hub_diameter_ratio: 0.18
+  pitch_ratio: 0.95214
+  expanded_area_ratio: 0.43
+  rotation: RIGHT_HANDED
+  centre_x_m: 5.94
+  centre_z_m: -9.71                   # -(TA - 0.6 D)
+  open_water:
+    bseries:
+      reynolds_correction: true
+  wake:
+    uniform: {}
+model:
+  kind: ACTUATOR_DISK
+operation:
+  speed_kn: 19.8
+  surge: SURGE_FIXED
+  propeller_speed:
+    self_propulsion: {}
+environment:
+  irregular:
+    spectrum:
+      pierson_moskowitz_thesis:
+        significant_height_m: 1.31
+        zero_crossing_period_s: 5.5
+    component_count: 200
+    spacing: CONSTANT_DOMEGA
+    seed: 20251
+numerics:
+  duration_s: 420
+  calm_run_in_s: 60
+  wave_ramp_periods: 2
+  output_rate_hz: 2
