@@ -1,0 +1,37 @@
+# seaprop-server configuration (YAML). Every key is optional; flags given on
+# the command line override the file (seaprop-server --help lists them).
+listen: 127.0.0.1:50051      # host:port; a non-loopback address needs TLS or allow_insecure
+allow_insecure: false        # allow plain text on a non-loopback address
+tls:
+  cert: ""                   # PEM certificate path (TLS when cert and key are set)
+  key: ""                    # PEM private key path
+log_level: info              # trace | debug | info | warn | error
+storage:
+  path: /var/lib/seaprop/seaprop.db
+  synchronous: FULL          # FULL: every acknowledged batch survives power loss.
+                             # NORMAL: survives a process crash (kill -9), may lose
+                             # the last commits on power loss.
+  readers: 4                 # reader connections (WAL allows reads during writes)
+queue:
+  lease_ms: 15000            # a lease expires this long after the last heartbeat
+  heartbeat_interval_ms: 3000
+  reaper_interval_ms: 1000   # how often expired leases are re-queued
+  default_max_attempts: 3
+limits:                      # exceeding one gives RESOURCE_EXHAUSTED naming limits.<key>
+  case_bytes: 1048576        # serialized case
+  artifact_bytes: 33554432   # uploaded artifact (must be < message_bytes)
+  batch_samples: 20000       # rows per pushed batch
+  channels: 256              # channels per run
+  message_bytes: 67108864    # gRPC max receive/send message size
+  series_points: 200000      # GetSeries rows per call
+  default_page_size: 50
+  max_page_size: 1000
+  study_runs: 200            # runs per study (and per CompareRuns)
+  checkpoint_bytes: 16777216
+  watchers_per_run: 64
+  acquire_wait_ms: 30000     # long-poll cap of AcquireJob
+  summary_bytes: 4194304
+  watcher_buffer_rows: 8192  # live rows buffered per watcher before it falls back to the database
+  table_metrics: 500         # columns of a study / compare table
+  overrides: 64              # per run
+  labels: 32                 # per run

@@ -1,0 +1,89 @@
+#include "server/auth/token_store.h"
+
+#include <openssl/evp.h>
+#include <openssl/rand.h>
+
+#include <algorithm>
+
+namespace seaprop::server {
+
+const char* role_name(Role r) {
+  switch (r) {
+    case Role::kUser: return "user";
+    case Role::kWorker: return "worker";
+    case Role::kAdmin: return "admin";
+  }
+  return "?";
+}
+
+Result<Role> parse_role(std::string_view text) {
+  if (text == "user") return Role::kUser;
+  if (text == "worker") return Role::kWorker;
+  if (text == "admin") return Role::kAdmin;
+  return Status::invalid_argument("role: must be user, worker or admin, got '" + std::string(text) + "'");
+}
+
+std::string sha256_hex(std::string_view data) {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  EVP_Digest(data.data(), data.size(), digest, &len, EVP_sha256(), nullptr);
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  out.reserve(2 * len);
+  for (unsigned int i = 0; i < len; ++i) {
+    out += hex[digest[i] >> 4];
+    out += hex[digest[i] & 15];
+  }
+  return out;
+}
+
+Result<std::string> create_token(Database& db, Role role, const std::string& name) {
+  unsigned char bytes[32];
+  if (RAND_bytes(bytes, sizeof bytes) != 1) return Status::internal("RAND_bytes failed");
+  static const char* hex = "0123456789abcdef";
+  std::string token = "sp_";
+  for (unsigned char b : bytes) {
+    token += hex[b >> 4];
+    token += hex[b & 15];
+  }
+  Status s = db.write([&](Connection& c) {
+    auto st = c.prepare("INSERT INTO tokens(token_sha256, role, name, created_ms) VALUES(?, ?, ?, ?)");
+    if (!st.is_ok()) return st.status();
+    return (*st)->bind_text(1, sha256_hex(token)).bind_text(2, role_name(role)).bind_text(3, name).bind(4, now_ms()).run();
+  });
+  if (!s.is_ok()) return s;
+  return token;
+}
+
+Result<Role> lookup_token(Database& db, std::string_view token) {
+  std::string role;
+  const std::string hash = sha256_hex(token);
+  Status s = db.read([&](Connection& c) {
+    auto st = c.prepare("SELECT role FROM tokens WHERE token_sha256 = ?");
+    if (!st.is_ok()) return st.status();
+    auto row = (*st)->bind_text(1, hash).step();
+    if (!row.is_ok()) return row.status();
+    if (*row) role = (*st)->column_text(0);
+    return Status::ok();
+  });
+  if (!s.is_ok()) return s;
+  if (role.empty()) return Status::unauthenticated("authorization: unknown token");
+  return parse_role(role);
+}
+
+Status authorize(Database& db, std::string_view header, std::initializer_list<Role> allowed) {
+  constexpr std::string_view kPrefix = "Bearer ";
+  if (header.empty()) return Status::unauthenticated("authorization: missing; send \"authorization: Bearer <token>\"");
+  if (header.substr(0, kPrefix.size()) != kPrefix || header.size() == kPrefix.size()) {
+    return Status::unauthenticated("authorization: must be \"Bearer <token>\"");
+  }
+  auto role = lookup_token(db, header.substr(kPrefix.size()));
+  if (!role.is_ok()) return role.status();
+  if (*role == Role::kAdmin || std::find(allowed.begin(), allowed.end(), *role) != allowed.end()) return Status::ok();
+  std::string want;
+  for (Role r : allowed) want += (want.empty() ? "" : " or ") + std::string(role_name(r));
+  return Status::permission_denied(std::string("role: this call needs role ") + want + ", the token has role " +
+                                   role_name(*role));
+}
+
+}  // namespace seaprop::server

@@ -1,0 +1,118 @@
+#include "server/config/server_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <functional>
+#include <map>
+
+namespace seaprop::server {
+namespace {
+
+template <typename T>
+Status read_key(const YAML::Node& node, const std::string& key, T* out) {
+  try {
+    *out = node.as<T>();
+    return Status::ok();
+  } catch (const YAML::Exception&) {
+    return Status::invalid_argument(key + ": wrong type, got '" + YAML::Dump(node) + "'");
+  }
+}
+
+using Setter = std::function<Status(const YAML::Node&)>;
+
+std::map<std::string, Setter> setters(ServerConfig* c) {
+  Limits* l = &c->limits;
+  std::map<std::string, Setter> m;
+  auto add = [&m](const std::string& key, auto* field) {
+    m[key] = [key, field](const YAML::Node& n) { return read_key(n, key, field); };
+  };
+  add("listen", &c->listen);
+  add("allow_insecure", &c->allow_insecure);
+  add("tls.cert", &c->tls_cert);
+  add("tls.key", &c->tls_key);
+  add("log_level", &c->log_level);
+  add("storage.path", &c->db_path);
+  add("storage.synchronous", &c->synchronous);
+  add("storage.readers", &c->reader_connections);
+  add("queue.lease_ms", &c->lease_ms);
+  add("queue.heartbeat_interval_ms", &c->heartbeat_interval_ms);
+  add("queue.reaper_interval_ms", &c->reaper_interval_ms);
+  add("queue.default_max_attempts", &c->default_max_attempts);
+  add("limits.case_bytes", &l->case_bytes);
+  add("limits.artifact_bytes", &l->artifact_bytes);
+  add("limits.batch_samples", &l->batch_samples);
+  add("limits.channels", &l->channels);
+  add("limits.message_bytes", &l->message_bytes);
+  add("limits.series_points", &l->series_points);
+  add("limits.default_page_size", &l->default_page_size);
+  add("limits.max_page_size", &l->max_page_size);
+  add("limits.study_runs", &l->study_runs);
+  add("limits.checkpoint_bytes", &l->checkpoint_bytes);
+  add("limits.watchers_per_run", &l->watchers_per_run);
+  add("limits.acquire_wait_ms", &l->acquire_wait_ms);
+  add("limits.summary_bytes", &l->summary_bytes);
+  add("limits.watcher_buffer_rows", &l->watcher_buffer_rows);
+  add("limits.table_metrics", &l->table_metrics);
+  add("limits.overrides", &l->overrides);
+  add("limits.labels", &l->labels);
+  return m;
+}
+
+Status apply_node(const YAML::Node& node, const std::string& prefix, std::map<std::string, Setter>& set) {
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string key = prefix + it->first.as<std::string>();
+    if (it->second.IsMap()) {
+      Status s = apply_node(it->second, key + ".", set);
+      if (!s.is_ok()) return s;
+      continue;
+    }
+    auto found = set.find(key);
+    if (found == set.end()) return Status::invalid_argument(key + ": unknown configuration key");
+    Status s = found->second(it->second);
+    if (!s.is_ok()) return s;
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+Status load_config_file(const std::string& path, ServerConfig* config) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    return Status::invalid_argument("config: cannot read '" + path + "': " + e.what());
+  }
+  if (root.IsNull()) return Status::ok();
+  if (!root.IsMap()) return Status::invalid_argument("config: '" + path + "' must be a YAML mapping");
+  auto set = setters(config);
+  return apply_node(root, "", set);
+}
+
+bool is_loopback_address(const std::string& listen) {
+  const auto colon = listen.rfind(':');
+  const std::string host = listen.substr(0, colon);
+  return host == "localhost" || host.rfind("127.", 0) == 0 || host == "[::1]" || host == "::1" ||
+         listen.rfind("unix:", 0) == 0;
+}
+
+Status check_config(const ServerConfig& c) {
+  const bool tls = !c.tls_cert.empty() || !c.tls_key.empty();
+  if (tls && (c.tls_cert.empty() || c.tls_key.empty())) {
+    return Status::invalid_argument("tls: both tls.cert and tls.key must be set");
+  }
+  if (!tls && !c.allow_insecure && !is_loopback_address(c.listen)) {
+    return Status::invalid_argument("listen: '" + c.listen +
+                                    "' is not a loopback address; plain text there needs --allow-insecure (or TLS)");
+  }
+  if (c.lease_ms < 500) return Status::invalid_argument("queue.lease_ms: must be >= 500, got " + std::to_string(c.lease_ms));
+  if (c.default_max_attempts < 1 || c.default_max_attempts > 20) {
+    return Status::invalid_argument("queue.default_max_attempts: must be 1..20");
+  }
+  if (c.limits.max_page_size < 1 || c.limits.default_page_size < 1) {
+    return Status::invalid_argument("limits.max_page_size: must be >= 1");
+  }
+  return Status::ok();
+}
+
+}  // namespace seaprop::server

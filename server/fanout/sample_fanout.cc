@@ -1,0 +1,207 @@
+#include "server/fanout/sample_fanout.h"
+
+#include <algorithm>
+
+namespace seaprop::server {
+
+Result<std::unique_ptr<Watcher>> SampleFanout::subscribe(int64_t run_id, int64_t from_step) {
+  std::lock_guard lock(mu_);
+  auto& list = watchers_[run_id];
+  if (static_cast<int>(list.size()) >= options_.max_watchers_per_run) {
+    return Status::resource_exhausted("limits.watchers_per_run: run " + std::to_string(run_id) + " already has " +
+                                      std::to_string(list.size()) + " watchers");
+  }
+  std::unique_ptr<Watcher> w(new Watcher(*this, run_id, std::max<int64_t>(0, from_step)));
+  list.push_back(w.get());
+  return w;
+}
+
+void SampleFanout::unsubscribe(int64_t run_id, Watcher* w) {
+  std::lock_guard lock(mu_);
+  auto it = watchers_.find(run_id);
+  if (it == watchers_.end()) return;
+  std::erase(it->second, w);
+  if (it->second.empty()) watchers_.erase(it);
+}
+
+template <typename F>
+void SampleFanout::for_each_watcher(int64_t run_id, F&& f) {
+  // Holding mu_ keeps watchers alive (unsubscribe takes it); each push takes
+  // only the watcher's own short mutex.
+  std::lock_guard lock(mu_);
+  auto it = watchers_.find(run_id);
+  if (it == watchers_.end()) return;
+  for (Watcher* w : it->second) f(*w);
+}
+
+void SampleFanout::publish(int64_t run_id, std::shared_ptr<const SampleRows> rows) {
+  for_each_watcher(run_id, [&](Watcher& w) { w.push(rows); });
+}
+
+void SampleFanout::publish_event(const EventRecord& event) {
+  for_each_watcher(event.run_id, [&](Watcher& w) { w.push_event(event); });
+}
+
+void SampleFanout::publish_final(int64_t run_id) {
+  for_each_watcher(run_id, [&](Watcher& w) { w.push_final(); });
+}
+
+int SampleFanout::watcher_count(int64_t run_id) const {
+  std::lock_guard lock(mu_);
+  auto it = watchers_.find(run_id);
+  return it == watchers_.end() ? 0 : static_cast<int>(it->second.size());
+}
+
+Watcher::~Watcher() { fanout_.unsubscribe(run_id_, this); }
+
+void Watcher::push(std::shared_ptr<const SampleRows> rows) {
+  {
+    std::lock_guard lock(mu_);
+    if (lagging_) return;  // reading from storage; live rows are not needed
+    if (live_rows_ + rows->rows() > fanout_.options().buffer_rows) {
+      live_.clear();
+      live_rows_ = 0;
+      lagging_ = true;
+      ++lag_count_;
+    } else {
+      live_rows_ += rows->rows();
+      live_.push_back(std::move(rows));
+    }
+  }
+  cv_.notify_one();
+}
+
+void Watcher::push_event(const EventRecord& e) {
+  {
+    std::lock_guard lock(mu_);
+    if (events_.size() >= 64) events_.pop_front();  // best-effort, bounded
+    events_.push_back(e);
+  }
+  cv_.notify_one();
+}
+
+void Watcher::push_final() {
+  {
+    std::lock_guard lock(mu_);
+    final_seen_ = true;
+  }
+  cv_.notify_one();
+}
+
+void Watcher::cancel() {
+  {
+    std::lock_guard lock(mu_);
+    cancelled_ = true;
+  }
+  cv_.notify_one();
+}
+
+int Watcher::lag_count() const {
+  std::lock_guard lock(mu_);
+  return lag_count_;
+}
+
+// Reads the next rows from storage; nullopt when storage has nothing beyond
+// next_step_ (then the live buffer takes over).
+Result<std::optional<WatchItem>> Watcher::catch_up() {
+  {
+    // Re-arm live buffering before reading storage: every batch committed
+    // after this point reaches the buffer, every earlier one is in storage.
+    std::lock_guard lock(mu_);
+    lagging_ = false;
+  }
+  auto rows = fanout_.source().read(run_id_, next_step_, fanout_.options().replay_rows);
+  if (!rows.is_ok()) return rows.status();
+  if (rows->rows() == 0) return std::optional<WatchItem>();
+  next_step_ = rows->end_step();
+  WatchItem item;
+  item.kind = WatchItem::Kind::kSamples;
+  item.rows = std::make_shared<const SampleRows>(std::move(rows).value());
+  return std::optional<WatchItem>(std::move(item));
+}
+
+// Under mu_: the next live item trimmed to next_step_, or nullopt.
+std::optional<WatchItem> Watcher::take_live() {
+  if (!events_.empty()) {
+    WatchItem item;
+    item.kind = WatchItem::Kind::kEvent;
+    item.event = events_.front();
+    events_.pop_front();
+    return item;
+  }
+  while (!live_.empty()) {
+    std::shared_ptr<const SampleRows> rows = live_.front();
+    live_.pop_front();
+    live_rows_ -= rows->rows();
+    if (rows->end_step() <= next_step_) continue;  // already sent (replayed)
+    if (rows->first_step > next_step_) {
+      // Should not happen (storage holds every published row), but never
+      // skip: go back to storage.
+      catching_up_ = true;
+      live_.clear();
+      live_rows_ = 0;
+      return std::nullopt;
+    }
+    if (rows->first_step < next_step_) {
+      auto trimmed = std::make_shared<SampleRows>();
+      const int64_t skip = next_step_ - rows->first_step;
+      trimmed->first_step = next_step_;
+      trimmed->channel_count = rows->channel_count;
+      trimmed->times_s.assign(rows->times_s.begin() + skip, rows->times_s.end());
+      trimmed->values.assign(rows->values.begin() + skip * rows->channel_count, rows->values.end());
+      rows = std::move(trimmed);
+    }
+    next_step_ = rows->end_step();
+    WatchItem item;
+    item.kind = WatchItem::Kind::kSamples;
+    item.rows = std::move(rows);
+    return item;
+  }
+  return std::nullopt;
+}
+
+Result<WatchItem> Watcher::next(std::chrono::milliseconds max_wait) {
+  if (final_delivered_) return WatchItem{WatchItem::Kind::kFinal, nullptr, {}};
+  const auto deadline = std::chrono::steady_clock::now() + max_wait;
+  for (;;) {
+    if (catching_up_) {
+      auto item = catch_up();
+      if (!item.is_ok()) return item.status();
+      if (item->has_value()) return std::move(**item);
+      catching_up_ = false;
+      bool final_published;
+      {
+        std::lock_guard lock(mu_);
+        final_published = final_seen_;
+      }
+      auto fin = fanout_.source().is_final(run_id_);
+      if (!fin.is_ok()) return fin.status();
+      if (final_published || *fin) {
+        // Final and storage exhausted: every sample has been delivered.
+        final_delivered_ = true;
+        return WatchItem{WatchItem::Kind::kFinal, nullptr, {}};
+      }
+    }
+    std::unique_lock lock(mu_);
+    if (cancelled_) return WatchItem{WatchItem::Kind::kCancelled, nullptr, {}};
+    if (lagging_) {
+      catching_up_ = true;
+      continue;
+    }
+    if (auto item = take_live()) return std::move(*item);
+    if (catching_up_) continue;
+    if (final_seen_) {
+      // Final published after the last commit: drain storage, then final.
+      catching_up_ = true;
+      continue;
+    }
+    if (cv_.wait_until(lock, deadline, [&] {
+          return cancelled_ || lagging_ || final_seen_ || !live_.empty() || !events_.empty();
+        })) {
+      continue;
+    }
+    return WatchItem{WatchItem::Kind::kTimeout, nullptr, {}};
+  }
+}
+
+}  // namespace seaprop::server

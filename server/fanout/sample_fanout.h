@@ -1,0 +1,130 @@
+// SampleFanout: live delivery of a run's samples to its watchers.
+//
+// A watcher subscribes from any step. It is first served from storage
+// (replay), then switches to the live batches that ingestion publishes after
+// each commit, with no gap and no duplicate: the watcher is registered for
+// live batches *before* it reads storage, live batches are buffered, and when
+// storage has nothing beyond the watcher's next step the buffer is trimmed to
+// that step and drained. Each watcher tracks the next step it must send.
+//
+// Memory per watcher is bounded: its live buffer holds at most
+// buffer_rows rows (the batches themselves are shared between watchers).
+// When publish() would exceed that, the buffer is dropped and the watcher is
+// marked lagging; it then reads from storage again from its next step and
+// rejoins live when it has caught up. publish() never blocks on a watcher
+// (it takes one short mutex per watcher to append a pointer).
+//
+// The final state of a run is published with publish_final(); a watcher
+// returns it after it has delivered every stored sample. Events (state
+// changes) are best-effort: a lagging watcher may skip some.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "engine/common/status.h"
+#include "server/storage/records.h"
+
+namespace seaprop::server {
+
+// Where watchers catch up from (the database in the server, a fake in tests).
+class SampleSource {
+ public:
+  virtual ~SampleSource() = default;
+  // Up to max_rows stored rows of run_id from from_step on (empty at the end).
+  virtual Result<SampleRows> read(int64_t run_id, int64_t from_step, int64_t max_rows) = 0;
+  // Whether the run is in a final state now (all its samples are stored).
+  virtual Result<bool> is_final(int64_t run_id) = 0;
+};
+
+struct FanoutOptions {
+  int64_t buffer_rows = 8192;      // live rows buffered per watcher
+  int64_t replay_rows = 4096;      // rows per storage read while catching up
+  int max_watchers_per_run = 64;
+};
+
+struct WatchItem {
+  enum class Kind { kSamples, kEvent, kFinal, kTimeout, kCancelled };
+  Kind kind = Kind::kTimeout;
+  std::shared_ptr<const SampleRows> rows;  // kSamples
+  EventRecord event;                       // kEvent
+};
+
+class SampleFanout;
+
+class Watcher {
+ public:
+  ~Watcher();  // unsubscribes
+  Watcher(const Watcher&) = delete;
+  Watcher& operator=(const Watcher&) = delete;
+
+  // The next item, waiting up to max_wait for one (kTimeout then). Samples
+  // come in step order, each step once; kFinal is the last item.
+  Result<WatchItem> next(std::chrono::milliseconds max_wait);
+  // Wakes a blocked next(), which returns kCancelled (client went away).
+  void cancel();
+  int64_t next_step() const { return next_step_; }
+  // Times this watcher overflowed its live buffer and fell back to storage.
+  int lag_count() const;
+
+ private:
+  friend class SampleFanout;
+  Watcher(SampleFanout& fanout, int64_t run_id, int64_t from_step) : fanout_(fanout), run_id_(run_id), next_step_(from_step) {}
+  // Called by SampleFanout under no lock of its own.
+  void push(std::shared_ptr<const SampleRows> rows);
+  void push_event(const EventRecord& e);
+  void push_final();
+  Result<std::optional<WatchItem>> catch_up();
+  std::optional<WatchItem> take_live();
+
+  SampleFanout& fanout_;
+  const int64_t run_id_;
+  int64_t next_step_;       // only touched by the reading thread
+  bool catching_up_ = true; // only touched by the reading thread
+  bool final_delivered_ = false;
+
+  mutable std::mutex mu_;
+  std::condition_variable cv_;
+  std::deque<std::shared_ptr<const SampleRows>> live_;
+  std::deque<EventRecord> events_;
+  int64_t live_rows_ = 0;
+  bool lagging_ = false;
+  bool final_seen_ = false;
+  bool cancelled_ = false;
+  int lag_count_ = 0;
+};
+
+class SampleFanout {
+ public:
+  SampleFanout(SampleSource& source, FanoutOptions options) : source_(source), options_(options) {}
+
+  // RESOURCE_EXHAUSTED when the run already has max_watchers_per_run.
+  Result<std::unique_ptr<Watcher>> subscribe(int64_t run_id, int64_t from_step);
+  // After a batch of run_id was committed. Never blocks on a watcher.
+  void publish(int64_t run_id, std::shared_ptr<const SampleRows> rows);
+  void publish_event(const EventRecord& event);
+  void publish_final(int64_t run_id);
+
+  int watcher_count(int64_t run_id) const;
+  const FanoutOptions& options() const { return options_; }
+  SampleSource& source() { return source_; }
+
+ private:
+  friend class Watcher;
+  void unsubscribe(int64_t run_id, Watcher* w);
+  template <typename F>
+  void for_each_watcher(int64_t run_id, F&& f);
+
+  SampleSource& source_;
+  FanoutOptions options_;
+  mutable std::mutex mu_;
+  std::map<int64_t, std::vector<Watcher*>> watchers_;
+};
+
+}  // namespace seaprop::server

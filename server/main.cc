@@ -1,0 +1,205 @@
+// seaprop-server: the gRPC server of seaprop (ARCHITECTURE.md).
+//
+//   seaprop-server [--config FILE] [--listen ADDR] [--db PATH] ...   serve
+//   seaprop-server token create --role user|worker [--name N] --db PATH
+//
+// Settings come from the YAML config file, then flags override them; see
+// --help and deploy/server.example.yaml. Exit codes: 0 after a clean
+// shutdown (SIGINT/SIGTERM), 1 bad configuration, 2 storage/migration error,
+// 3 the listen address could not be bound.
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/grpcpp.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "server/auth/token_store.h"
+#include "server/config/server_config.h"
+#include "server/fanout/sample_fanout.h"
+#include "server/queue/job_queue.h"
+#include "server/queue/lease_reaper.h"
+#include "server/service/case_service_impl.h"
+#include "server/service/run_service_impl.h"
+#include "server/service/server_state.h"
+#include "server/service/worker_service_impl.h"
+#include "server/storage/migrations.h"
+
+namespace seaprop::server {
+namespace {
+
+Result<std::unique_ptr<Database>> open_database(const ServerConfig& cfg) {
+  DatabaseOptions opts;
+  opts.path = cfg.db_path;
+  opts.synchronous = cfg.synchronous;
+  opts.reader_connections = cfg.reader_connections;
+  auto db = Database::open(opts);
+  if (!db.is_ok()) return db.status();
+  auto version = apply_migrations(**db, builtin_migrations());
+  if (!version.is_ok()) return version.status();
+  spdlog::info("event=storage_ready db={} schema_version={} synchronous={}", cfg.db_path, *version, cfg.synchronous);
+  return db;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::shared_ptr<grpc::ServerCredentials> credentials(const ServerConfig& cfg) {
+  if (cfg.tls_cert.empty()) return grpc::InsecureServerCredentials();
+  grpc::SslServerCredentialsOptions ssl;
+  ssl.pem_key_cert_pairs.push_back({read_file(cfg.tls_key), read_file(cfg.tls_cert)});
+  return grpc::SslServerCredentials(ssl);
+}
+
+int serve(const ServerConfig& cfg) {
+  auto db = open_database(cfg);
+  if (!db.is_ok()) {
+    spdlog::critical("event=startup_failed error=\"{}\"", db.status().message());
+    return 2;
+  }
+  JobQueue queue(**db, QueueOptions{cfg.lease_ms, cfg.heartbeat_interval_ms});
+  DatabaseSampleSource source(**db);
+  FanoutOptions fopts;
+  fopts.buffer_rows = cfg.limits.watcher_buffer_rows;
+  fopts.max_watchers_per_run = cfg.limits.watchers_per_run;
+  SampleFanout fanout(source, fopts);
+  connect_queue_to_fanout(queue, fanout);
+  ServerState state{cfg, db->get(), &queue, &fanout};
+  CaseServiceImpl cases(state);
+  RunServiceImpl runs(state);
+  WorkerServiceImpl workers(state);
+
+  grpc::EnableDefaultHealthCheckService(true);
+  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort(cfg.listen, credentials(cfg), &port);
+  builder.SetMaxReceiveMessageSize(static_cast<int>(cfg.limits.message_bytes));
+  builder.SetMaxSendMessageSize(static_cast<int>(cfg.limits.message_bytes));
+  builder.RegisterService(&cases);
+  builder.RegisterService(&runs);
+  builder.RegisterService(&workers);
+  std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+  if (!server || port == 0) {
+    spdlog::critical("event=listen_failed listen={}", cfg.listen);
+    return 3;
+  }
+  LeaseReaper reaper(queue, cfg.reaper_interval_ms);
+  spdlog::info("event=listening listen={} port={} tls={}", cfg.listen, port, !cfg.tls_cert.empty());
+
+  int sig = 0;
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  sigwait(&set, &sig);
+  spdlog::info("event=shutdown signal={}", sig);
+  reaper.stop();
+  server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(5));
+  return 0;
+}
+
+int token_create(const ServerConfig& cfg, const std::string& role_text, const std::string& name) {
+  auto role = parse_role(role_text);
+  if (!role.is_ok()) {
+    std::cerr << role.status().message() << "\n";
+    return 1;
+  }
+  auto db = open_database(cfg);
+  if (!db.is_ok()) {
+    std::cerr << db.status().message() << "\n";
+    return 2;
+  }
+  auto token = create_token(**db, *role, name);
+  if (!token.is_ok()) {
+    std::cerr << token.status().message() << "\n";
+    return 2;
+  }
+  std::cout << *token << "\n";
+  return 0;
+}
+
+}  // namespace
+}  // namespace seaprop::server
+
+int main(int argc, char** argv) {
+  using namespace seaprop::server;
+  // Block the shutdown signals in every thread; serve() waits for them.
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &set, nullptr);
+
+  ServerConfig defaults, flags;
+  CLI::App app{"seaprop-server: gRPC server storing cases and runs in SQLite, with a job queue for workers"};
+  std::string config_path;
+  app.add_option("--config", config_path, "YAML config file (keys: see deploy/server.example.yaml)");
+  auto* o_listen = app.add_option("--listen", flags.listen, "listen address host:port (config: listen)")->capture_default_str();
+  auto* o_db = app.add_option("--db", flags.db_path, "SQLite database file (config: storage.path)")->capture_default_str();
+  auto* o_insecure = app.add_flag("--allow-insecure", flags.allow_insecure,
+                                  "allow plain text on a non-loopback address (config: allow_insecure)");
+  auto* o_cert = app.add_option("--tls-cert", flags.tls_cert, "TLS certificate PEM (config: tls.cert)");
+  auto* o_key = app.add_option("--tls-key", flags.tls_key, "TLS private key PEM (config: tls.key)");
+  auto* o_log = app.add_option("--log-level", flags.log_level, "trace|debug|info|warn|error (config: log_level)")->capture_default_str();
+  auto* o_sync = app.add_option("--synchronous", flags.synchronous,
+                                "SQLite synchronous: FULL (survives power loss) or NORMAL (survives process crash) "
+                                "(config: storage.synchronous)")->capture_default_str();
+  auto* o_lease = app.add_option("--lease-ms", flags.lease_ms, "lease duration (config: queue.lease_ms)")->capture_default_str();
+  auto* o_hb = app.add_option("--heartbeat-interval-ms", flags.heartbeat_interval_ms,
+                              "heartbeat period suggested to workers (config: queue.heartbeat_interval_ms)")->capture_default_str();
+  auto* o_reap = app.add_option("--reaper-interval-ms", flags.reaper_interval_ms,
+                                "lease reaper period (config: queue.reaper_interval_ms)")->capture_default_str();
+  auto* o_att = app.add_option("--max-attempts", flags.default_max_attempts,
+                               "default attempts per run (config: queue.default_max_attempts)")->capture_default_str();
+  app.footer("Limits (limits.*) are set in the config file; see deploy/server.example.yaml.");
+  auto* token_cmd = app.add_subcommand("token", "manage bearer tokens");
+  auto* create_cmd = token_cmd->add_subcommand("create", "create a token and print it (shown once)");
+  std::string role, name = "unnamed";
+  create_cmd->add_option("--role", role, "user or worker (or admin)")->required();
+  create_cmd->add_option("--name", name, "a label for the token")->capture_default_str();
+  token_cmd->require_subcommand(1);
+  // Parent options (--db, --config) may follow the sub-command.
+  token_cmd->fallthrough();
+  create_cmd->fallthrough();
+  CLI11_PARSE(app, argc, argv);
+
+  ServerConfig cfg = defaults;
+  if (!config_path.empty()) {
+    seaprop::Status s = load_config_file(config_path, &cfg);
+    if (!s.is_ok()) {
+      std::cerr << "seaprop-server: " << s.message() << "\n";
+      return 1;
+    }
+  }
+  if (o_listen->count()) cfg.listen = flags.listen;
+  if (o_db->count()) cfg.db_path = flags.db_path;
+  if (o_insecure->count()) cfg.allow_insecure = flags.allow_insecure;
+  if (o_cert->count()) cfg.tls_cert = flags.tls_cert;
+  if (o_key->count()) cfg.tls_key = flags.tls_key;
+  if (o_log->count()) cfg.log_level = flags.log_level;
+  if (o_sync->count()) cfg.synchronous = flags.synchronous;
+  if (o_lease->count()) cfg.lease_ms = flags.lease_ms;
+  if (o_hb->count()) cfg.heartbeat_interval_ms = flags.heartbeat_interval_ms;
+  if (o_reap->count()) cfg.reaper_interval_ms = flags.reaper_interval_ms;
+  if (o_att->count()) cfg.default_max_attempts = flags.default_max_attempts;
+  spdlog::set_level(spdlog::level::from_str(cfg.log_level));
+  spdlog::set_default_logger(spdlog::stderr_color_mt("seaprop-server"));
+  spdlog::set_level(spdlog::level::from_str(cfg.log_level));
+  if (create_cmd->parsed()) return token_create(cfg, role, name);
+  seaprop::Status s = check_config(cfg);
+  if (!s.is_ok()) {
+    std::cerr << "seaprop-server: " << s.message() << "\n";
+    return 1;
+  }
+  return serve(cfg);
+}

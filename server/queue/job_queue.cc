@@ -1,0 +1,285 @@
+#include "server/queue/job_queue.h"
+
+#include <openssl/rand.h>
+
+#include <chrono>
+
+#include "server/storage/run_store.h"
+#include "server/storage/sample_store.h"
+
+namespace seaprop::server {
+
+std::string random_hex_id() {
+  unsigned char bytes[16];
+  if (RAND_bytes(bytes, sizeof bytes) != 1) {
+    // RAND_bytes only fails when the OS entropy source is broken.
+    std::abort();
+  }
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (unsigned char b : bytes) {
+    out += hex[b >> 4];
+    out += hex[b & 15];
+  }
+  return out;
+}
+
+JobQueue::JobQueue(Database& db, QueueOptions options, Clock clock)
+    : db_(db), options_(options), clock_(std::move(clock)) {}
+
+void JobQueue::emit(const EventRecord& e, RunState s) {
+  if (sink_) sink_(e, s);
+}
+
+void JobQueue::notify_queued() {
+  {
+    std::lock_guard lock(wait_mu_);
+    ++queued_generation_;
+  }
+  wait_cv_.notify_all();
+}
+
+Result<std::optional<LeaseGrant>> JobQueue::try_acquire(const std::string& worker_id,
+                                                        const std::vector<std::string>& models,
+                                                        const std::string& engine_version) {
+  if (models.empty()) return std::optional<LeaseGrant>();
+  std::string in = "?";
+  for (size_t i = 1; i < models.size(); ++i) in += ", ?";
+  const std::string sql =
+      "UPDATE runs SET state = 2, attempt = attempt + 1, lease_id = ?1, lease_owner = ?2, lease_expires_ms = ?3, "
+      "started_ms = COALESCE(started_ms, ?4), engine_version = ?5 "
+      "WHERE id = (SELECT id FROM runs WHERE state = 1 AND model IN (" + in + ") ORDER BY priority DESC, id LIMIT 1) "
+      "RETURNING id";
+  std::optional<LeaseGrant> grant;
+  const int64_t now = clock_();
+  const std::string lease_id = random_hex_id();
+  Status s = db_.write([&](Connection& c) {
+    auto st = c.prepare(sql);
+    if (!st.is_ok()) return st.status();
+    Statement& q = **st;
+    q.bind_text(1, lease_id).bind_text(2, worker_id).bind(3, now + options_.lease_ms).bind(4, now).bind_text(5, engine_version);
+    for (size_t i = 0; i < models.size(); ++i) q.bind_text(static_cast<int>(6 + i), models[i]);
+    auto row = q.step();
+    if (!row.is_ok()) return row.status();
+    if (!*row) return Status::ok();
+    const int64_t run_id = q.column_int(0);
+    q.reset();
+    auto run = load_run(c, run_id);
+    if (!run.is_ok()) return run.status();
+    auto spec = load_run_spec(c, run_id);
+    if (!spec.is_ok()) return spec.status();
+    auto cp = load_checkpoint(c, run_id);
+    if (!cp.is_ok()) return cp.status();
+    grant = LeaseGrant{*run, *spec, *cp};
+    return add_event(c, {run_id, now, "leased", run->attempt, worker_id});
+  });
+  if (!s.is_ok()) return s;
+  if (grant) emit({grant->run.id, now, "leased", grant->run.attempt, worker_id}, RunState::kRunning);
+  return grant;
+}
+
+Result<std::optional<LeaseGrant>> JobQueue::acquire(const std::string& worker_id,
+                                                    const std::vector<std::string>& models,
+                                                    const std::string& engine_version, int wait_ms) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(std::max(0, wait_ms));
+  for (;;) {
+    uint64_t generation;
+    {
+      std::lock_guard lock(wait_mu_);
+      generation = queued_generation_;
+    }
+    auto r = try_acquire(worker_id, models, engine_version);
+    if (!r.is_ok() || r->has_value()) return r;
+    std::unique_lock lock(wait_mu_);
+    // Also poll every second: a reaped lease re-queues a run without notify.
+    const auto wake = std::min(deadline, std::chrono::steady_clock::now() + std::chrono::seconds(1));
+    wait_cv_.wait_until(lock, wake, [&] { return queued_generation_ != generation; });
+    if (std::chrono::steady_clock::now() >= deadline && queued_generation_ == generation) return r;
+  }
+}
+
+Status JobQueue::check_lease(Connection& c, int64_t run_id, const std::string& lease_id) {
+  auto st = c.prepare("SELECT state, lease_id, lease_expires_ms FROM runs WHERE id = ?");
+  if (!st.is_ok()) return st.status();
+  auto row = (*st)->bind(1, run_id).step();
+  if (!row.is_ok()) return row.status();
+  if (!*row) return Status::not_found("run " + std::to_string(run_id) + " not found");
+  const auto state = static_cast<RunState>((*st)->column_int(0));
+  if (state != RunState::kRunning || (*st)->column_text(1) != lease_id) {
+    return Status::aborted("lease_id: run " + std::to_string(run_id) + " is not leased under this lease (state " +
+                           run_state_name(state) + ")");
+  }
+  return Status::ok();
+}
+
+Result<HeartbeatResult> JobQueue::heartbeat(int64_t run_id, const std::string& lease_id) {
+  HeartbeatResult out;
+  const int64_t now = clock_();
+  Status s = db_.write([&](Connection& c) {
+    Status l = check_lease(c, run_id, lease_id);
+    if (!l.is_ok()) return l;
+    auto st = c.prepare("UPDATE runs SET lease_expires_ms = ? WHERE id = ? RETURNING cancel_requested");
+    if (!st.is_ok()) return st.status();
+    auto row = (*st)->bind(1, now + options_.lease_ms).bind(2, run_id).step();
+    if (!row.is_ok()) return row.status();
+    out.cancel_requested = (*st)->column_int(0) != 0;
+    out.expires_ms = now + options_.lease_ms;
+    return Status::ok();
+  });
+  if (!s.is_ok()) return s;
+  return out;
+}
+
+Result<RunRecord> JobQueue::complete(int64_t run_id, const std::string& lease_id, const std::string& summary_json,
+                                     std::optional<int64_t> final_steps) {
+  RunRecord out;
+  const int64_t now = clock_();
+  Status s = db_.write([&](Connection& c) {
+    Status l = check_lease(c, run_id, lease_id);
+    if (!l.is_ok()) return l;
+    auto run = load_run(c, run_id);
+    if (!run.is_ok()) return run.status();
+    if (final_steps && *final_steps != run->stored_steps) {
+      return Status::failed_precondition("final_steps: run " + std::to_string(run_id) + " has " +
+                                         std::to_string(run->stored_steps) + " stored steps, got " +
+                                         std::to_string(*final_steps));
+    }
+    auto st = c.prepare(
+        "UPDATE runs SET state = 3, summary_json = ?, finished_ms = ?, lease_id = NULL, lease_expires_ms = NULL "
+        "WHERE id = ?");
+    if (!st.is_ok()) return st.status();
+    Status u = (*st)->bind_text(1, summary_json).bind(2, now).bind(3, run_id).run();
+    if (!u.is_ok()) return u;
+    u = add_event(c, {run_id, now, "succeeded", run->attempt, ""});
+    if (!u.is_ok()) return u;
+    auto done = load_run(c, run_id);
+    if (!done.is_ok()) return done.status();
+    out = *done;
+    return Status::ok();
+  });
+  if (!s.is_ok()) return s;
+  emit({run_id, now, "succeeded", out.attempt, ""}, RunState::kSucceeded);
+  return out;
+}
+
+Result<EventRecord> JobQueue::end_attempt(Connection& c, const RunRecord& run, const std::string& reason, bool retry,
+                                          RunState* state_after) {
+  const int64_t now = clock_();
+  RunState next;
+  std::string kind;
+  if (run.cancel_requested) {
+    next = RunState::kCancelled;
+    kind = "cancelled";
+  } else if (retry && run.attempt < run.max_attempts) {
+    next = RunState::kQueued;
+    kind = "requeued";
+  } else {
+    next = RunState::kFailed;
+    kind = "failed";
+  }
+  const bool final = is_final(next);
+  auto st = c.prepare(
+      "UPDATE runs SET state = ?, lease_id = NULL, lease_owner = NULL, lease_expires_ms = NULL, "
+      "error = ?, finished_ms = ? WHERE id = ?");
+  if (!st.is_ok()) return st.status();
+  Statement& q = **st;
+  q.bind(1, int64_t{static_cast<int>(next)}).bind_text(2, reason);
+  if (final) q.bind(3, now); else q.bind_null(3);
+  Status s = q.bind(4, run.id).run();
+  if (!s.is_ok()) return s;
+  EventRecord e{run.id, now, kind, run.attempt, reason};
+  s = add_event(c, e);
+  if (!s.is_ok()) return s;
+  *state_after = next;
+  return e;
+}
+
+Result<RunRecord> JobQueue::fail(int64_t run_id, const std::string& lease_id, const std::string& reason,
+                                 bool retryable) {
+  RunRecord out;
+  EventRecord event;
+  RunState after = RunState::kFailed;
+  Status s = db_.write([&](Connection& c) {
+    Status l = check_lease(c, run_id, lease_id);
+    if (!l.is_ok()) return l;
+    auto run = load_run(c, run_id);
+    if (!run.is_ok()) return run.status();
+    auto e = end_attempt(c, *run, reason, retryable, &after);
+    if (!e.is_ok()) return e.status();
+    event = *e;
+    auto done = load_run(c, run_id);
+    if (!done.is_ok()) return done.status();
+    out = *done;
+    return Status::ok();
+  });
+  if (!s.is_ok()) return s;
+  emit(event, after);
+  if (after == RunState::kQueued) notify_queued();
+  return out;
+}
+
+Result<RunRecord> JobQueue::cancel(int64_t run_id) {
+  RunRecord out;
+  const int64_t now = clock_();
+  EventRecord event;
+  RunState after = RunState::kRunning;
+  Status s = db_.write([&](Connection& c) {
+    auto run = load_run(c, run_id);
+    if (!run.is_ok()) return run.status();
+    if (is_final(run->state)) {
+      return Status::failed_precondition("run " + std::to_string(run_id) + " is already " + run_state_name(run->state));
+    }
+    const bool queued = run->state == RunState::kQueued;
+    auto st = c.prepare(queued ? "UPDATE runs SET state = 5, cancel_requested = 1, finished_ms = ?1 WHERE id = ?2"
+                               : "UPDATE runs SET cancel_requested = 1 WHERE id = ?2 AND ?1 = ?1");
+    if (!st.is_ok()) return st.status();
+    Status u = (*st)->bind(1, now).bind(2, run_id).run();
+    if (!u.is_ok()) return u;
+    event = {run_id, now, queued ? "cancelled" : "cancel_requested", run->attempt, ""};
+    after = queued ? RunState::kCancelled : run->state;
+    u = add_event(c, event);
+    if (!u.is_ok()) return u;
+    auto done = load_run(c, run_id);
+    if (!done.is_ok()) return done.status();
+    out = *done;
+    return Status::ok();
+  });
+  if (!s.is_ok()) return s;
+  emit(event, after);
+  return out;
+}
+
+Result<std::vector<int64_t>> JobQueue::reap_expired() {
+  std::vector<int64_t> handled;
+  std::vector<std::pair<EventRecord, RunState>> events;
+  const int64_t now = clock_();
+  Status s = db_.write([&](Connection& c) {
+    auto st = c.prepare(std::string("SELECT ") + kRunColumns + " FROM runs WHERE state = 2 AND lease_expires_ms < ?");
+    if (!st.is_ok()) return st.status();
+    (*st)->bind(1, now);
+    std::vector<RunRecord> expired;
+    for (;;) {
+      auto row = (*st)->step();
+      if (!row.is_ok()) return row.status();
+      if (!*row) break;
+      expired.push_back(read_run_row(**st));
+    }
+    (*st)->reset();
+    for (const RunRecord& run : expired) {
+      const std::string reason = "lease of worker '" + run.lease_owner + "' expired (attempt " +
+                                 std::to_string(run.attempt) + " of " + std::to_string(run.max_attempts) + ")";
+      RunState after;
+      auto e = end_attempt(c, run, reason, true, &after);
+      if (!e.is_ok()) return e.status();
+      events.emplace_back(*e, after);
+      handled.push_back(run.id);
+    }
+    return Status::ok();
+  });
+  if (!s.is_ok()) return s;
+  for (const auto& [e, after] : events) emit(e, after);
+  if (!handled.empty()) notify_queued();
+  return handled;
+}
+
+}  // namespace seaprop::server

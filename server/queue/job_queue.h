@@ -1,0 +1,96 @@
+// JobQueue: the run queue in SQLite and the leases workers hold on runs.
+//
+// Acquiring is one write transaction (UPDATE ... RETURNING) picking the
+// QUEUED run with the highest priority, FIFO within a priority, among the
+// models the worker supports; two workers never get the same run. A lease
+// expires lease_ms after acquisition or the last heartbeat; reap_expired()
+// (called by LeaseReaper) re-queues expired runs for another attempt, up to
+// max_attempts, then ends them FAILED with the reason. Cancellation of a
+// RUNNING run is a flag the worker sees on heartbeat.
+//
+// Every state change is also reported to the event sink (for watchers)
+// after its transaction committed. Thread-safe.
+#pragma once
+
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "server/storage/database.h"
+#include "server/storage/records.h"
+
+namespace seaprop::server {
+
+struct QueueOptions {
+  int lease_ms = 15000;
+  int heartbeat_interval_ms = 3000;
+};
+
+struct LeaseGrant {
+  RunRecord run;               // RUNNING, with the new attempt and lease
+  std::string resolved_spec;   // serialized CaseSpec
+  std::optional<CheckpointRecord> checkpoint;
+};
+
+struct HeartbeatResult {
+  bool cancel_requested = false;
+  int64_t expires_ms = 0;
+};
+
+class JobQueue {
+ public:
+  using Clock = std::function<int64_t()>;  // Unix ms
+  using EventSink = std::function<void(const EventRecord&, RunState state_after)>;
+
+  JobQueue(Database& db, QueueOptions options, Clock clock = now_ms);
+
+  void set_event_sink(EventSink sink) { sink_ = std::move(sink); }
+  const QueueOptions& options() const { return options_; }
+
+  // Leases the next runnable run, or nullopt when there is none.
+  Result<std::optional<LeaseGrant>> try_acquire(const std::string& worker_id, const std::vector<std::string>& models,
+                                                const std::string& engine_version);
+  // Like try_acquire, waiting up to wait_ms for a run to become available.
+  Result<std::optional<LeaseGrant>> acquire(const std::string& worker_id, const std::vector<std::string>& models,
+                                            const std::string& engine_version, int wait_ms);
+  // Wakes waiting acquirers (a run was queued).
+  void notify_queued();
+
+  // ABORTED when (run_id, lease_id) is not the run's current lease.
+  Status check_lease(Connection& c, int64_t run_id, const std::string& lease_id);
+  Result<HeartbeatResult> heartbeat(int64_t run_id, const std::string& lease_id);
+  // SUCCEEDED with the summary. final_steps, when set, must equal stored_steps.
+  Result<RunRecord> complete(int64_t run_id, const std::string& lease_id, const std::string& summary_json,
+                             std::optional<int64_t> final_steps);
+  // CANCELLED when cancel was requested; else QUEUED again (retryable, attempts
+  // left) or FAILED with the reason.
+  Result<RunRecord> fail(int64_t run_id, const std::string& lease_id, const std::string& reason, bool retryable);
+  // QUEUED -> CANCELLED at once; RUNNING -> cancel_requested; final -> FAILED_PRECONDITION.
+  Result<RunRecord> cancel(int64_t run_id);
+  // Re-queues (or fails / cancels) every RUNNING run whose lease expired.
+  // Returns the ids handled.
+  Result<std::vector<int64_t>> reap_expired();
+
+ private:
+  // Ends the current attempt of `run` in the caller's transaction: CANCELLED
+  // if requested, QUEUED if retry allowed, else FAILED. Returns the event.
+  Result<EventRecord> end_attempt(Connection& c, const RunRecord& run, const std::string& reason, bool retry,
+                                  RunState* state_after);
+  void emit(const EventRecord& e, RunState s);
+
+  Database& db_;
+  QueueOptions options_;
+  Clock clock_;
+  EventSink sink_;
+  std::mutex wait_mu_;
+  std::condition_variable wait_cv_;
+  uint64_t queued_generation_ = 0;
+};
+
+// 128 random bits as hex (OpenSSL RAND_bytes).
+std::string random_hex_id();
+
+}  // namespace seaprop::server

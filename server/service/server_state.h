@@ -1,0 +1,45 @@
+// ServerState: what every service implementation shares (config, storage,
+// queue, fan-out), and the glue between the fan-out and the database.
+#pragma once
+
+#include <grpcpp/grpcpp.h>
+
+#include <initializer_list>
+
+#include "server/auth/token_store.h"
+#include "server/config/server_config.h"
+#include "server/fanout/sample_fanout.h"
+#include "server/queue/job_queue.h"
+#include "server/storage/database.h"
+
+namespace seaprop::server {
+
+// Watchers catch up from the database.
+class DatabaseSampleSource : public SampleSource {
+ public:
+  explicit DatabaseSampleSource(Database& db) : db_(db) {}
+  Result<SampleRows> read(int64_t run_id, int64_t from_step, int64_t max_rows) override;
+  Result<bool> is_final(int64_t run_id) override;
+
+ private:
+  Database& db_;
+};
+
+struct ServerState {
+  ServerConfig config;
+  Database* db = nullptr;
+  JobQueue* queue = nullptr;
+  SampleFanout* fanout = nullptr;
+};
+
+// seaprop::Status -> grpc::Status with the matching code and the message.
+grpc::Status to_grpc(const Status& status);
+
+// Checks the call's "authorization" metadata against the allowed roles.
+grpc::Status check_role(grpc::ServerContext* context, Database& db, std::initializer_list<Role> allowed);
+
+// Connects queue events to the fan-out (events to watchers; final states
+// end their streams).
+void connect_queue_to_fanout(JobQueue& queue, SampleFanout& fanout);
+
+}  // namespace seaprop::server

@@ -1,0 +1,200 @@
+#include "server/service/worker_service_impl.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+
+#include "server/service/proto_convert.h"
+#include "server/storage/run_store.h"
+#include "server/storage/sample_store.h"
+
+namespace seaprop::server {
+
+Status check_batch(const v1::SampleBatch& b, const Limits& limits) {
+  const int64_t rows = b.times_s_size();
+  if (rows > limits.batch_samples) {
+    return Status::resource_exhausted("limits.batch_samples: the batch has " + std::to_string(rows) +
+                                      " rows, limit " + std::to_string(limits.batch_samples));
+  }
+  if (b.channel_count() <= 0 || b.channel_count() > limits.channels) {
+    return Status::invalid_argument("channel_count: must be 1..limits.channels (" + std::to_string(limits.channels) +
+                                    "), got " + std::to_string(b.channel_count()));
+  }
+  if (rows == 0) return Status::invalid_argument("times_s: the batch has no rows");
+  if (b.values_size() != rows * b.channel_count()) {
+    return Status::invalid_argument("values: must have times_s_size * channel_count = " +
+                                    std::to_string(rows * b.channel_count()) + " entries, got " +
+                                    std::to_string(b.values_size()));
+  }
+  if (b.first_step() < 0) return Status::invalid_argument("first_step: must be >= 0");
+  for (int64_t i = 0; i < rows; ++i) {
+    if (!std::isfinite(b.times_s(i)) || (i > 0 && !(b.times_s(i) > b.times_s(i - 1)))) {
+      return Status::invalid_argument("times_s[" + std::to_string(i) + "]: must be finite and increasing");
+    }
+  }
+  return Status::ok();
+}
+
+grpc::Status WorkerServiceImpl::AcquireJob(grpc::ServerContext* ctx, const v1::AcquireJobRequest* req,
+                                           v1::AcquireJobResponse* resp) {
+  if (auto a = check_role(ctx, *state_.db, {Role::kWorker}); !a.ok()) return a;
+  if (req->worker_id().empty() || req->worker_id().size() > 128) {
+    return to_grpc(Status::invalid_argument("worker_id: must be 1..128 characters"));
+  }
+  std::vector<std::string> models(req->models().begin(), req->models().end());
+  const int wait = std::clamp(req->wait_ms(), 0, state_.config.limits.acquire_wait_ms);
+  auto grant = state_.queue->acquire(req->worker_id(), models, req->engine_version(), wait);
+  if (!grant.is_ok()) return to_grpc(grant.status());
+  if (!grant->has_value()) {
+    resp->set_has_job(false);
+    return grpc::Status::OK;
+  }
+  const LeaseGrant& g = **grant;
+  resp->set_has_job(true);
+  auto* lease = resp->mutable_lease();
+  lease->set_run_id(g.run.id);
+  lease->set_attempt(g.run.attempt);
+  lease->set_lease_id(g.run.lease_id);
+  to_timestamp(g.run.lease_expires_ms, lease->mutable_expires_at());
+  lease->set_lease_ms(state_.queue->options().lease_ms);
+  lease->set_heartbeat_interval_ms(state_.queue->options().heartbeat_interval_ms);
+  resp->mutable_spec()->ParseFromString(g.resolved_spec);
+  resp->set_model(g.run.model);
+  resp->set_case_id(g.run.case_id);
+  resp->set_case_revision(g.run.case_revision);
+  if (g.checkpoint) {
+    resp->mutable_checkpoint()->set_step(g.checkpoint->step);
+    resp->mutable_checkpoint()->set_blob(g.checkpoint->blob);
+  }
+  resp->set_stored_steps(g.run.stored_steps);
+  v1::Run tmp;
+  to_proto(g.run, &tmp);
+  *resp->mutable_channels() = tmp.channels();
+  spdlog::info("event=leased run={} attempt={} worker={}", g.run.id, g.run.attempt, req->worker_id());
+  return grpc::Status::OK;
+}
+
+grpc::Status WorkerServiceImpl::Heartbeat(grpc::ServerContext* ctx, const v1::HeartbeatRequest* req,
+                                          v1::HeartbeatResponse* resp) {
+  if (auto a = check_role(ctx, *state_.db, {Role::kWorker}); !a.ok()) return a;
+  auto r = state_.queue->heartbeat(req->run_id(), req->lease_id());
+  if (!r.is_ok()) return to_grpc(r.status());
+  resp->set_cancel_requested(r->cancel_requested);
+  to_timestamp(r->expires_ms, resp->mutable_expires_at());
+  return grpc::Status::OK;
+}
+
+grpc::Status WorkerServiceImpl::PushSamples(
+    grpc::ServerContext* ctx, grpc::ServerReaderWriter<v1::PushSamplesResponse, v1::PushSamplesRequest>* stream) {
+  if (auto a = check_role(ctx, *state_.db, {Role::kWorker}); !a.ok()) return a;
+  v1::PushSamplesRequest req;
+  int64_t run_id = 0;
+  bool first = true;
+  while (stream->Read(&req)) {
+    const v1::SampleBatch& b = req.batch();
+    if (first) run_id = b.run_id();
+    if (b.run_id() != run_id) {
+      return to_grpc(Status::invalid_argument("batch.run_id: a stream carries one run (" + std::to_string(run_id) + ")"));
+    }
+    if (first && req.channels_size() == 0) {
+      return to_grpc(Status::invalid_argument("channels: the first message of a stream must carry the channel list"));
+    }
+    if (req.channels_size() > state_.config.limits.channels) {
+      return to_grpc(Status::resource_exhausted("limits.channels: " + std::to_string(req.channels_size()) + " channels"));
+    }
+    Status s = check_batch(b, state_.config.limits);
+    if (!s.is_ok()) return to_grpc(s);
+    SampleRows rows;
+    rows.first_step = b.first_step();
+    rows.channel_count = b.channel_count();
+    rows.times_s.assign(b.times_s().begin(), b.times_s().end());
+    rows.values.assign(b.values().begin(), b.values().end());
+    AppendResult appended;
+    bool cancel_requested = false;
+    s = state_.db->write([&](Connection& c) {
+      Status l = state_.queue->check_lease(c, run_id, b.lease_id());
+      if (!l.is_ok()) return l;
+      if (req.channels_size() > 0) {
+        l = set_channels(c, run_id, from_proto(req.channels()));
+        if (!l.is_ok()) return l;
+      }
+      auto r = append_samples(c, run_id, rows);
+      if (!r.is_ok()) return r.status();
+      appended = std::move(r).value();
+      auto st = c.prepare("SELECT cancel_requested FROM runs WHERE id = ?");
+      if (!st.is_ok()) return st.status();
+      auto row = (*st)->bind(1, run_id).step();
+      if (!row.is_ok()) return row.status();
+      cancel_requested = (*st)->column_int(0) != 0;
+      return Status::ok();
+    });
+    if (!s.is_ok()) return to_grpc(s);
+    first = false;
+    // Committed: acknowledge, then fan out.
+    v1::PushSamplesResponse ack;
+    ack.set_run_id(run_id);
+    ack.set_durable_steps(appended.stored_steps);
+    ack.set_accepted_rows(static_cast<int32_t>(appended.accepted_rows));
+    ack.set_duplicate_rows(static_cast<int32_t>(appended.duplicate_rows));
+    ack.set_cancel_requested(cancel_requested);
+    const bool ok = stream->Write(ack);
+    if (appended.accepted_rows > 0) {
+      state_.fanout->publish(run_id, std::make_shared<const SampleRows>(std::move(appended.new_rows)));
+    }
+    if (!ok) break;
+  }
+  return grpc::Status::OK;
+}
+
+grpc::Status WorkerServiceImpl::SaveCheckpoint(grpc::ServerContext* ctx, const v1::SaveCheckpointRequest* req,
+                                               v1::SaveCheckpointResponse* resp) {
+  if (auto a = check_role(ctx, *state_.db, {Role::kWorker}); !a.ok()) return a;
+  const auto size = static_cast<int64_t>(req->checkpoint().blob().size());
+  if (size > state_.config.limits.checkpoint_bytes) {
+    return to_grpc(Status::resource_exhausted("limits.checkpoint_bytes: the checkpoint is " + std::to_string(size) +
+                                              " bytes, limit " + std::to_string(state_.config.limits.checkpoint_bytes)));
+  }
+  Status s = state_.db->write([&](Connection& c) {
+    Status l = state_.queue->check_lease(c, req->run_id(), req->lease_id());
+    if (!l.is_ok()) return l;
+    auto run = load_run(c, req->run_id());
+    if (!run.is_ok()) return run.status();
+    if (req->checkpoint().step() < 0 || req->checkpoint().step() > run->stored_steps) {
+      return Status::failed_precondition("checkpoint.step: must be 0..stored steps (" +
+                                         std::to_string(run->stored_steps) + "), got " +
+                                         std::to_string(req->checkpoint().step()));
+    }
+    return save_checkpoint(c, req->run_id(), run->attempt, req->checkpoint().step(), req->checkpoint().blob(), now_ms());
+  });
+  if (!s.is_ok()) return to_grpc(s);
+  resp->set_step(req->checkpoint().step());
+  return grpc::Status::OK;
+}
+
+grpc::Status WorkerServiceImpl::CompleteJob(grpc::ServerContext* ctx, const v1::CompleteJobRequest* req, v1::Run* resp) {
+  if (auto a = check_role(ctx, *state_.db, {Role::kWorker}); !a.ok()) return a;
+  if (static_cast<int64_t>(req->summary_json().size()) > state_.config.limits.summary_bytes) {
+    return to_grpc(Status::resource_exhausted("limits.summary_bytes: the summary is " +
+                                              std::to_string(req->summary_json().size()) + " bytes"));
+  }
+  std::optional<int64_t> final_steps;
+  if (req->has_final_steps()) final_steps = req->final_steps();
+  auto r = state_.queue->complete(req->run_id(), req->lease_id(), req->summary_json(), final_steps);
+  if (!r.is_ok()) return to_grpc(r.status());
+  spdlog::info("event=succeeded run={} attempt={} steps={}", r->id, r->attempt, r->stored_steps);
+  to_proto(*r, resp);
+  return grpc::Status::OK;
+}
+
+grpc::Status WorkerServiceImpl::FailJob(grpc::ServerContext* ctx, const v1::FailJobRequest* req, v1::Run* resp) {
+  if (auto a = check_role(ctx, *state_.db, {Role::kWorker}); !a.ok()) return a;
+  if (req->reason().size() > 4096) return to_grpc(Status::invalid_argument("reason: must be <= 4096 characters"));
+  auto r = state_.queue->fail(req->run_id(), req->lease_id(), req->reason(), req->retryable());
+  if (!r.is_ok()) return to_grpc(r.status());
+  spdlog::info("event=attempt_ended run={} attempt={} state={} reason=\"{}\"", r->id, r->attempt,
+               run_state_name(r->state), req->reason());
+  to_proto(*r, resp);
+  return grpc::Status::OK;
+}
+
+}  // namespace seaprop::server

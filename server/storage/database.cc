@@ -1,0 +1,193 @@
+#include "server/storage/database.h"
+
+#include <chrono>
+
+namespace seaprop::server {
+namespace {
+
+Status sqlite_error(sqlite3* db, std::string_view what) {
+  return Status::internal(std::string("sqlite: ") + std::string(what) + ": " + sqlite3_errmsg(db));
+}
+
+}  // namespace
+
+int64_t now_ms() {
+  using namespace std::chrono;
+  return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
+}
+
+Statement::~Statement() { sqlite3_finalize(stmt_); }
+
+Statement& Statement::bind(int index, int64_t value) {
+  sqlite3_bind_int64(stmt_, index, value);
+  return *this;
+}
+Statement& Statement::bind(int index, double value) {
+  sqlite3_bind_double(stmt_, index, value);
+  return *this;
+}
+Statement& Statement::bind_text(int index, std::string_view value) {
+  sqlite3_bind_text(stmt_, index, value.data(), static_cast<int>(value.size()), SQLITE_TRANSIENT);
+  return *this;
+}
+Statement& Statement::bind_blob(int index, const void* data, size_t size) {
+  sqlite3_bind_blob64(stmt_, index, size == 0 ? "" : data, size, SQLITE_TRANSIENT);
+  return *this;
+}
+Statement& Statement::bind_null(int index) {
+  sqlite3_bind_null(stmt_, index);
+  return *this;
+}
+
+Result<bool> Statement::step() {
+  const int rc = sqlite3_step(stmt_);
+  if (rc == SQLITE_ROW) return true;
+  if (rc == SQLITE_DONE) return false;
+  return sqlite_error(db_, sqlite3_sql(stmt_));
+}
+
+Status Statement::run() {
+  for (;;) {
+    Result<bool> r = step();
+    if (!r.is_ok()) return r.status();
+    if (!*r) return Status::ok();
+  }
+}
+
+void Statement::reset() {
+  sqlite3_reset(stmt_);
+  sqlite3_clear_bindings(stmt_);
+}
+
+int64_t Statement::column_int(int col) const { return sqlite3_column_int64(stmt_, col); }
+double Statement::column_double(int col) const { return sqlite3_column_double(stmt_, col); }
+std::string Statement::column_text(int col) const {
+  const auto* p = sqlite3_column_text(stmt_, col);
+  return p ? std::string(reinterpret_cast<const char*>(p), sqlite3_column_bytes(stmt_, col)) : std::string();
+}
+std::string Statement::column_blob(int col) const {
+  const void* p = sqlite3_column_blob(stmt_, col);
+  return p ? std::string(static_cast<const char*>(p), sqlite3_column_bytes(stmt_, col)) : std::string();
+}
+bool Statement::column_is_null(int col) const { return sqlite3_column_type(stmt_, col) == SQLITE_NULL; }
+const void* Statement::column_blob_data(int col) const { return sqlite3_column_blob(stmt_, col); }
+size_t Statement::column_bytes(int col) const { return static_cast<size_t>(sqlite3_column_bytes(stmt_, col)); }
+
+Result<std::unique_ptr<Connection>> Connection::open(const std::string& path, bool read_only) {
+  sqlite3* db = nullptr;
+  const int flags = (read_only ? SQLITE_OPEN_READONLY : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE) |
+                    SQLITE_OPEN_NOMUTEX;
+  if (sqlite3_open_v2(path.c_str(), &db, flags, nullptr) != SQLITE_OK) {
+    Status s = Status::unavailable("cannot open database '" + path + "': " + (db ? sqlite3_errmsg(db) : "out of memory"));
+    sqlite3_close(db);
+    return s;
+  }
+  return std::unique_ptr<Connection>(new Connection(db));
+}
+
+Connection::~Connection() {
+  cache_.clear();  // finalize statements before closing
+  sqlite3_close(db_);
+}
+
+Status Connection::exec(std::string_view sql) {
+  char* err = nullptr;
+  const std::string text(sql);
+  if (sqlite3_exec(db_, text.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+    std::string msg = err ? err : sqlite3_errmsg(db_);
+    sqlite3_free(err);
+    return Status::internal("sqlite: " + msg);
+  }
+  return Status::ok();
+}
+
+Result<Statement*> Connection::prepare(const std::string& sql) {
+  auto it = cache_.find(sql);
+  if (it != cache_.end()) {
+    it->second->reset();
+    return it->second.get();
+  }
+  sqlite3_stmt* stmt = nullptr;
+  if (sqlite3_prepare_v3(db_, sql.c_str(), static_cast<int>(sql.size()), SQLITE_PREPARE_PERSISTENT, &stmt,
+                         nullptr) != SQLITE_OK) {
+    return sqlite_error(db_, "prepare '" + sql + "'");
+  }
+  auto owned = std::make_unique<Statement>(db_, stmt);
+  Statement* raw = owned.get();
+  cache_.emplace(sql, std::move(owned));
+  return raw;
+}
+
+void Connection::reset_all() {
+  for (auto& [sql, st] : cache_) st->reset();
+}
+
+int64_t Connection::last_insert_rowid() const { return sqlite3_last_insert_rowid(db_); }
+int Connection::changes() const { return sqlite3_changes(db_); }
+
+Result<std::unique_ptr<Database>> Database::open(const DatabaseOptions& options) {
+  if (options.synchronous != "FULL" && options.synchronous != "NORMAL") {
+    return Status::invalid_argument("storage.synchronous: must be FULL or NORMAL, got " + options.synchronous);
+  }
+  std::unique_ptr<Database> db(new Database(options));
+  auto writer = Connection::open(options.path, false);
+  if (!writer.is_ok()) return writer.status();
+  db->writer_ = std::move(writer).value();
+  sqlite3_busy_timeout(db->writer_->raw(), options.busy_timeout_ms);
+  Status s = db->writer_->exec("PRAGMA journal_mode=WAL; PRAGMA foreign_keys=ON; PRAGMA synchronous=" +
+                               options.synchronous + ";");
+  if (!s.is_ok()) return s;
+  for (int i = 0; i < std::max(1, options.reader_connections); ++i) {
+    auto reader = Connection::open(options.path, false);
+    if (!reader.is_ok()) return reader.status();
+    sqlite3_busy_timeout(reader.value()->raw(), options.busy_timeout_ms);
+    s = reader.value()->exec("PRAGMA foreign_keys=ON; PRAGMA query_only=1;");
+    if (!s.is_ok()) return s;
+    db->readers_.push_back(std::move(reader).value());
+  }
+  return db;
+}
+
+Status Database::write(const Work& work) {
+  std::lock_guard lock(write_mu_);
+  Status s = writer_->exec("BEGIN IMMEDIATE");
+  if (!s.is_ok()) return s;
+  s = work(*writer_);
+  writer_->reset_all();
+  if (!s.is_ok()) {
+    (void)writer_->exec("ROLLBACK");
+    return s;
+  }
+  s = writer_->exec("COMMIT");
+  if (!s.is_ok()) (void)writer_->exec("ROLLBACK");
+  return s;
+}
+
+Status Database::with_writer(const Work& work) {
+  std::lock_guard lock(write_mu_);
+  return work(*writer_);
+}
+
+Status Database::read(const Work& work) {
+  std::unique_ptr<Connection> conn;
+  {
+    std::unique_lock lock(pool_mu_);
+    pool_cv_.wait(lock, [&] { return !readers_.empty(); });
+    conn = std::move(readers_.back());
+    readers_.pop_back();
+  }
+  Status s = conn->exec("BEGIN");
+  if (s.is_ok()) {
+    s = work(*conn);
+    conn->reset_all();
+    (void)conn->exec("COMMIT");
+  }
+  {
+    std::lock_guard lock(pool_mu_);
+    readers_.push_back(std::move(conn));
+  }
+  pool_cv_.notify_one();
+  return s;
+}
+
+}  // namespace seaprop::server

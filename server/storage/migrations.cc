@@ -1,0 +1,83 @@
+#include "server/storage/migrations.h"
+
+namespace seaprop::server {
+namespace {
+
+Status ensure_version_table(Connection& c) {
+  return c.exec(
+      "CREATE TABLE IF NOT EXISTS schema_version ("
+      " version INTEGER PRIMARY KEY, name TEXT NOT NULL, applied_ms INTEGER NOT NULL)");
+}
+
+Result<int> current_version(Connection& c) {
+  auto st = c.prepare("SELECT COALESCE(MAX(version), 0) FROM schema_version");
+  if (!st.is_ok()) return st.status();
+  auto row = (*st)->step();
+  if (!row.is_ok()) return row.status();
+  return static_cast<int>((*st)->column_int(0));
+}
+
+Status apply_one(Connection& c, const Migration& m) {
+  Status s = c.exec("BEGIN IMMEDIATE");
+  if (!s.is_ok()) return s;
+  s = c.exec(m.sql);
+  if (s.is_ok()) {
+    auto st = c.prepare("INSERT INTO schema_version(version, name, applied_ms) VALUES(?, ?, ?)");
+    s = st.is_ok() ? (*st)->bind(1, int64_t{m.version}).bind_text(2, m.name).bind(3, now_ms()).run() : st.status();
+  }
+  if (s.is_ok()) s = c.exec("COMMIT");
+  if (!s.is_ok()) {
+    (void)c.exec("ROLLBACK");
+    return Status::internal("migration " + std::to_string(m.version) + " (" + m.name + ") failed: " + s.message());
+  }
+  return Status::ok();
+}
+
+}  // namespace
+
+Result<int> schema_version(Database& db) {
+  int version = 0;
+  Status s = db.with_writer([&](Connection& c) {
+    Status t = ensure_version_table(c);
+    if (!t.is_ok()) return t;
+    auto v = current_version(c);
+    if (!v.is_ok()) return v.status();
+    version = *v;
+    return Status::ok();
+  });
+  if (!s.is_ok()) return s;
+  return version;
+}
+
+Result<int> apply_migrations(Database& db, const std::vector<Migration>& migrations) {
+  for (size_t i = 1; i < migrations.size(); ++i) {
+    if (migrations[i].version <= migrations[i - 1].version) {
+      return Status::internal("migrations out of order: " + migrations[i].name + " after " + migrations[i - 1].name);
+    }
+  }
+  int version = 0;
+  Status s = db.with_writer([&](Connection& c) {
+    Status t = ensure_version_table(c);
+    if (!t.is_ok()) return t;
+    auto v = current_version(c);
+    if (!v.is_ok()) return v.status();
+    version = *v;
+    const int known = migrations.empty() ? 0 : migrations.back().version;
+    if (version > known) {
+      return Status::failed_precondition("database schema version " + std::to_string(version) +
+                                         " is newer than this server knows (" + std::to_string(known) +
+                                         "); refusing to start: upgrade the server");
+    }
+    for (const Migration& m : migrations) {
+      if (m.version <= version) continue;
+      t = apply_one(c, m);
+      if (!t.is_ok()) return t;
+      version = m.version;
+    }
+    return Status::ok();
+  });
+  if (!s.is_ok()) return s;
+  return version;
+}
+
+}  // namespace seaprop::server

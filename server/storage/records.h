@@ -1,0 +1,115 @@
+// Plain records of the server's storage layer (no protobuf service types,
+// no gRPC): what the stores read and write.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace seaprop::server {
+
+// Values equal seaprop.v1.RunState so the service layer can cast.
+enum class RunState : int { kQueued = 1, kRunning = 2, kSucceeded = 3, kFailed = 4, kCancelled = 5 };
+
+inline bool is_final(RunState s) { return s == RunState::kSucceeded || s == RunState::kFailed || s == RunState::kCancelled; }
+const char* run_state_name(RunState s);
+
+struct ChannelInfo {
+  std::string name;
+  std::string unit;
+  std::string description;
+  bool operator==(const ChannelInfo&) const = default;
+};
+
+struct RunRecord {
+  int64_t id = 0;
+  int64_t case_id = 0;
+  int64_t case_revision = 0;
+  std::string model;
+  std::vector<std::string> overrides;
+  std::map<std::string, std::string> labels;
+  int priority = 0;
+  RunState state = RunState::kQueued;
+  int attempt = 0;
+  int max_attempts = 3;
+  bool cancel_requested = false;
+  std::string error;
+  int64_t created_ms = 0;
+  int64_t started_ms = 0;   // 0 = unset
+  int64_t finished_ms = 0;  // 0 = unset
+  int64_t study_id = 0;
+  std::string study_value;
+  std::vector<ChannelInfo> channels;
+  int64_t stored_steps = 0;
+  double last_time_s = 0;
+  std::string lease_id;
+  std::string lease_owner;
+  int64_t lease_expires_ms = 0;
+  bool has_summary = false;
+  std::string engine_version;
+};
+
+// A run to insert: everything the submitter decides.
+struct NewRun {
+  int64_t case_id = 0;
+  int64_t case_revision = 0;
+  std::string model;
+  std::vector<std::string> overrides;
+  std::map<std::string, std::string> labels;
+  int priority = 0;
+  int max_attempts = 3;
+  std::string resolved_spec;  // serialized CaseSpec, validated
+  int64_t study_id = 0;
+  std::string study_value;
+};
+
+struct EventRecord {
+  int64_t run_id = 0;
+  int64_t at_ms = 0;
+  std::string kind;
+  int attempt = 0;
+  std::string message;
+};
+
+// A contiguous block of samples: rows first_step .. first_step + rows() - 1,
+// values row-major (values[i * channel_count + c]).
+struct SampleRows {
+  int64_t first_step = 0;
+  int channel_count = 0;
+  std::vector<double> times_s;
+  std::vector<double> values;
+  int64_t rows() const { return static_cast<int64_t>(times_s.size()); }
+  int64_t end_step() const { return first_step + rows(); }
+};
+
+struct CaseRecord {
+  int64_t id = 0;
+  std::string name;
+  int64_t revision = 0;
+  int64_t latest_revision = 0;
+  std::string spec;       // serialized CaseSpec
+  std::string spec_json;
+  int64_t created_ms = 0;
+  int64_t revised_ms = 0;
+};
+
+struct StudyRecord {
+  int64_t id = 0;
+  std::string name;
+  int64_t case_id = 0;
+  int64_t case_revision = 0;
+  std::string field_path;
+  int64_t created_ms = 0;
+  std::vector<int64_t> run_ids;
+  std::vector<std::string> values;
+};
+
+struct CheckpointRecord {
+  int64_t step = 0;
+  int attempt = 0;
+  std::string blob;
+};
+
+}  // namespace seaprop::server

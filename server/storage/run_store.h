@@ -1,0 +1,51 @@
+// RunStore: the runs, run_labels, studies and events tables.
+//
+// Free functions on a Connection so that callers compose them into one
+// transaction (Database::write / Database::read). They know nothing of gRPC.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "server/storage/database.h"
+#include "server/storage/records.h"
+
+namespace seaprop::server {
+
+// Columns every run query selects, in the order read_run_row() expects.
+extern const char* const kRunColumns;
+RunRecord read_run_row(const Statement& st);
+
+// Inserts a QUEUED run, its labels and a "submitted" event; returns its id.
+Result<int64_t> insert_run(Connection& c, const NewRun& run, int64_t now);
+// NOT_FOUND naming the run when absent.
+Result<RunRecord> load_run(Connection& c, int64_t run_id);
+// The resolved CaseSpec bytes of a run.
+Result<std::string> load_run_spec(Connection& c, int64_t run_id);
+Result<std::string> load_summary(Connection& c, int64_t run_id);
+
+struct RunFilter {
+  int64_t case_id = 0;
+  std::optional<RunState> state;
+  std::string model;
+  std::vector<std::pair<std::string, std::string>> labels;
+  int64_t created_after_ms = 0;    // inclusive; 0 = none
+  int64_t created_before_ms = 0;   // exclusive; 0 = none
+  int64_t study_id = 0;
+  int64_t before_id = 0;           // paging: ids < before_id; 0 = none
+  int limit = 50;
+};
+// Newest first.
+Result<std::vector<RunRecord>> list_runs(Connection& c, const RunFilter& filter);
+
+Status add_event(Connection& c, const EventRecord& event);
+Result<std::vector<EventRecord>> list_events(Connection& c, int64_t run_id);
+
+Result<int64_t> insert_study(Connection& c, const StudyRecord& study);
+Result<StudyRecord> load_study(Connection& c, int64_t study_id);
+
+std::string channels_to_json(const std::vector<ChannelInfo>& channels);
+std::vector<ChannelInfo> channels_from_json(const std::string& json);
+
+}  // namespace seaprop::server

@@ -1,0 +1,170 @@
+#include "server/storage/sample_store.h"
+
+#include <bit>
+#include <cstring>
+
+#include "server/storage/run_store.h"
+
+namespace seaprop::server {
+
+static_assert(std::endian::native == std::endian::little, "chunk blobs are little-endian doubles");
+
+double chunk_double(const unsigned char* base, int64_t index) {
+  double v;
+  std::memcpy(&v, base + index * 8, sizeof v);
+  return v;
+}
+
+namespace {
+
+struct RunCursor {
+  int64_t stored_steps;
+  int channel_count;
+};
+
+Result<RunCursor> run_cursor(Connection& c, int64_t run_id) {
+  auto st = c.prepare("SELECT stored_steps, channels FROM runs WHERE id = ?");
+  if (!st.is_ok()) return st.status();
+  auto row = (*st)->bind(1, run_id).step();
+  if (!row.is_ok()) return row.status();
+  if (!*row) return Status::not_found("run " + std::to_string(run_id) + " not found");
+  return RunCursor{(*st)->column_int(0), static_cast<int>(channels_from_json((*st)->column_text(1)).size())};
+}
+
+}  // namespace
+
+Status set_channels(Connection& c, int64_t run_id, const std::vector<ChannelInfo>& channels) {
+  auto st = c.prepare("SELECT channels FROM runs WHERE id = ?");
+  if (!st.is_ok()) return st.status();
+  auto row = (*st)->bind(1, run_id).step();
+  if (!row.is_ok()) return row.status();
+  if (!*row) return Status::not_found("run " + std::to_string(run_id) + " not found");
+  const std::vector<ChannelInfo> stored = channels_from_json((*st)->column_text(0));
+  if (!stored.empty()) {
+    if (stored == channels) return Status::ok();
+    return Status::failed_precondition("channels: must equal the run's stored channel list (" +
+                                       std::to_string(stored.size()) + " channels, first '" + stored[0].name + "')");
+  }
+  auto up = c.prepare("UPDATE runs SET channels = ? WHERE id = ?");
+  if (!up.is_ok()) return up.status();
+  return (*up)->bind_text(1, channels_to_json(channels)).bind(2, run_id).run();
+}
+
+Result<AppendResult> append_samples(Connection& c, int64_t run_id, const SampleRows& rows) {
+  auto cur = run_cursor(c, run_id);
+  if (!cur.is_ok()) return cur.status();
+  if (cur->channel_count == 0) return Status::failed_precondition("channels: the run has no channel list yet; send it first");
+  if (rows.channel_count != cur->channel_count) {
+    return Status::invalid_argument("channel_count: must equal the run's " + std::to_string(cur->channel_count) +
+                                    " channels, got " + std::to_string(rows.channel_count));
+  }
+  if (rows.first_step > cur->stored_steps) {
+    return Status::failed_precondition("first_step: gap, expected step " + std::to_string(cur->stored_steps) +
+                                       ", got " + std::to_string(rows.first_step));
+  }
+  AppendResult out;
+  const int64_t skip = std::min(rows.rows(), cur->stored_steps - rows.first_step);
+  out.duplicate_rows = skip;
+  out.accepted_rows = rows.rows() - skip;
+  out.stored_steps = cur->stored_steps + out.accepted_rows;
+  if (out.accepted_rows == 0) return out;
+
+  const int n = rows.channel_count;
+  SampleRows& nr = out.new_rows;
+  nr.first_step = cur->stored_steps;
+  nr.channel_count = n;
+  nr.times_s.assign(rows.times_s.begin() + skip, rows.times_s.end());
+  nr.values.assign(rows.values.begin() + skip * n, rows.values.end());
+  std::string blob(8 * (nr.times_s.size() + nr.values.size()), '\0');
+  std::memcpy(blob.data(), nr.times_s.data(), 8 * nr.times_s.size());
+  std::memcpy(blob.data() + 8 * nr.times_s.size(), nr.values.data(), 8 * nr.values.size());
+
+  auto ins = c.prepare(
+      "INSERT INTO sample_chunks(run_id, first_step, last_step, t_first_s, t_last_s, channel_count, data) "
+      "VALUES(?, ?, ?, ?, ?, ?, ?)");
+  if (!ins.is_ok()) return ins.status();
+  Status s = (*ins)->bind(1, run_id).bind(2, nr.first_step).bind(3, nr.end_step() - 1).bind(4, nr.times_s.front())
+                 .bind(5, nr.times_s.back()).bind(6, int64_t{n}).bind_blob(7, blob.data(), blob.size()).run();
+  if (!s.is_ok()) return s;
+  auto up = c.prepare("UPDATE runs SET stored_steps = ?, last_time_s = ? WHERE id = ?");
+  if (!up.is_ok()) return up.status();
+  s = (*up)->bind(1, out.stored_steps).bind(2, nr.times_s.back()).bind(3, run_id).run();
+  if (!s.is_ok()) return s;
+  return out;
+}
+
+Result<SampleRows> read_samples(Connection& c, int64_t run_id, int64_t from_step, int64_t max_rows) {
+  auto st = c.prepare(
+      "SELECT first_step, last_step, channel_count, data FROM sample_chunks "
+      "WHERE run_id = ? AND last_step >= ? ORDER BY first_step");
+  if (!st.is_ok()) return st.status();
+  (*st)->bind(1, run_id).bind(2, from_step);
+  SampleRows out;
+  out.first_step = from_step;
+  while (out.rows() < max_rows) {
+    auto row = (*st)->step();
+    if (!row.is_ok()) return row.status();
+    if (!*row) break;
+    const Statement& s = **st;
+    const int64_t first = s.column_int(0), rows = s.column_int(1) - first + 1;
+    const int n = static_cast<int>(s.column_int(2));
+    const auto* data = static_cast<const unsigned char*>(s.column_blob_data(3));
+    out.channel_count = n;
+    const int64_t begin = std::max<int64_t>(0, from_step - first);
+    const int64_t end = std::min(rows, begin + (max_rows - out.rows()));
+    for (int64_t i = begin; i < end; ++i) out.times_s.push_back(chunk_double(data, i));
+    const size_t old = out.values.size();
+    out.values.resize(old + static_cast<size_t>((end - begin) * n));
+    std::memcpy(out.values.data() + old, data + 8 * (rows + begin * n), static_cast<size_t>(8 * (end - begin) * n));
+  }
+  (*st)->reset();
+  return out;
+}
+
+Status visit_chunks(Connection& c, int64_t run_id, double t_start, double t_end,
+                    const std::function<void(const ChunkView&)>& visitor) {
+  auto st = c.prepare(
+      "SELECT first_step, last_step, channel_count, data FROM sample_chunks "
+      "WHERE run_id = ? AND t_last_s >= ? AND t_first_s <= ? ORDER BY first_step");
+  if (!st.is_ok()) return st.status();
+  (*st)->bind(1, run_id).bind(2, t_start).bind(3, t_end);
+  for (;;) {
+    auto row = (*st)->step();
+    if (!row.is_ok()) return row.status();
+    if (!*row) break;
+    const Statement& s = **st;
+    ChunkView v{};
+    v.first_step = s.column_int(0);
+    v.rows = s.column_int(1) - v.first_step + 1;
+    v.channel_count = static_cast<int>(s.column_int(2));
+    v.raw = static_cast<const unsigned char*>(s.column_blob_data(3));
+    if (s.column_bytes(3) != static_cast<size_t>(8 * v.rows * (1 + v.channel_count))) {
+      return Status::data_loss("sample chunk of run " + std::to_string(run_id) + " at step " +
+                               std::to_string(v.first_step) + " has a wrong size");
+    }
+    visitor(v);
+  }
+  (*st)->reset();
+  return Status::ok();
+}
+
+Status save_checkpoint(Connection& c, int64_t run_id, int attempt, int64_t step, const std::string& blob, int64_t now) {
+  auto st = c.prepare(
+      "INSERT INTO checkpoints(run_id, step, attempt, blob, created_ms) VALUES(?, ?, ?, ?, ?) "
+      "ON CONFLICT(run_id) DO UPDATE SET step = excluded.step, attempt = excluded.attempt, blob = excluded.blob, "
+      "created_ms = excluded.created_ms");
+  if (!st.is_ok()) return st.status();
+  return (*st)->bind(1, run_id).bind(2, step).bind(3, int64_t{attempt}).bind_blob(4, blob.data(), blob.size()).bind(5, now).run();
+}
+
+Result<std::optional<CheckpointRecord>> load_checkpoint(Connection& c, int64_t run_id) {
+  auto st = c.prepare("SELECT step, attempt, blob FROM checkpoints WHERE run_id = ?");
+  if (!st.is_ok()) return st.status();
+  auto row = (*st)->bind(1, run_id).step();
+  if (!row.is_ok()) return row.status();
+  if (!*row) return std::optional<CheckpointRecord>();
+  return std::optional<CheckpointRecord>(
+      CheckpointRecord{(*st)->column_int(0), static_cast<int>((*st)->column_int(1)), (*st)->column_blob(2)});
+}
+
+}  // namespace seaprop::server

@@ -1,0 +1,62 @@
+// SampleStore: a run's time series as chunked blobs.
+//
+// Layout (decided with bench/server_ingest_bench.cc): one sample_chunks row
+// per ingested batch holding steps first_step..last_step contiguously; the
+// blob is the rows' times then their values (row-major), all little-endian
+// IEEE doubles. A row per sample would cost one B-tree insert per sample
+// (20 channels -> 21 columns); a chunk costs one insert per batch.
+//
+// Ingestion is idempotent on (run, step): runs.stored_steps is the next
+// expected step; rows below it are dropped as duplicates (a retried batch, a
+// resumed attempt re-sending from its checkpoint), and a batch starting above
+// it is refused with FAILED_PRECONDITION naming the expected step.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "server/storage/database.h"
+#include "server/storage/records.h"
+
+namespace seaprop::server {
+
+struct AppendResult {
+  int64_t accepted_rows = 0;
+  int64_t duplicate_rows = 0;
+  int64_t stored_steps = 0;   // after the append
+  SampleRows new_rows;        // the rows actually stored (for fan-out); empty when none
+};
+
+// Appends `rows` to run `run_id` (caller's write transaction). The run's
+// channel list must already be set (channel_count must match it).
+Result<AppendResult> append_samples(Connection& c, int64_t run_id, const SampleRows& rows);
+
+// Sets the run's channel list when it has none; when it has one, `channels`
+// must equal it (FAILED_PRECONDITION otherwise).
+Status set_channels(Connection& c, int64_t run_id, const std::vector<ChannelInfo>& channels);
+
+// Up to max_rows rows from from_step on (fewer at the end of the stored data).
+Result<SampleRows> read_samples(Connection& c, int64_t run_id, int64_t from_step, int64_t max_rows);
+
+// One chunk as read from storage; data points into SQLite's buffer and is
+// valid only during the visitor call.
+struct ChunkView {
+  int64_t first_step;
+  int64_t rows;
+  int channel_count;
+  const double* times_s;   // rows values (may be unaligned: read with memcpy)
+  const double* values;    // rows * channel_count values
+  const unsigned char* raw;
+};
+// Visits, in step order, the chunks whose time span overlaps [t_start, t_end].
+Status visit_chunks(Connection& c, int64_t run_id, double t_start, double t_end,
+                    const std::function<void(const ChunkView&)>& visitor);
+
+// Little-endian double at index i of a chunk blob region (alignment-safe).
+double chunk_double(const unsigned char* base, int64_t index);
+
+Status save_checkpoint(Connection& c, int64_t run_id, int attempt, int64_t step, const std::string& blob, int64_t now);
+// nullopt when the run has no checkpoint.
+Result<std::optional<CheckpointRecord>> load_checkpoint(Connection& c, int64_t run_id);
+
+}  // namespace seaprop::server
