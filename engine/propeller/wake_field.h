@@ -40,7 +40,7 @@ class NominalWakeField {
   std::vector<double> harmonics_;
   double radial_decay_ = 0;
   std::vector<double> table_r_, table_theta_rad_, table_w_;
-  double scale_ = 1.0;
+  double scale_ = 0.0;  // unscaled: no wake until scale_to_mean()
 };
 
 }  // namespace seaprop

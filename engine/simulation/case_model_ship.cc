@@ -94,7 +94,8 @@ Status build_resistance(const v1::CaseSpec& spec, CaseModel& model) {
                        t.has_water_density_kgpm3() ? t.water_density_kgpm3() : model.fluid.water_density_kgpm3,
                        t.has_kinematic_viscosity_m2ps() ? t.kinematic_viscosity_m2ps() : model.fluid.kinematic_viscosity_m2ps};
       scaling.options.form_factor_k = t.form_factor();
-      scaling.options.transverse_area_m2 = h.superstructure().frontal_area_m2();
+      // No CAA: the superstructure's air resistance is modelled on its own.
+      scaling.options.transverse_area_m2 = 0.0;
       table.scaling = scaling;
     }
     auto r = ResistanceTable::create(std::move(table));
