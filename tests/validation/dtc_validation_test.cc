@@ -1,0 +1,100 @@
+// Validation: the DTC model at 1:63.65 (THESIS_CASES.md B) with the inputs
+// documented in examples/dtc_calm.yaml. Prints quantity, reference (value
+// and source), engine value and difference.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "engine/resistance/ittc.h"
+#include "tests/support/test_cases.h"
+
+namespace seaprop {
+namespace {
+
+using testing::CsvCollector;
+using testing::load_example;
+using testing::make_simulation;
+using testing::run_to_end;
+
+nlohmann::json run_summary(const v1::CaseSpec& spec) {
+  auto sim = make_simulation(spec);
+  CsvCollector sink;
+  run_to_end(*sim, sink);
+  return nlohmann::json::parse(*sim->summary_json());
+}
+
+void print_row(const char* quantity, double reference, const char* source, double engine) {
+  std::printf("  %-26s %10.4f  %-34s %10.4f  %+7.2f %%\n", quantity, reference, source, engine,
+              100.0 * (engine - reference) / reference);
+}
+
+// Thesis Table 11: measured T = 14.126 N, Q = 0.323 N·m; the thesis's CFD
+// (CSM and AD, coarse and fine) was within 6 %, and so must the engine be.
+TEST(DtcValidation, CalmWaterThrustAndTorqueWithinSixPercentOfTheExperiment) {
+  const auto s = run_summary(load_example("dtc_calm.yaml"));
+  const double thrust = s["channels"]["thrust"]["mean"], torque = s["channels"]["torque"]["mean"];
+  std::printf("\nDTC 1:63.65, calm water, Fn 0.139, n = 11.5 rev/s (AD model)\n");
+  std::printf("  %-26s %10s  %-34s %10s  %8s\n", "quantity", "reference", "source", "engine", "diff");
+  print_row("thrust T, N", 14.126, "experiment, thesis Table 11", thrust);
+  print_row("thrust T, N", 14.116, "thesis AD fine, Table 11", thrust);
+  print_row("torque Q, N m", 0.323, "experiment, thesis Table 11", torque);
+  print_row("torque Q, N m", 0.3073, "thesis AD fine, Table 11", torque);
+  print_row("R with propeller, N", 14.043, "thesis AD fine, Table 11", double(s["propulsive_factors"]["resistance_with_propeller_N"]));
+  print_row("KT", 0.27838, "14.126 / (rho n^2 D^4)", double(s["channels"]["KT"]["mean"]));
+  EXPECT_NEAR(thrust / 14.126, 1.0, 0.06);
+  EXPECT_NEAR(torque / 0.323, 1.0, 0.06);
+  // The AD reads the open-water curve: its eta_R is exactly 1.
+  EXPECT_NEAR(double(s["propulsive_factors"]["etaR"]), 1.0, 1e-12);
+  std::printf(
+      "  note: the resistance with the propeller is low because the benchmark's resistance table starts at Fn 0.174\n"
+      "  and is extrapolated down to Fn 0.139 at constant CT; T and Q do not depend on it (fixed n and speed).\n");
+}
+
+// Sensitivity to the wake rule: scaling the benchmark's wT from 1:59.407 to
+// 1:63.65 by ITTC-78 (Reynolds numbers of each model at its own speed)
+// raises it; the test reports what that alternative rule would give.
+TEST(DtcValidation, WakeScalingAlternativeIsReported) {
+  // Benchmark propulsion test at vM 1.335 m/s: wT 0.264, t 0.081, Re 7.319e6.
+  const double v = 0.139 * std::sqrt(9.81 * 5.577);
+  const double cf_benchmark = *friction_coefficient_ittc57(7.319e6);
+  const double cf_thesis = *friction_coefficient_ittc57(v * 5.577 / 1.090e-6);
+  const double scaled = *scale_wake_ittc78(0.264, 0.081, 0.094, cf_benchmark, cf_thesis, 0.0);
+  const auto s = run_summary(load_example("dtc_calm.yaml", {"hull.interaction.wake_fraction=" + std::to_string(scaled)}));
+  const double thrust = s["channels"]["thrust"]["mean"], torque = s["channels"]["torque"]["mean"];
+  std::printf("\nDTC calm water with the ITTC-78-scaled wake wT = %.4f instead of 0.264 (not the example's rule)\n", scaled);
+  print_row("thrust T, N", 14.126, "experiment, thesis Table 11", thrust);
+  print_row("torque Q, N m", 0.323, "experiment, thesis Table 11", torque);
+  EXPECT_GT(scaled, 0.264);  // lower Reynolds number, thicker boundary layer
+  EXPECT_GT(thrust, 14.126);
+}
+
+// Thesis Table 10 cases by λ/Lpp and H, surge fixed as in the thesis's CFD.
+// The thesis states the means and first harmonics only as ranges read from
+// its Figures 41-42 (THESIS_CASES.md B2-B4): printed here, compared in the
+// blade-resolved validation report; asserted only for physical sense.
+TEST(DtcValidation, RegularWaveCasesArePrintedWithTheirFirstHarmonics) {
+  std::printf("\nDTC regular head waves, AD model, surge fixed\n");
+  std::printf("  %-6s %-8s %-8s %-10s %-10s %-12s %-12s\n", "case", "lam/Lpp", "H, m", "mean KT", "mean KQ", "KT 1st harm", "KQ 1st harm");
+  double previous_harmonic = 0;
+  for (int c = 1; c <= 3; ++c) {
+    const auto s = run_summary(load_example("dtc_waves_case" + std::to_string(c) + ".yaml"));
+    const auto& kt = s["channels"]["KT"];
+    const auto& kq = s["channels"]["KQ"];
+    std::printf("  %-6d %-8.3f %-8.3f %-10.4f %-10.5f %-12.4f %-12.5f\n", c, double(s["environment"]["wavelength_over_lpp"]),
+                double(s["environment"]["height_m"]), double(kt["mean"]), double(kq["mean"]),
+                double(kt["first_harmonic"]["amplitude"]), double(kq["first_harmonic"]["amplitude"]));
+    // Linear inflow fluctuation around a quasi-steady propeller: the mean
+    // stays near the calm value and the harmonic grows with wave height.
+    EXPECT_NEAR(double(kt["mean"]) / 0.2903, 1.0, 0.02);
+    EXPECT_GT(double(kt["first_harmonic"]["amplitude"]), previous_harmonic);
+    previous_harmonic = kt["first_harmonic"]["amplitude"];
+  }
+  std::printf(
+      "  thesis (Figures 41-42): mean KT CSM 0.30-0.32, AD 0.29-0.30, experiment 0.27 -> 0.35; KT first harmonic\n"
+      "  0.004-0.042. The engine holds heave and pitch and has no hull shielding of the orbital velocity, so its\n"
+      "  short-wave harmonics are larger than the CFD's; its mean stays at the calm value (no speed loss, surge fixed).\n");
+}
+
+}  // namespace
+}  // namespace seaprop
