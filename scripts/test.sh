@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# Installs the dependencies, builds seaprop and runs every test (unit,
+# validation, integration). This is the README's test command; CI runs it.
+#   scripts/test.sh              # build/ (RelWithDebInfo) + ctest
+#   SEAPROP_SANITIZE=1 scripts/test.sh   # build-asan/ with ASan + UBSan
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash deploy/install-deps.sh
+build_dir=build
+extra=()
+if [ "${SEAPROP_SANITIZE:-0}" = 1 ]; then
+  build_dir=build-asan
+  extra=(-DSEAPROP_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug)
+fi
+cmake -S . -B "$build_dir" "${extra[@]}" >/dev/null
+cmake --build "$build_dir" -j2
+ctest --test-dir "$build_dir" --output-on-failure -j2 ${SEAPROP_TEST_LABEL:+-L "$SEAPROP_TEST_LABEL"}
