@@ -36,7 +36,6 @@ include_directories(${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 
 add_subdirectory(proto)
 add_subdirectory(engine)
-add_subdirectory(cli)
 if(SEAPROP_BUILD_SERVICE)
   add_subdirectory(server)
   if(EXISTS ${CMAKE_SOURCE_DIR}/worker/CMakeLists.txt)
@@ -46,6 +45,8 @@ if(SEAPROP_BUILD_SERVICE)
     add_subdirectory(client)
   endif()
 endif()
+# After client/: the CLI links seaprop_client when it exists.
+add_subdirectory(cli)
 add_subdirectory(bench)
 
 enable_testing()
