@@ -1,6 +1,8 @@
 # Benchmarks: executables that print their figures; not part of ctest.
 # Run them with bench/run (builds in Release and prints each figure with its command).
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+# Server benchmarks (server_*_bench.cc) need the service; see the end.
+list(FILTER bench_sources EXCLUDE REGEX "/server_[^/]*_bench\\.cc$")
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -8,3 +10,12 @@ foreach(src ${bench_sources})
   target_compile_definitions(${name} PRIVATE
     SEAPROP_SHARED_DIR="${SEAPROP_SHARED_DIR}" SEAPROP_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()
+
+if(SEAPROP_BUILD_SERVICE)
+  file(GLOB server_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/server_*_bench.cc)
+  foreach(src ${server_bench_sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE seaprop_server_lib)
+  endforeach()
+endif()

@@ -1,0 +1,81 @@
+// GetSeries at storage level: a 1 000 000-sample run with 20 channels
+// decimated to 2 000 points (min/max per bucket) for one and all channels.
+//
+//   ./build-server/bench/server_series_bench [samples] [max_points]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include "server/series/series_query.h"
+#include "server/storage/case_store.h"
+#include "server/storage/migrations.h"
+#include "server/storage/run_store.h"
+#include "server/storage/sample_store.h"
+
+using namespace seaprop;
+using namespace seaprop::server;
+
+int main(int argc, char** argv) {
+  const int64_t total = argc > 1 ? std::atoll(argv[1]) : 1'000'000;
+  const int points = argc > 2 ? std::atoi(argv[2]) : 2000;
+  constexpr int kChannels = 20, kBatch = 1000;
+  const std::string dir = "/tmp/seaprop_series_bench";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  DatabaseOptions o;
+  o.path = dir + "/bench.db";
+  o.synchronous = "NORMAL";  // loading speed only; the query is what is timed
+  auto db = std::move(Database::open(o)).value();
+  (void)apply_migrations(*db, builtin_migrations());
+  int64_t run = 0;
+  (void)db->write([&](Connection& c) {
+    auto cs = create_case(c, "bench", "spec", "{}", 1);
+    NewRun r;
+    r.case_id = cs->id;
+    r.case_revision = 1;
+    r.model = "ad";
+    r.resolved_spec = "spec";
+    run = *insert_run(c, r, 1);
+    std::vector<ChannelInfo> ch;
+    for (int i = 0; i < kChannels; ++i) ch.push_back({"ch" + std::to_string(i), "-", ""});
+    return set_channels(c, run, ch);
+  });
+  for (int64_t s = 0; s < total; s += kBatch) {
+    SampleRows b;
+    b.first_step = s;
+    b.channel_count = kChannels;
+    for (int i = 0; i < kBatch; ++i) {
+      b.times_s.push_back(1e-3 * static_cast<double>(s + i));
+      for (int c = 0; c < kChannels; ++c) b.values.push_back(std::sin(1e-3 * static_cast<double>(s + i) * (c + 1)));
+    }
+    (void)db->write([&](Connection& c) { return append_samples(c, run, b).status(); });
+  }
+  std::printf("command: %s %lld %d\n", argv[0], static_cast<long long>(total), points);
+  for (const bool all_channels : {false, true}) {
+    SeriesQuery q;
+    q.run_id = run;
+    if (!all_channels) q.channels = {0};
+    q.max_points = points;
+    double best_ms = 1e300;
+    size_t rows = 0;
+    for (int rep = 0; rep < 5; ++rep) {
+      const auto t0 = std::chrono::steady_clock::now();
+      SeriesResult res;
+      (void)db->read([&](Connection& c) {
+        auto r = query_series(c, q, kChannels);
+        if (!r.is_ok()) return r.status();
+        res = std::move(r).value();
+        return Status::ok();
+      });
+      best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      rows = res.times_s.size();
+    }
+    std::printf("GetSeries %lld samples -> %zu points, %s: %.1f ms (best of 5)\n", static_cast<long long>(total), rows,
+                all_channels ? "all 20 channels" : "1 channel", best_ms);
+  }
+  db.reset();
+  std::filesystem::remove_all(dir);
+  return 0;
+}

@@ -1,0 +1,147 @@
+#include <gtest/gtest.h>
+
+#include <mutex>
+#include <thread>
+
+#include "server/fanout/sample_fanout.h"
+
+namespace seaprop::server {
+namespace {
+
+// An in-memory "database" of one run: commit() stores, then the test
+// publishes (the server's order: commit, acknowledge, fan out).
+class FakeSource : public SampleSource {
+ public:
+  Result<SampleRows> read(int64_t, int64_t from_step, int64_t max_rows) override {
+    std::lock_guard lock(mu_);
+    SampleRows out;
+    out.first_step = from_step;
+    out.channel_count = 1;
+    for (int64_t s = from_step; s < static_cast<int64_t>(values_.size()) && out.rows() < max_rows; ++s) {
+      out.times_s.push_back(static_cast<double>(s));
+      out.values.push_back(values_[s]);
+    }
+    ++reads_;
+    return out;
+  }
+  Result<bool> is_final(int64_t) override {
+    std::lock_guard lock(mu_);
+    return final_;
+  }
+  std::shared_ptr<const SampleRows> commit(int64_t n) {
+    std::lock_guard lock(mu_);
+    auto rows = std::make_shared<SampleRows>();
+    rows->first_step = static_cast<int64_t>(values_.size());
+    rows->channel_count = 1;
+    for (int64_t i = 0; i < n; ++i) {
+      const auto s = static_cast<int64_t>(values_.size());
+      values_.push_back(static_cast<double>(s) * 10.0);
+      rows->times_s.push_back(static_cast<double>(s));
+      rows->values.push_back(static_cast<double>(s) * 10.0);
+    }
+    return rows;
+  }
+  void finish() {
+    std::lock_guard lock(mu_);
+    final_ = true;
+  }
+  int reads() {
+    std::lock_guard lock(mu_);
+    return reads_;
+  }
+
+ private:
+  std::mutex mu_;
+  std::vector<double> values_;
+  bool final_ = false;
+  int reads_ = 0;
+};
+
+constexpr int64_t kRun = 7;
+
+// Reads the watcher to its final item; returns every step seen, in order.
+std::vector<int64_t> drain(Watcher& w) {
+  std::vector<int64_t> steps;
+  for (;;) {
+    auto item = w.next(std::chrono::seconds(10));
+    EXPECT_TRUE(item.is_ok());
+    if (!item.is_ok() || item->kind == WatchItem::Kind::kTimeout) {
+      ADD_FAILURE() << "watcher timed out";
+      return steps;
+    }
+    if (item->kind == WatchItem::Kind::kFinal) return steps;
+    if (item->kind != WatchItem::Kind::kSamples) continue;
+    for (int64_t i = 0; i < item->rows->rows(); ++i) {
+      const int64_t step = item->rows->first_step + i;
+      EXPECT_EQ(item->rows->values[i], static_cast<double>(step) * 10.0);
+      steps.push_back(step);
+    }
+  }
+}
+
+void expect_each_step_once(const std::vector<int64_t>& steps, int64_t from, int64_t end) {
+  ASSERT_EQ(static_cast<int64_t>(steps.size()), end - from);
+  for (size_t i = 0; i < steps.size(); ++i) ASSERT_EQ(steps[i], from + static_cast<int64_t>(i));
+}
+
+TEST(SampleFanout, ReplayThenLiveHasNoGapAndNoDuplicate) {
+  FakeSource src;
+  SampleFanout fanout(src, FanoutOptions{1000, 64, 8});
+  fanout.publish(kRun, src.commit(250));  // before anyone watches
+  auto w = fanout.subscribe(kRun, 30);
+  ASSERT_TRUE(w.is_ok());
+  // Ingestion continues while the watcher replays: commits land both in the
+  // source and in the live buffer; the watcher must merge them exactly.
+  std::thread producer([&] {
+    for (int i = 0; i < 100; ++i) fanout.publish(kRun, src.commit(7));
+    src.finish();
+    fanout.publish_final(kRun);
+  });
+  const std::vector<int64_t> steps = drain(**w);
+  producer.join();
+  expect_each_step_once(steps, 30, 250 + 700);
+}
+
+TEST(SampleFanout, SlowWatcherFallsBackToStorageAndCatchesUpWithoutBlockingIngestion) {
+  FakeSource src;
+  // A live buffer of 50 rows: a watcher that does not read overflows it.
+  SampleFanout fanout(src, FanoutOptions{50, 16, 8});
+  auto w = fanout.subscribe(kRun, 0);
+  ASSERT_TRUE(w.is_ok());
+  // Publishing never waits for the watcher, even though it reads nothing.
+  for (int i = 0; i < 200; ++i) fanout.publish(kRun, src.commit(10));
+  EXPECT_GE((*w)->lag_count(), 1);
+  std::thread producer([&] {
+    for (int i = 0; i < 50; ++i) fanout.publish(kRun, src.commit(3));
+    src.finish();
+    fanout.publish_final(kRun);
+  });
+  const std::vector<int64_t> steps = drain(**w);
+  producer.join();
+  expect_each_step_once(steps, 0, 2000 + 150);
+  EXPECT_GT(src.reads(), 1);
+}
+
+TEST(SampleFanout, WatcherOfAFinishedRunGetsStoredSamplesThenFinal) {
+  FakeSource src;
+  SampleFanout fanout(src, FanoutOptions{});
+  src.commit(40);
+  src.finish();
+  auto w = fanout.subscribe(kRun, 25);  // a resumed watcher: from its last step + 1
+  ASSERT_TRUE(w.is_ok());
+  expect_each_step_once(drain(**w), 25, 40);
+}
+
+TEST(SampleFanout, WatchersPerRunAreBounded) {
+  FakeSource src;
+  SampleFanout fanout(src, FanoutOptions{100, 64, 2});
+  auto a = fanout.subscribe(kRun, 0), b = fanout.subscribe(kRun, 0);
+  ASSERT_TRUE(a.is_ok() && b.is_ok());
+  auto c = fanout.subscribe(kRun, 0);
+  EXPECT_EQ(c.status().code(), StatusCode::kResourceExhausted);
+  a.value().reset();
+  EXPECT_TRUE(fanout.subscribe(kRun, 0).is_ok());
+}
+
+}  // namespace
+}  // namespace seaprop::server

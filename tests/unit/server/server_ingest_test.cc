@@ -1,0 +1,115 @@
+#include <gtest/gtest.h>
+
+#include "server/storage/sample_store.h"
+#include "server_test_db.h"
+
+namespace seaprop::server {
+namespace {
+
+// Rows [first, first + n) of a deterministic 2-channel series: t = 0.1 step,
+// channel 0 = step, channel 1 = -step.
+SampleRows rows_of(int64_t first, int64_t n) {
+  SampleRows r;
+  r.first_step = first;
+  r.channel_count = 2;
+  for (int64_t s = first; s < first + n; ++s) {
+    r.times_s.push_back(0.1 * static_cast<double>(s));
+    r.values.push_back(static_cast<double>(s));
+    r.values.push_back(-static_cast<double>(s));
+  }
+  return r;
+}
+
+class Ingestion : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    run_ = t_.make_run(t_.make_case());
+    ASSERT_TRUE(t_.db().write([&](Connection& c) {
+      return set_channels(c, run_, {{"a", "N", ""}, {"b", "N", ""}});
+    }).is_ok());
+  }
+  Result<AppendResult> append(const SampleRows& rows) {
+    AppendResult out;
+    Status s = t_.db().write([&](Connection& c) {
+      auto r = append_samples(c, run_, rows);
+      if (!r.is_ok()) return r.status();
+      out = std::move(r).value();
+      return Status::ok();
+    });
+    if (!s.is_ok()) return s;
+    return out;
+  }
+  SampleRows all() {
+    SampleRows out;
+    EXPECT_TRUE(t_.db().read([&](Connection& c) {
+      auto r = read_samples(c, run_, 0, 1'000'000);
+      if (!r.is_ok()) return r.status();
+      out = std::move(r).value();
+      return Status::ok();
+    }).is_ok());
+    return out;
+  }
+  testing::TempDatabase t_;
+  int64_t run_ = 0;
+};
+
+TEST_F(Ingestion, DuplicateBatchIsDroppedWhole) {
+  ASSERT_TRUE(append(rows_of(0, 100)).is_ok());
+  auto again = append(rows_of(0, 100));
+  ASSERT_TRUE(again.is_ok());
+  EXPECT_EQ(again->accepted_rows, 0);
+  EXPECT_EQ(again->duplicate_rows, 100);
+  EXPECT_EQ(again->stored_steps, 100);
+  EXPECT_EQ(all().rows(), 100);
+}
+
+TEST_F(Ingestion, OverlappingResumeStoresEachStepOnce) {
+  ASSERT_TRUE(append(rows_of(0, 100)).is_ok());
+  // A resumed attempt re-sends from its checkpoint at step 60.
+  auto resumed = append(rows_of(60, 80));
+  ASSERT_TRUE(resumed.is_ok());
+  EXPECT_EQ(resumed->duplicate_rows, 40);
+  EXPECT_EQ(resumed->accepted_rows, 40);
+  EXPECT_EQ(resumed->new_rows.first_step, 100);
+  const SampleRows got = all();
+  ASSERT_EQ(got.rows(), 140);
+  for (int64_t s = 0; s < 140; ++s) {
+    EXPECT_EQ(got.values[2 * s], static_cast<double>(s));
+    EXPECT_EQ(got.values[2 * s + 1], -static_cast<double>(s));
+  }
+  EXPECT_EQ(t_.run(run_).stored_steps, 140);
+}
+
+TEST_F(Ingestion, GapIsRefusedNamingTheExpectedStepAndStoresNothing) {
+  ASSERT_TRUE(append(rows_of(0, 10)).is_ok());
+  auto gap = append(rows_of(11, 5));
+  ASSERT_FALSE(gap.is_ok());
+  EXPECT_EQ(gap.status().code(), StatusCode::kFailedPrecondition);
+  EXPECT_NE(gap.status().message().find("expected step 10"), std::string::npos) << gap.status().message();
+  EXPECT_EQ(all().rows(), 10);
+}
+
+TEST_F(Ingestion, WrongChannelCountIsRefused) {
+  SampleRows r = rows_of(0, 3);
+  r.channel_count = 3;
+  EXPECT_EQ(append(r).status().code(), StatusCode::kInvalidArgument);
+}
+
+TEST_F(Ingestion, ReadFromAStepInsideAChunk) {
+  ASSERT_TRUE(append(rows_of(0, 50)).is_ok());
+  ASSERT_TRUE(append(rows_of(50, 50)).is_ok());
+  SampleRows part;
+  ASSERT_TRUE(t_.db().read([&](Connection& c) {
+    auto r = read_samples(c, run_, 45, 10);
+    if (!r.is_ok()) return r.status();
+    part = std::move(r).value();
+    return Status::ok();
+  }).is_ok());
+  ASSERT_EQ(part.rows(), 10);
+  EXPECT_EQ(part.first_step, 45);
+  EXPECT_EQ(part.values[0], 45.0);
+  EXPECT_EQ(part.values[2 * 9], 54.0);
+}
+
+}  // namespace
+}  // namespace seaprop::server

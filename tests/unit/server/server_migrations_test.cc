@@ -1,0 +1,69 @@
+#include <gtest/gtest.h>
+
+#include "server/storage/migrations.h"
+#include "server_test_db.h"
+
+namespace seaprop::server {
+namespace {
+
+TEST(Migrations, BuiltinMigrationsApplyAndRecordTheirVersion) {
+  testing::TempDatabase t;  // applies builtin_migrations()
+  auto v = schema_version(t.db());
+  ASSERT_TRUE(v.is_ok()) << v.status().message();
+  EXPECT_EQ(*v, builtin_migrations().back().version);
+  // The schema is usable: the runs table exists with its foreign keys.
+  EXPECT_GT(t.make_run(t.make_case()), 0);
+}
+
+TEST(Migrations, ReapplyingIsANoOp) {
+  testing::TempDatabase t;
+  auto again = apply_migrations(t.db(), builtin_migrations());
+  ASSERT_TRUE(again.is_ok()) << again.status().message();
+  EXPECT_EQ(*again, builtin_migrations().back().version);
+}
+
+TEST(Migrations, ApplyInOrderAndRecordEachVersion) {
+  testing::TempDatabase t;
+  std::vector<Migration> ms = builtin_migrations();
+  const int base = ms.back().version;
+  ms.push_back({base + 1, "x_a.sql", "CREATE TABLE extra_a(x INTEGER);"});
+  ms.push_back({base + 2, "x_b.sql", "INSERT INTO extra_a(x) VALUES (7);"});
+  auto v = apply_migrations(t.db(), ms);
+  ASSERT_TRUE(v.is_ok()) << v.status().message();
+  EXPECT_EQ(*v, base + 2);
+  int64_t rows = 0;
+  ASSERT_TRUE(t.db().read([&](Connection& c) {
+    auto st = c.prepare("SELECT COUNT(*) FROM schema_version");
+    if (!st.is_ok()) return st.status();
+    (void)(*st)->step();
+    rows = (*st)->column_int(0);
+    return Status::ok();
+  }).is_ok());
+  EXPECT_EQ(rows, static_cast<int64_t>(ms.size()));
+}
+
+TEST(Migrations, FailedMigrationIsRolledBackAndNamed) {
+  testing::TempDatabase t;
+  std::vector<Migration> ms = builtin_migrations();
+  const int base = ms.back().version;
+  ms.push_back({base + 1, "bad.sql", "CREATE TABLE half_done(x INTEGER); THIS IS NOT SQL;"});
+  auto v = apply_migrations(t.db(), ms);
+  ASSERT_FALSE(v.is_ok());
+  EXPECT_NE(v.status().message().find("bad.sql"), std::string::npos) << v.status().message();
+  EXPECT_EQ(*schema_version(t.db()), base);
+  // Rolled back as a whole: the table of its first statement is absent.
+  Status probe = t.db().read([](Connection& c) { return c.exec("SELECT * FROM half_done"); });
+  EXPECT_FALSE(probe.is_ok());
+}
+
+TEST(Migrations, NewerDatabaseThanServerIsRefused) {
+  testing::TempDatabase t;
+  // A server that knows no migration meets a database at version >= 1.
+  auto v = apply_migrations(t.db(), {});
+  ASSERT_FALSE(v.is_ok());
+  EXPECT_EQ(v.status().code(), StatusCode::kFailedPrecondition);
+  EXPECT_NE(v.status().message().find("newer"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace seaprop::server
