@@ -22,6 +22,7 @@ struct RunOptions {
   std::vector<std::string> overrides;
   std::string out_dir = "out";
   bool quiet = false;
+  bool force_field = false;
 };
 
 class CsvFileSink final : public SampleSink {
@@ -94,6 +95,7 @@ int run(const RunOptions& options) {
     return kExitFailure;
   }
   std::ofstream(options.out_dir + "/summary.json") << *summary << "\n";
+  if (options.force_field) std::ofstream(options.out_dir + "/force_field.csv") << s.force_field_csv();
   if (!options.quiet) std::cout << render_summary_table(*summary);
   std::cerr << "wrote " << options.out_dir << "/summary.json and " << options.out_dir << "/series.csv\n";
   return kExitOk;
@@ -107,6 +109,8 @@ const bool registered = CommandRegistry::add("run", [](CLI::App& app) {
   cmd->add_option("--set", options->overrides, "Override a case field: field.path=value (repeatable)");
   cmd->add_option("--out", options->out_dir, "Output directory for summary.json and series.csv")->capture_default_str();
   cmd->add_flag("--quiet", options->quiet, "Print no summary table");
+  cmd->add_flag("--force-field", options->force_field,
+                "Also write DIR/force_field.csv: the propeller's per-cell body forces at the last step");
   cmd->callback([options] { set_exit_code(run(*options)); });
 });
 

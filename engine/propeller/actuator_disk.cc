@@ -104,6 +104,7 @@ Result<PropellerLoads> ActuatorDisk::solve(const InflowConditions& conditions, c
     }
     previous_thrust_n_ = 0;
     last_iterations_ = 0;
+    last_loads_ = loads;
     return loads;
   }
   double thrust = previous_thrust_n_;
@@ -129,6 +130,7 @@ Result<PropellerLoads> ActuatorDisk::solve(const InflowConditions& conditions, c
   }
   previous_thrust_n_ = loads.thrust_n;
   last_iterations_ = loads.iterations;
+  last_loads_ = loads;
   return loads;
 }
 

@@ -58,14 +58,6 @@ struct DiskCell {
   double tangential_weight = 0;  // normalised so that Σ weight · r = 1 m
 };
 
-// Force the disk applies to the water in one cell (reference frame), N.
-struct CellForce {
-  Eigen::Vector3d centre_m;
-  double volume_m3 = 0;
-  Eigen::Vector3d axial_n;       // along −axis (the water is pushed aft)
-  Eigen::Vector3d tangential_n;  // swirl in the rotation direction
-};
-
 class ActuatorDisk final : public PropellerModel {
  public:
   static Result<std::unique_ptr<ActuatorDisk>> create(const PropellerModelContext& context,
@@ -84,6 +76,9 @@ class ActuatorDisk final : public PropellerModel {
   const std::vector<DiskCell>& cells() const { return cells_; }
   // The per-cell force field for the given loads at the given pose.
   std::vector<CellForce> cell_forces(const PropellerLoads& loads, const RigidBodyState& pose) const;
+  std::vector<CellForce> force_field(const RigidBodyState& pose) const override {
+    return cell_forces(last_loads_, pose);
+  }
   // Cell centres placed at a pose (reference frame).
   std::vector<Eigen::Vector3d> placed_cell_centres(const RigidBodyState& pose) const;
 
@@ -100,6 +95,7 @@ class ActuatorDisk final : public PropellerModel {
   mutable std::vector<double> undisturbed_;  // per-cell V0 of the current step
   double previous_thrust_n_ = 0;             // warm start of the corrector loop
   int last_iterations_ = 0;
+  PropellerLoads last_loads_;  // of the last solve(), for force_field()
 };
 
 }  // namespace seaprop

@@ -36,6 +36,14 @@ struct PropellerLoads {
   int iterations = 0;  // corrector iterations this step (AD)
 };
 
+// Force a propeller model applies to the water in one cell of its volume (reference frame), N.
+struct CellForce {
+  Eigen::Vector3d centre_m;
+  double volume_m3 = 0;
+  Eigen::Vector3d axial_n;       // along −axis (the water is pushed aft)
+  Eigen::Vector3d tangential_n;  // swirl in the rotation direction
+};
+
 // What every model is built from.
 struct PropellerModelContext {
   PropellerGeometry geometry;
@@ -59,6 +67,9 @@ class PropellerModel {
   // for the last solve(), appended in channel order.
   virtual std::vector<ChannelInfo> extra_channels() const { return {}; }
   virtual void append_extra_values(std::vector<double>& /*row*/) const {}
+  // The body force the model applies to the water at its last solve(), per
+  // cell (the AD's Goldstein field; empty for models without one).
+  virtual std::vector<CellForce> force_field(const RigidBodyState& /*pose*/) const { return {}; }
   // Summary facts the model wants stated (e.g. "eta_R = 1 by construction").
   virtual std::vector<std::string> notes() const { return {}; }
 

@@ -42,6 +42,7 @@ class BuiltinSimulation final : public Simulation {
   std::string checkpoint() const override;
   Status restore(std::string_view blob) override;
   Result<std::string> summary_json() const override;
+  std::string force_field_csv() const override;
 
   const CaseModel& model() const { return *model_; }
   const Series& series() const { return series_; }
@@ -64,6 +65,7 @@ class BuiltinSimulation final : public Simulation {
   std::int64_t step_ = 0;
   double speed_mps_ = 0;
   double surge_offset_m_ = 0;
+  // (The propeller's force field is rebuilt by the next solve after a restore.)
   SpeedGovernor governor_;
   bool self_propulsion_done_ = false;
   std::uint64_t events_emitted_ = 0;  // bit per event kind

@@ -48,6 +48,11 @@ class Simulation {
   virtual std::string checkpoint() const = 0;
   virtual Status restore(std::string_view blob) = 0;
 
+  // The propeller's body-force field at the current step as CSV (cell
+  // centre, volume, axial and tangential force vectors, reference frame);
+  // header only for models without a field.
+  virtual std::string force_field_csv() const = 0;
+
   // The run summary (ENGINE.md §7) as JSON text. Valid once finished().
   virtual Result<std::string> summary_json() const = 0;
 };

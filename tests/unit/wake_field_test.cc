@@ -1,0 +1,59 @@
+// Nominal wake field (ENGINE.md §5.2): shapes and the scaling to the
+// effective wake fraction.
+#include "engine/propeller/wake_field.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/common/constants.h"
+
+namespace seaprop {
+namespace {
+
+// A polar grid with area weights r dr dθ between r/R = 0.2 and 1.
+void disk_grid(std::vector<double>& r, std::vector<double>& theta, std::vector<double>& weight) {
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 72; ++j) {
+      r.push_back(0.2 + 0.8 * (i + 0.5) / 40);
+      theta.push_back(kTwoPi * (j + 0.5) / 72);
+      weight.push_back(r.back());
+    }
+}
+
+TEST(NominalWakeField, ScaledSingleScrewShapeHasTheEffectiveWakeAsItsMean) {
+  auto wake = NominalWakeField::single_screw({0.3, 0.1}, 0.5);
+  std::vector<double> r, theta, weight;
+  disk_grid(r, theta, weight);
+  wake.scale_to_mean(0.264, r, theta, weight);
+  double sum = 0, total = 0;
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    sum += weight[i] * wake.wake_fraction(r[i], theta[i]);
+    total += weight[i];
+  }
+  EXPECT_NEAR(sum / total, 0.264, 1e-14);
+  // cos θ term: more wake at the top (θ = 0) than at the bottom (θ = π), and
+  // the radial decay (r/R)^−0.5: more wake near the hub.
+  EXPECT_GT(wake.wake_fraction(0.7, 0.0), wake.wake_fraction(0.7, kPi));
+  EXPECT_NEAR(wake.wake_fraction(0.25, 1.0) / wake.wake_fraction(1.0, 1.0), 2.0, 1e-12);
+}
+
+TEST(NominalWakeField, TableIsBilinearAndPeriodicInAngle) {
+  auto table = NominalWakeField::table({0.2, 1.0}, {0, 90, 180, 270}, {0.4, 0.2, 0.0, 0.2, 0.2, 0.1, 0.0, 0.1});
+  ASSERT_TRUE(table.is_ok()) << table.status().message();
+  auto wake = *table;
+  std::vector<double> r{0.6}, theta{0.0}, weight{1.0};
+  wake.scale_to_mean(0.3, r, theta, weight);  // scale = 0.3 / 0.3 = 1
+  EXPECT_NEAR(wake.wake_fraction(0.6, 0.0), 0.3, 1e-15);              // midway between 0.4 and 0.2
+  EXPECT_NEAR(wake.wake_fraction(0.2, kPi / 4), 0.3, 1e-15);          // midway between 0° and 90°
+  EXPECT_NEAR(wake.wake_fraction(0.2, 7 * kPi / 4), 0.3, 1e-15);      // between 270° and 360° = 0°
+  EXPECT_NEAR(wake.wake_fraction(0.2, -kPi / 4), 0.3, 1e-15);
+  EXPECT_FALSE(NominalWakeField::table({0.2, 1.0}, {0, 90}, {0.1, 0.2, 0.3}).is_ok());
+}
+
+TEST(NominalWakeField, UnscaledFieldHasNoWake) {
+  EXPECT_EQ(NominalWakeField::uniform().wake_fraction(0.5, 0.3), 0.0);
+}
+
+}  // namespace
+}  // namespace seaprop
