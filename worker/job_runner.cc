@@ -96,7 +96,8 @@ void JobRunner::finish(JobState& /*state*/, const v1::Lease& lease, const std::s
 
 JobOutcome JobRunner::run(const v1::AcquireJobResponse& job) {
   const v1::Lease& lease = job.lease();
-  auto created = EngineBackendRegistry::create_for_model(job.model(), job.spec());
+  const std::string model = effective_model(config_, job.model());
+  auto created = EngineBackendRegistry::create_for_model(model, job.spec());
   if (!created.is_ok()) {
     fail(lease, created.status().message(), false);
     return {StopReason::kEngineError, created.status().message()};
@@ -108,7 +109,7 @@ JobOutcome JobRunner::run(const v1::AcquireJobResponse& job) {
       // A checkpoint from another engine build: start over; the server drops
       // the rows it already has.
       spdlog::warn("event=checkpoint_rejected run={} error=\"{}\"", lease.run_id(), restored.message());
-      created = EngineBackendRegistry::create_for_model(job.model(), job.spec());
+      created = EngineBackendRegistry::create_for_model(model, job.spec());
       if (!created.is_ok()) return {StopReason::kEngineError, created.status().message()};
     } else {
       spdlog::info("event=resumed run={} attempt={} step={}", lease.run_id(), lease.attempt(), job.checkpoint().step());

@@ -43,6 +43,8 @@ void add_flags(CLI::App& app, seaprop::worker::WorkerConfig& c) {
   app.add_option("--max-in-flight-batches", c.max_in_flight_batches, "unacknowledged batches before the engine waits");
   app.add_option("--max-samples-per-s", c.max_samples_per_s, "throttle the engine (demos, tests); 0 = off");
   app.add_option("--log-level", c.log_level, "trace|debug|info|warn|error");
+  app.add_option("--run-model-as", c.run_model_as,
+                 "served=runs_as, e.g. ad=synthetic: benchmarks/tests of the service only")->delimiter(',');
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <functional>
 #include <map>
 
@@ -36,6 +37,7 @@ const std::map<std::string, Setter>& setters() {
       {"max_in_flight_batches", set(&WorkerConfig::max_in_flight_batches)},
       {"max_samples_per_s", set(&WorkerConfig::max_samples_per_s)},
       {"log_level", set(&WorkerConfig::log_level)},
+      {"run_model_as", set(&WorkerConfig::run_model_as)},
   };
   return table;
 }
@@ -81,10 +83,19 @@ Status validate_worker_config(const WorkerConfig& c) {
            check(c.backoff_initial_ms >= 1 && c.backoff_max_ms >= c.backoff_initial_ms, "backoff_max_ms",
                  std::to_string(c.backoff_max_ms), "must be >= backoff_initial_ms >= 1"),
            check(c.max_in_flight_batches >= 1, "max_in_flight_batches", std::to_string(c.max_in_flight_batches), "must be >= 1"),
+           check(std::all_of(c.run_model_as.begin(), c.run_model_as.end(),
+                             [](const std::string& p) { return p.find('=') != std::string::npos; }),
+                 "run_model_as", "(see config)", "entries must be served=runs_as"),
            check(c.max_samples_per_s >= 0, "max_samples_per_s", std::to_string(c.max_samples_per_s), "must be >= 0"),
        })
     if (!s.is_ok()) return s;
   return Status::ok();
+}
+
+std::string effective_model(const WorkerConfig& config, const std::string& model) {
+  for (const auto& pair : config.run_model_as)
+    if (pair.substr(0, pair.find('=')) == model) return pair.substr(pair.find('=') + 1);
+  return model;
 }
 
 }  // namespace seaprop::worker

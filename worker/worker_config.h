@@ -28,6 +28,10 @@ struct WorkerConfig {
   int backoff_max_ms = 5000;
   int max_in_flight_batches = 32;    // unacknowledged batches before the engine waits
   double max_samples_per_s = 0;      // throttle the engine (demos, tests); 0 = off
+  // "served=runs_as" pairs, e.g. "ad=synthetic": runs of model `served` are
+  // executed by the backend of model `runs_as`. For service benchmarks and
+  // tests that must not depend on the engine's speed; never in production.
+  std::vector<std::string> run_model_as;
   std::string log_level = "info";
 };
 
@@ -37,5 +41,8 @@ Status load_worker_config_file(const std::string& path, WorkerConfig* config);
 
 // Checks ranges; the message names the option, the value and the rule.
 Status validate_worker_config(const WorkerConfig& config);
+
+// The model whose backend runs a job of `model` (run_model_as, else itself).
+std::string effective_model(const WorkerConfig& config, const std::string& model);
 
 }  // namespace seaprop::worker

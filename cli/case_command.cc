@@ -1,0 +1,117 @@
+// seaprop case create|update|show|list: case definitions on the server.
+#if defined(SEAPROP_WITH_CLIENT)
+#include <iostream>
+
+#include "cli/command_registry.h"
+#include "cli/remote_common.h"
+#include "engine/case/case_loader.h"
+
+namespace seaprop::cli {
+namespace {
+
+struct CaseArgs {
+  RemoteOptions remote;
+  std::string file, which;
+  std::int64_t revision = 0;
+  std::string format = "yaml";
+  std::string prefix;
+  int limit = 100;
+};
+
+void print_case_line(const v1::Case& c) {
+  std::cout << c.id() << "\t" << c.name() << "\trevision " << c.latest_revision() << "\t"
+            << format_time(c.revised_at()) << "\n";
+}
+
+void create_or_update(CaseArgs& args, bool update) {
+  v1::CaseSpec spec;
+  if (!load_and_validate_case(args.file, &spec)) return;
+  auto client = connect(args.remote);
+  if (!client) return;
+  v1::Case stored;
+  grpc::Status status;
+  if (update) {
+    const std::int64_t id = resolve_case_id(*client, args.which);
+    if (id == 0) return;
+    status = client->update_case(id, spec, &stored);
+  } else {
+    status = client->create_case(spec, &stored);
+  }
+  if (!status.ok()) return report_failure(update ? "case update" : "case create", status, true);
+  if (args.remote.json) std::cout << to_json(stored) << "\n";
+  else std::cout << stored.id() << "\t" << stored.name() << "\trevision " << stored.revision() << "\n";
+}
+
+void show(CaseArgs& args) {
+  auto client = connect(args.remote);
+  if (!client) return;
+  v1::GetCaseRequest request;
+  const std::int64_t id = resolve_case_id(*client, args.which);
+  if (id == 0) return;
+  request.set_case_id(id);
+  request.set_revision(args.revision);
+  v1::Case found;
+  if (auto status = client->get_case(request, &found); !status.ok()) return report_failure("case show", status);
+  if (args.remote.json) std::cout << to_json(found) << "\n";
+  else if (args.format == "json") std::cout << case_to_json(found.spec()) << "\n";
+  else {
+    std::cerr << "# case " << found.id() << " \"" << found.name() << "\" revision " << found.revision() << " of "
+              << found.latest_revision() << "\n";
+    std::cout << case_to_yaml(found.spec());
+  }
+}
+
+void list(CaseArgs& args) {
+  auto client = connect(args.remote);
+  if (!client) return;
+  v1::ListCasesRequest request;
+  request.set_name_prefix(args.prefix);
+  request.set_page_size(std::min(args.limit, 100));
+  v1::ListCasesResponse all;
+  while (all.cases_size() < args.limit) {
+    v1::ListCasesResponse page;
+    if (auto status = client->list_cases(request, &page); !status.ok()) return report_failure("case list", status);
+    for (auto& c : *page.mutable_cases())
+      if (all.cases_size() < args.limit) *all.add_cases() = std::move(c);
+    if (page.next_page_token().empty()) break;
+    request.set_page_token(page.next_page_token());
+  }
+  if (args.remote.json) return void(std::cout << to_json(all) << "\n");
+  for (const auto& c : all.cases()) print_case_line(c);
+}
+
+void add_case_command(CLI::App& app) {
+  auto args = std::make_shared<CaseArgs>();
+  auto* command = app.add_subcommand("case", "create, update, show and list cases on the server");
+  command->require_subcommand(1);
+
+  auto* create = command->add_subcommand("create", "store a new case from a YAML/JSON file (validated first)");
+  create->add_option("file", args->file, "case file")->required();
+  add_remote_options(*create, args->remote);
+  create->callback([args] { create_or_update(*args, false); });
+
+  auto* update = command->add_subcommand("update", "store a file as the next revision of a case");
+  update->add_option("case", args->which, "case id or name")->required();
+  update->add_option("file", args->file, "case file")->required();
+  add_remote_options(*update, args->remote);
+  update->callback([args] { create_or_update(*args, true); });
+
+  auto* show_cmd = command->add_subcommand("show", "print a case revision as YAML (or JSON)");
+  show_cmd->add_option("case", args->which, "case id or name")->required();
+  show_cmd->add_option("--revision", args->revision, "revision (default latest)");
+  show_cmd->add_option("--format", args->format, "yaml|json")->check(CLI::IsMember({"yaml", "json"}));
+  add_remote_options(*show_cmd, args->remote);
+  show_cmd->callback([args] { show(*args); });
+
+  auto* list_cmd = command->add_subcommand("list", "list cases: id, name, latest revision, last change");
+  list_cmd->add_option("--prefix", args->prefix, "only names starting with this");
+  list_cmd->add_option("--limit", args->limit, "at most this many");
+  add_remote_options(*list_cmd, args->remote);
+  list_cmd->callback([args] { list(*args); });
+}
+
+const bool registered = CommandRegistry::add("case", add_case_command);
+
+}  // namespace
+}  // namespace seaprop::cli
+#endif  // SEAPROP_WITH_CLIENT
