@@ -1,0 +1,260 @@
+// The gRPC services over an in-process channel (no network): status codes
+// for bad input, and one run's path submit -> lease -> push -> watch -> done.
+#include <grpcpp/grpcpp.h>
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "engine/case/case_loader.h"
+#include "seaprop/v1/case_service.grpc.pb.h"
+#include "seaprop/v1/run_service.grpc.pb.h"
+#include "seaprop/v1/worker_service.grpc.pb.h"
+#include "server/service/case_service_impl.h"
+#include "server/service/run_service_impl.h"
+#include "server/service/worker_service_impl.h"
+#include "server_test_db.h"
+
+namespace seaprop::server {
+namespace {
+
+class Services : public ::testing::Test {
+ protected:
+  Services()
+      : queue_(t_.db(), QueueOptions{}), source_(t_.db()), fanout_(source_, FanoutOptions{}),
+        state_{ServerConfig{}, &t_.db(), &queue_, &fanout_}, cases_(state_), runs_(state_), workers_(state_) {
+    state_.config.limits.batch_samples = 100;
+    connect_queue_to_fanout(queue_, fanout_);
+    grpc::ServerBuilder b;
+    b.RegisterService(&cases_);
+    b.RegisterService(&runs_);
+    b.RegisterService(&workers_);
+    server_ = b.BuildAndStart();
+    auto ch = server_->InProcessChannel(grpc::ChannelArguments());
+    case_stub_ = v1::CaseService::NewStub(ch);
+    run_stub_ = v1::RunService::NewStub(ch);
+    worker_stub_ = v1::WorkerService::NewStub(ch);
+    user_ = *create_token(t_.db(), Role::kUser, "u");
+    worker_ = *create_token(t_.db(), Role::kWorker, "w");
+  }
+  ~Services() override { server_->Shutdown(); }
+
+  std::unique_ptr<grpc::ClientContext> as(const std::string& token) {
+    auto ctx = std::make_unique<grpc::ClientContext>();
+    ctx->AddMetadata("authorization", "Bearer " + token);
+    return ctx;
+  }
+  v1::CaseSpec example(const std::string& file) {
+    v1::CaseSpec spec;
+    Status s = load_case_file(std::string(SEAPROP_SOURCE_DIR) + "/examples/" + file, &spec, nullptr);
+    EXPECT_TRUE(s.is_ok()) << s.message();
+    return spec;
+  }
+  int64_t create(const std::string& file) {
+    v1::CreateCaseRequest req;
+    *req.mutable_spec() = example(file);
+    v1::Case out;
+    grpc::Status s = case_stub_->CreateCase(as(user_).get(), req, &out);
+    EXPECT_TRUE(s.ok()) << s.error_message();
+    return out.id();
+  }
+  static v1::PushSamplesRequest batch(int64_t run, const std::string& lease, int64_t first, int rows) {
+    v1::PushSamplesRequest r;
+    auto* b = r.mutable_batch();
+    b->set_run_id(run);
+    b->set_lease_id(lease);
+    b->set_first_step(first);
+    b->set_channel_count(2);
+    for (int i = 0; i < rows; ++i) {
+      b->add_times_s(0.01 * static_cast<double>(first + i));
+      b->add_values(static_cast<double>(first + i));
+      b->add_values(-static_cast<double>(first + i));
+    }
+    return r;
+  }
+
+  testing::TempDatabase t_;
+  JobQueue queue_;
+  DatabaseSampleSource source_;
+  SampleFanout fanout_;
+  ServerState state_;
+  CaseServiceImpl cases_;
+  RunServiceImpl runs_;
+  WorkerServiceImpl workers_;
+  std::unique_ptr<grpc::Server> server_;
+  std::unique_ptr<v1::CaseService::Stub> case_stub_;
+  std::unique_ptr<v1::RunService::Stub> run_stub_;
+  std::unique_ptr<v1::WorkerService::Stub> worker_stub_;
+  std::string user_, worker_;
+};
+
+TEST_F(Services, MissingTokenIsUnauthenticatedAndWrongRoleIsPermissionDenied) {
+  v1::ListCasesResponse list;
+  grpc::ClientContext bare;
+  EXPECT_EQ(case_stub_->ListCases(&bare, {}, &list).error_code(), grpc::StatusCode::UNAUTHENTICATED);
+  EXPECT_EQ(case_stub_->ListCases(as("sp_nope").get(), {}, &list).error_code(), grpc::StatusCode::UNAUTHENTICATED);
+  EXPECT_EQ(case_stub_->ListCases(as(worker_).get(), {}, &list).error_code(), grpc::StatusCode::PERMISSION_DENIED);
+  v1::AcquireJobRequest acq;
+  acq.set_worker_id("w");
+  v1::AcquireJobResponse job;
+  EXPECT_EQ(worker_stub_->AcquireJob(as(user_).get(), acq, &job).error_code(), grpc::StatusCode::PERMISSION_DENIED);
+}
+
+TEST_F(Services, InvalidCaseIsRejectedNamingTheFieldAndNothingIsStored) {
+  v1::CreateCaseRequest req;
+  *req.mutable_spec() = example("dtc_calm.yaml");
+  req.mutable_spec()->mutable_propeller()->set_diameter_m(-0.14);
+  v1::Case out;
+  grpc::Status s = case_stub_->CreateCase(as(user_).get(), req, &out);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(s.error_message().find("propeller.diameter_m"), std::string::npos) << s.error_message();
+  v1::ListCasesResponse list;
+  ASSERT_TRUE(case_stub_->ListCases(as(user_).get(), {}, &list).ok());
+  EXPECT_EQ(list.cases_size(), 0);
+}
+
+TEST_F(Services, UnknownRunIsNotFoundAndBadOverrideIsInvalid) {
+  v1::GetRunRequest get;
+  get.set_run_id(999);
+  v1::Run run;
+  EXPECT_EQ(run_stub_->GetRun(as(user_).get(), get, &run).error_code(), grpc::StatusCode::NOT_FOUND);
+  v1::SubmitRunRequest sub;
+  sub.set_case_id(create("dtc_calm.yaml"));
+  sub.set_model("ad");
+  sub.add_overrides("propeller.diameter_m=-1");
+  grpc::Status s = run_stub_->SubmitRun(as(user_).get(), sub, &run);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(s.error_message().find("propeller.diameter_m"), std::string::npos) << s.error_message();
+  v1::ListRunsResponse list;
+  ASSERT_TRUE(run_stub_->ListRuns(as(user_).get(), {}, &list).ok());
+  EXPECT_EQ(list.runs_size(), 0);
+}
+
+TEST_F(Services, SubmitLeasePushWatchCompleteDeliversEveryStepOnce) {
+  v1::SubmitRunRequest sub;
+  sub.set_case_id(create("dtc_calm.yaml"));
+  sub.set_model("ad");
+  v1::Run run;
+  ASSERT_TRUE(run_stub_->SubmitRun(as(user_).get(), sub, &run).ok());
+
+  std::vector<int64_t> seen;
+  v1::RunState final_state = v1::RUN_STATE_UNSPECIFIED;
+  std::thread watcher([&] {
+    v1::WatchRunRequest w;
+    w.set_run_id(run.id());
+    auto ctx = as(user_);
+    auto reader = run_stub_->WatchRun(ctx.get(), w);
+    v1::WatchRunResponse msg;
+    while (reader->Read(&msg)) {
+      if (msg.has_samples()) {
+        for (int i = 0; i < msg.samples().times_s_size(); ++i) seen.push_back(msg.samples().first_step() + i);
+      }
+      if (msg.has_final()) final_state = msg.final().state();
+    }
+    EXPECT_TRUE(reader->Finish().ok());
+  });
+
+  v1::AcquireJobRequest acq;
+  acq.set_worker_id("w1");
+  acq.add_models("ad");
+  acq.set_wait_ms(2000);
+  v1::AcquireJobResponse job;
+  ASSERT_TRUE(worker_stub_->AcquireJob(as(worker_).get(), acq, &job).ok());
+  ASSERT_TRUE(job.has_job());
+  EXPECT_EQ(job.lease().run_id(), run.id());
+  EXPECT_EQ(job.spec().model().kind(), v1::ACTUATOR_DISK);
+  const std::string lease = job.lease().lease_id();
+
+  auto ctx = as(worker_);
+  auto stream = worker_stub_->PushSamples(ctx.get());
+  v1::PushSamplesRequest first = batch(run.id(), lease, 0, 50);
+  auto* c0 = first.add_channels();
+  c0->set_name("thrust_n");
+  first.add_channels()->set_name("torque_nm");
+  v1::PushSamplesResponse ack;
+  ASSERT_TRUE(stream->Write(first) && stream->Read(&ack));
+  EXPECT_EQ(ack.durable_steps(), 50);
+  ASSERT_TRUE(stream->Write(batch(run.id(), lease, 30, 50)) && stream->Read(&ack));  // overlapping resend
+  EXPECT_EQ(ack.durable_steps(), 80);
+  EXPECT_EQ(ack.duplicate_rows(), 20);
+  ASSERT_TRUE(stream->Write(batch(run.id(), lease, 80, 40)) && stream->Read(&ack));
+  EXPECT_EQ(ack.durable_steps(), 120);
+  stream->WritesDone();
+  EXPECT_TRUE(stream->Finish().ok());
+
+  v1::CompleteJobRequest done;
+  done.set_run_id(run.id());
+  done.set_lease_id(lease);
+  done.set_summary_json("{\"thrust_n\":{\"mean\":12.5}}");
+  done.set_final_steps(120);
+  v1::Run finished;
+  ASSERT_TRUE(worker_stub_->CompleteJob(as(worker_).get(), done, &finished).ok());
+  watcher.join();
+  EXPECT_EQ(final_state, v1::SUCCEEDED);
+  ASSERT_EQ(seen.size(), 120u);
+  for (size_t i = 0; i < seen.size(); ++i) ASSERT_EQ(seen[i], static_cast<int64_t>(i));
+
+  v1::GetSeriesRequest sr;
+  sr.set_run_id(run.id());
+  sr.add_channels("torque_nm");
+  sr.set_max_points(10);
+  v1::GetSeriesResponse series;
+  ASSERT_TRUE(run_stub_->GetSeries(as(user_).get(), sr, &series).ok());
+  EXPECT_TRUE(series.decimated());
+  EXPECT_LE(series.times_s_size(), 10);
+  EXPECT_EQ(*std::min_element(series.values().begin(), series.values().end()), -119.0);
+  EXPECT_EQ(*std::max_element(series.values().begin(), series.values().end()), 0.0);
+}
+
+TEST_F(Services, OversizedBatchAndGapGetTheirCodes) {
+  v1::SubmitRunRequest sub;
+  sub.set_case_id(create("dtc_calm.yaml"));
+  sub.set_model("ad");
+  v1::Run run;
+  ASSERT_TRUE(run_stub_->SubmitRun(as(user_).get(), sub, &run).ok());
+  v1::AcquireJobRequest acq;
+  acq.set_worker_id("w1");
+  acq.add_models("ad");
+  v1::AcquireJobResponse job;
+  ASSERT_TRUE(worker_stub_->AcquireJob(as(worker_).get(), acq, &job).ok() && job.has_job());
+  auto push = [&](v1::PushSamplesRequest r) {
+    r.add_channels()->set_name("a");
+    r.add_channels()->set_name("b");
+    auto ctx = as(worker_);
+    auto stream = worker_stub_->PushSamples(ctx.get());
+    stream->Write(r);
+    v1::PushSamplesResponse ack;
+    stream->Read(&ack);
+    stream->WritesDone();
+    return stream->Finish();
+  };
+  grpc::Status big = push(batch(run.id(), job.lease().lease_id(), 0, 101));
+  EXPECT_EQ(big.error_code(), grpc::StatusCode::RESOURCE_EXHAUSTED);
+  EXPECT_NE(big.error_message().find("limits.batch_samples"), std::string::npos);
+  grpc::Status gap = push(batch(run.id(), job.lease().lease_id(), 5, 10));
+  EXPECT_EQ(gap.error_code(), grpc::StatusCode::FAILED_PRECONDITION);
+  EXPECT_NE(gap.error_message().find("expected step 0"), std::string::npos) << gap.error_message();
+  grpc::Status stale = push(batch(run.id(), "not-the-lease", 0, 10));
+  EXPECT_EQ(stale.error_code(), grpc::StatusCode::ABORTED);
+}
+
+TEST_F(Services, StudyOverThreeWaveLengthsCreatesThreeRunsAndATable) {
+  v1::SubmitStudyRequest req;
+  req.set_case_id(create("dtc_waves_case1.yaml"));
+  req.set_model("ad");
+  req.mutable_field()->set_field_path("environment.regular.wavelength_over_lpp");
+  for (const char* v : {"0.187", "0.303", "0.451"}) req.mutable_field()->add_values(v);
+  v1::SubmitStudyResponse resp;
+  grpc::Status s = run_stub_->SubmitStudy(as(user_).get(), req, &resp);
+  ASSERT_TRUE(s.ok()) << s.error_message();
+  ASSERT_EQ(resp.runs_size(), 3);
+  v1::GetStudyRequest g;
+  g.set_study_id(resp.study().id());
+  v1::GetStudyResponse study;
+  ASSERT_TRUE(run_stub_->GetStudy(as(user_).get(), g, &study).ok());
+  ASSERT_EQ(study.table().rows_size(), 3);
+  EXPECT_EQ(study.table().rows(1).label(), "0.303");
+  EXPECT_EQ(study.study().field_path(), "environment.regular.wavelength_over_lpp");
+}
+
+}  // namespace
+}  // namespace seaprop::server
