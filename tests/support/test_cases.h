@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
@@ -60,6 +61,17 @@ inline std::unique_ptr<Simulation> make_simulation(const v1::CaseSpec& spec) {
   auto sim = Simulation::create(spec);
   EXPECT_TRUE(sim.is_ok()) << sim.status().message();
   return sim.is_ok() ? std::move(*sim) : nullptr;
+}
+
+// Runs a case to the end and returns its parsed summary.
+inline nlohmann::json run_summary(const v1::CaseSpec& spec) {
+  auto sim = make_simulation(spec);
+  if (!sim) return nlohmann::json::object();
+  CsvCollector sink;
+  run_to_end(*sim, sink);
+  auto text = sim->summary_json();
+  EXPECT_TRUE(text.is_ok()) << text.status().message();
+  return nlohmann::json::parse(text.is_ok() ? *text : "{}");
 }
 
 }  // namespace seaprop::testing

@@ -12,17 +12,8 @@
 namespace seaprop {
 namespace {
 
-using testing::CsvCollector;
 using testing::load_example;
-using testing::make_simulation;
-using testing::run_to_end;
-
-nlohmann::json run_summary(const v1::CaseSpec& spec) {
-  auto sim = make_simulation(spec);
-  CsvCollector sink;
-  run_to_end(*sim, sink);
-  return nlohmann::json::parse(*sim->summary_json());
-}
+using testing::run_summary;
 
 void print_row(const char* quantity, double reference, const char* source, double engine) {
   std::printf("  %-26s %10.4f  %-34s %10.4f  %+7.2f %%\n", quantity, reference, source, engine,

@@ -13,17 +13,8 @@
 namespace seaprop {
 namespace {
 
-using testing::CsvCollector;
 using testing::load_example;
-using testing::make_simulation;
-using testing::run_to_end;
-
-nlohmann::json run_summary(const v1::CaseSpec& spec) {
-  auto sim = make_simulation(spec);
-  CsvCollector sink;
-  run_to_end(*sim, sink);
-  return nlohmann::json::parse(*sim->summary_json());
-}
+using testing::run_summary;
 
 // The example's P/D is the rule's result: B5-43 with KT(0.7) = 0.1708
 // (thesis Table 2, fine grid).
