@@ -1,0 +1,58 @@
+#include "engine/seakeeping/pulsating_source.h"
+
+#include <cmath>
+
+#include "engine/common/constants.h"
+#include "engine/seakeeping/complex_exponential_integral.h"
+
+namespace seaprop {
+namespace {
+
+using Complex = std::complex<double>;
+constexpr double kEulerGamma = 0.57721566490153286061;
+
+}  // namespace
+
+SourceInfluence pulsating_source_regular_part(double y_m, double z_m, double eta_m,
+                                              double zeta_m, double nu_radpm) {
+  const double big_y = y_m - eta_m;
+  const double big_z = z_m + zeta_m;
+  const double r1_sq = big_y * big_y + big_z * big_z;
+  const Complex i(0.0, 1.0);
+  if (r1_sq == 0.0) {
+    return {Complex(2.0 * kEulerGamma + 2.0 * std::log(nu_radpm), -2.0 * kPi), 0.0, 0.0};
+  }
+  // C = P + iQ = PV∫ e^(k(Z + i|Y|))/(k − ν) dk (analytic continuation of the
+  // real-axis value e^w(−Ei(−w)) into Im w > 0).
+  const Complex w(nu_radpm * big_z, nu_radpm * std::fabs(big_y));
+  const Complex c = scaled_exponential_integral_e1(w) + i * kPi * std::exp(w);
+  const double p = c.real();
+  const double q = (big_y < 0.0 ? -1.0 : 1.0) * c.imag();  // Q is odd in Y
+  const double decay = std::exp(nu_radpm * big_z);
+  const double cos_ny = std::cos(nu_radpm * big_y);
+  const double sin_ny = std::sin(nu_radpm * big_y);
+  SourceInfluence out;
+  out.potential = -2.0 * p - std::log(r1_sq) - 2.0 * kPi * i * decay * cos_ny;
+  // ∂P/∂Z = −Z/r1² + νP and ∂P/∂Y = −Y/r1² − νQ; the 1/r1 terms cancel against
+  // the gradient of −2 ln r1.
+  out.d_dy = 2.0 * nu_radpm * q + 2.0 * kPi * i * nu_radpm * decay * sin_ny;
+  out.d_dz = -2.0 * nu_radpm * p - 2.0 * kPi * i * nu_radpm * decay * cos_ny;
+  return out;
+}
+
+SourceInfluence pulsating_source(double y_m, double z_m, double eta_m, double zeta_m,
+                                 double nu_radpm) {
+  SourceInfluence out =
+      pulsating_source_regular_part(y_m, z_m, eta_m, zeta_m, nu_radpm);
+  const double dy = y_m - eta_m;
+  const double dz = z_m - zeta_m;
+  const double dz1 = z_m + zeta_m;
+  const double r_sq = dy * dy + dz * dz;
+  const double r1_sq = dy * dy + dz1 * dz1;
+  out.potential += 0.5 * std::log(r_sq) + 0.5 * std::log(r1_sq);
+  out.d_dy += dy / r_sq + dy / r1_sq;
+  out.d_dz += dz / r_sq + dz1 / r1_sq;
+  return out;
+}
+
+}  // namespace seaprop
