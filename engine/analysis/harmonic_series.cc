@@ -18,13 +18,12 @@ Status check_samples(const std::vector<double>& t, const std::vector<double>& x)
   const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
   for (std::size_t i = 0; i < t.size(); ++i) {
     if (!std::isfinite(t[i]) || !std::isfinite(x[i])) {
-      std::snprintf(buf, sizeof buf, "harmonic series: sample %zu (t = %.6g, x = %.6g); must be finite", i, t[i],
-                    x[i]);
+      std::snprintf(buf, sizeof buf, "harmonic series: sample %zu (t = %.6g, x = %.6g); must be finite", i, t[i], x[i]);
       return Status::invalid_argument(buf);
     }
     if (i > 0 && !(std::abs(t[i] - t[i - 1] - dt) <= 1e-6 * dt)) {
-      std::snprintf(buf, sizeof buf, "harmonic series: times_s[%zu] − times_s[%zu] = %.9g; must equal Δt = %.9g",
-                    i, i - 1, t[i] - t[i - 1], dt);
+      std::snprintf(buf, sizeof buf, "harmonic series: times_s[%zu] − times_s[%zu] = %.9g; must equal Δt = %.9g", i,
+                    i - 1, t[i] - t[i - 1], dt);
       return Status::invalid_argument(buf);
     }
   }

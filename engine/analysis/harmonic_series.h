@@ -24,10 +24,10 @@
 namespace seaprop {
 
 struct HarmonicComponent {
-  int order = 0;            // k
-  double omega_radps = 0;   // k ω
-  double amplitude = 0;     // A_k
-  double phase_rad = 0;     // φ_k, in (−π, π], relative to t = 0
+  int order = 0;           // k
+  double omega_radps = 0;  // k ω
+  double amplitude = 0;    // A_k
+  double phase_rad = 0;    // φ_k, in (−π, π], relative to t = 0
 };
 
 struct HarmonicSeries {
@@ -36,7 +36,7 @@ struct HarmonicSeries {
   double window_end_s = 0;    // window_start + periods · 2π/ω (one sample past the last)
   int periods = 0;
   std::size_t samples = 0;
-  double mean = 0;            // sample mean over the window
+  double mean = 0;                           // sample mean over the window
   std::vector<HarmonicComponent> harmonics;  // orders 1..N
 };
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "engine/analysis/series_checks.h"
+
 namespace seaprop {
 namespace {
 
@@ -53,27 +55,18 @@ Result<std::vector<double>> savitzky_golay_coefficients(std::size_t window, std:
   return c;
 }
 
-Result<std::vector<double>> savitzky_golay_smooth(const std::vector<double>& x, std::size_t window,
-                                                  std::size_t order) {
+Result<std::vector<double>> savitzky_golay_smooth(const std::vector<double>& x, std::size_t window, std::size_t order) {
   auto h = savitzky_golay_projection(window, order);
   if (!h.is_ok()) return h.status();
-  char buf[200];
-  if (x.size() < window) {
-    std::snprintf(buf, sizeof buf, "Savitzky-Golay: %zu samples; need at least the window of %zu", x.size(), window);
-    return Status::invalid_argument(buf);
-  }
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x[i])) {
-      std::snprintf(buf, sizeof buf, "Savitzky-Golay: sample %zu = %.6g; must be finite", i, x[i]);
-      return Status::invalid_argument(buf);
-    }
-  }
+  if (Status s = check_min_samples("Savitzky-Golay", x.size(), window); !s.is_ok()) return s;
+  if (Status s = check_finite_samples("Savitzky-Golay", x); !s.is_ok()) return s;
   const std::size_t half = window / 2, n = x.size();
   std::vector<double> y(n);
   // Row `row` of H applied to the window starting at `first`.
   auto fitted = [&](std::size_t first, std::size_t row) {
     double sum = 0.0;
-    for (std::size_t j = 0; j < window; ++j) sum += (*h)(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(j)) * x[first + j];
+    for (std::size_t j = 0; j < window; ++j)
+      sum += (*h)(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(j)) * x[first + j];
     return sum;
   };
   for (std::size_t i = 0; i < half; ++i) {

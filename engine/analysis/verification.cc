@@ -79,12 +79,18 @@ std::string describe(const GridConvergence& g) {
 
 const char* convergence_type_name(ConvergenceType type) {
   switch (type) {
-    case ConvergenceType::kMonotonic: return "monotonic convergence";
-    case ConvergenceType::kOscillatory: return "oscillatory convergence";
-    case ConvergenceType::kMonotonicDivergence: return "monotonic divergence";
-    case ConvergenceType::kOscillatoryDivergence: return "oscillatory divergence";
-    case ConvergenceType::kFinePairIdentical: return "fine and medium identical";
-    case ConvergenceType::kAllIdentical: return "all solutions identical";
+    case ConvergenceType::kMonotonic:
+      return "monotonic convergence";
+    case ConvergenceType::kOscillatory:
+      return "oscillatory convergence";
+    case ConvergenceType::kMonotonicDivergence:
+      return "monotonic divergence";
+    case ConvergenceType::kOscillatoryDivergence:
+      return "oscillatory divergence";
+    case ConvergenceType::kFinePairIdentical:
+      return "fine and medium identical";
+    case ConvergenceType::kAllIdentical:
+      return "all solutions identical";
   }
   return "unknown";
 }

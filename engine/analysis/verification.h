@@ -36,20 +36,20 @@
 namespace seaprop {
 
 enum class ConvergenceType {
-  kMonotonic,             // 0 < R < 1
-  kOscillatory,           // −1 < R < 0
-  kMonotonicDivergence,   // R ≥ 1 (includes equal differences, R = 1)
-  kOscillatoryDivergence, // R ≤ −1 (includes R = −1)
-  kFinePairIdentical,     // ε21 = 0, ε32 ≠ 0: R = 0, nothing left to converge
-  kAllIdentical,          // ε21 = ε32 = 0
+  kMonotonic,              // 0 < R < 1
+  kOscillatory,            // −1 < R < 0
+  kMonotonicDivergence,    // R ≥ 1 (includes equal differences, R = 1)
+  kOscillatoryDivergence,  // R ≤ −1 (includes R = −1)
+  kFinePairIdentical,      // ε21 = 0, ε32 ≠ 0: R = 0, nothing left to converge
+  kAllIdentical,           // ε21 = ε32 = 0
 };
 const char* convergence_type_name(ConvergenceType type);
 bool is_divergent(ConvergenceType type);
 
 struct RefinementTriple {
-  double fine = 0;    // S1
-  double medium = 0;  // S2
-  double coarse = 0;  // S3
+  double fine = 0;              // S1
+  double medium = 0;            // S2
+  double coarse = 0;            // S3
   double refinement_ratio = 0;  // r > 1
 };
 
@@ -58,15 +58,15 @@ struct RefinementTriple {
 // convergence p uses |ε32/ε21| and is indicative only: ITTC recommends the
 // range uncertainty there). GCIs are fractions (0.0188, not 1.88 %).
 struct RichardsonEstimate {
-  double observed_order = 0;        // p (Eq. 51)
-  double r_to_p = 0;                // r^p
-  double richardson_error = 0;      // δRE = ε21/(r^p − 1)
-  double extrapolated = 0;          // S1 − δRE
-  double gci21 = 0;                 // 1.25 |ε21/S1|/(r^p − 1)
-  double gci32 = 0;                 // 1.25 |ε32/S2|/(r^p − 1)
-  double asymptotic_ratio = 0;      // GCI32/(r^p GCI21) (Eq. 54)
-  double correction_factor = 0;     // CG, pth = 2
-  double grid_uncertainty = 0;      // UG (Stern)
+  double observed_order = 0;     // p (Eq. 51)
+  double r_to_p = 0;             // r^p
+  double richardson_error = 0;   // δRE = ε21/(r^p − 1)
+  double extrapolated = 0;       // S1 − δRE
+  double gci21 = 0;              // 1.25 |ε21/S1|/(r^p − 1)
+  double gci32 = 0;              // 1.25 |ε32/S2|/(r^p − 1)
+  double asymptotic_ratio = 0;   // GCI32/(r^p GCI21) (Eq. 54)
+  double correction_factor = 0;  // CG, pth = 2
+  double grid_uncertainty = 0;   // UG (Stern)
 };
 
 struct GridConvergence {

@@ -5,21 +5,17 @@
 #include <cstdio>
 
 #include "engine/analysis/fft.h"
+#include "engine/analysis/series_checks.h"
 #include "engine/common/constants.h"
 
 namespace seaprop {
 namespace {
 
 Status check_input(const std::vector<double>& x, double dt_s, const WelchOptions& o) {
+  constexpr const char* kWhat = "Welch PSD";
+  if (Status s = check_min_samples(kWhat, x.size(), 4); !s.is_ok()) return s;
+  if (Status s = check_sample_interval(kWhat, dt_s); !s.is_ok()) return s;
   char buf[200];
-  if (x.size() < 4) {
-    std::snprintf(buf, sizeof buf, "Welch PSD: %zu samples; need at least 4", x.size());
-    return Status::invalid_argument(buf);
-  }
-  if (!(std::isfinite(dt_s) && dt_s > 0.0)) {
-    std::snprintf(buf, sizeof buf, "Welch PSD: dt_s = %.6g; must be positive and finite", dt_s);
-    return Status::invalid_argument(buf);
-  }
   if (o.segment_samples < 4) {
     std::snprintf(buf, sizeof buf, "Welch PSD: segment_samples = %zu; must be at least 4", o.segment_samples);
     return Status::invalid_argument(buf);
@@ -28,13 +24,7 @@ Status check_input(const std::vector<double>& x, double dt_s, const WelchOptions
     std::snprintf(buf, sizeof buf, "Welch PSD: overlap_fraction = %.6g; must be in [0, 1)", o.overlap_fraction);
     return Status::invalid_argument(buf);
   }
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x[i])) {
-      std::snprintf(buf, sizeof buf, "Welch PSD: sample %zu = %.6g; must be finite", i, x[i]);
-      return Status::invalid_argument(buf);
-    }
-  }
-  return Status::ok();
+  return check_finite_samples(kWhat, x);
 }
 
 // Periodic Hann window 0.5 (1 − cos 2πn/L): the form whose shifted copies

@@ -31,7 +31,7 @@ struct WelchOptions {
   std::size_t segment_samples = 256;  // L; the whole record if larger than it
   double overlap_fraction = 0.5;      // in [0, 1)
   SpectralWindow window = SpectralWindow::kHann;
-  bool remove_mean = true;            // detrend each segment by its mean
+  bool remove_mean = true;  // detrend each segment by its mean
 };
 
 struct PowerSpectralDensity {
@@ -49,7 +49,8 @@ struct PowerSpectralDensity {
 // finite; a non-finite sample; segment_samples < 4; overlap_fraction
 // outside [0, 1). Segments start every max(1, round(L (1 − overlap)))
 // samples; the samples after the last whole segment are not used.
-Result<PowerSpectralDensity> welch_psd(const std::vector<double>& values, double dt_s, const WelchOptions& options = {});
+Result<PowerSpectralDensity> welch_psd(const std::vector<double>& values, double dt_s,
+                                       const WelchOptions& options = {});
 
 // Σ_k S(f_k) Δf over bins with f_min ≤ f_k ≤ f_max: the variance in that band.
 double spectral_variance(const PowerSpectralDensity& psd, double min_frequency_hz = 0.0,

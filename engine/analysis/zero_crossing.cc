@@ -6,26 +6,16 @@
 #include <functional>
 #include <numeric>
 
+#include "engine/analysis/series_checks.h"
+
 namespace seaprop {
 namespace {
 
 Status check_record(const std::vector<double>& x, double dt_s) {
-  char buf[160];
-  if (x.size() < 3) {
-    std::snprintf(buf, sizeof buf, "zero crossings: %zu samples; need at least 3", x.size());
-    return Status::invalid_argument(buf);
-  }
-  if (!(std::isfinite(dt_s) && dt_s > 0.0)) {
-    std::snprintf(buf, sizeof buf, "zero crossings: dt_s = %.6g; must be positive and finite", dt_s);
-    return Status::invalid_argument(buf);
-  }
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x[i])) {
-      std::snprintf(buf, sizeof buf, "zero crossings: sample %zu = %.6g; must be finite", i, x[i]);
-      return Status::invalid_argument(buf);
-    }
-  }
-  return Status::ok();
+  constexpr const char* kWhat = "zero crossings";
+  if (Status s = check_min_samples(kWhat, x.size(), 3); !s.is_ok()) return s;
+  if (Status s = check_sample_interval(kWhat, dt_s); !s.is_ok()) return s;
+  return check_finite_samples(kWhat, x);
 }
 
 // Value at the vertex of the parabola through samples i−1, i, i+1 (the

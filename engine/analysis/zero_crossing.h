@@ -23,13 +23,13 @@
 namespace seaprop {
 
 struct ZeroCrossingStatistics {
-  double reference_level = 0;          // the mean removed (0 if not removed)
+  double reference_level = 0;              // the mean removed (0 if not removed)
   std::vector<double> upcrossing_times_s;  // relative to the first sample
-  std::vector<double> periods_s;       // one per wave
-  std::vector<double> heights;         // one per wave, same unit as the record
-  double mean_period_s = 0;            // Tz
-  double significant_height = 0;       // H1/3
-  double max_height = 0;               // Hmax
+  std::vector<double> periods_s;           // one per wave
+  std::vector<double> heights;             // one per wave, same unit as the record
+  double mean_period_s = 0;                // Tz
+  double significant_height = 0;           // H1/3
+  double max_height = 0;                   // Hmax
   std::size_t wave_count() const { return periods_s.size(); }
 };
 

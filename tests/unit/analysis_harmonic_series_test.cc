@@ -1,9 +1,8 @@
-#include "engine/analysis/harmonic_series.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "engine/analysis/harmonic_series.h"
 #include "engine/common/constants.h"
 
 namespace seaprop {

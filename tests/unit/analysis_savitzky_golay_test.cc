@@ -1,8 +1,8 @@
-#include "engine/analysis/savitzky_golay.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include "engine/analysis/savitzky_golay.h"
 
 namespace seaprop {
 namespace {

@@ -1,9 +1,9 @@
-#include "engine/analysis/verification.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+
+#include "engine/analysis/verification.h"
 
 namespace seaprop {
 namespace {
@@ -40,7 +40,7 @@ TEST(GridConvergence, ThesisTable2KtReproducesReportedAsymptoticRatio) {
   EXPECT_NEAR(v->convergence_ratio, 0.0035 / 0.00827, 1e-12);
   EXPECT_NEAR(e.r_to_p, 0.00827 / 0.0035, 1e-12);
   EXPECT_NEAR(e.observed_order, std::log(0.00827 / 0.0035) / std::log(kSqrt2), 1e-12);  // 2.4811
-  EXPECT_NEAR(e.richardson_error, 0.0035 / (0.00827 / 0.0035 - 1.0), 1e-14);          // 0.0025681
+  EXPECT_NEAR(e.richardson_error, 0.0035 / (0.00827 / 0.0035 - 1.0), 1e-14);            // 0.0025681
   EXPECT_NEAR(e.gci21, 0.0187949, 1e-6);
   EXPECT_NEAR(e.gci32, 0.0435179, 1e-6);
   EXPECT_NEAR(e.correction_factor, 1.362857, 1e-6);  // (r^p − 1)/(2 − 1)
@@ -66,9 +66,10 @@ TEST(GridConvergence, ThesisPrintedCoarserNormalisationDoesNotReproduceReportedR
   // for KQ, outside ±0.005 of the reported 0.979 and 0.964; only Roache's
   // finer-value normalisation (grid_convergence) reproduces them.
   const double kt = printed_form_ratio(kThesisKt), kq = printed_form_ratio(kThesisKq);
-  std::printf("printed Eqs. 52-53 (coarser normalisation): KT ratio %.4f (reported 0.979), KQ ratio %.4f "
-              "(reported 0.964)\n",
-              kt, kq);
+  std::printf(
+      "printed Eqs. 52-53 (coarser normalisation): KT ratio %.4f (reported 0.979), KQ ratio %.4f "
+      "(reported 0.964)\n",
+      kt, kq);
   EXPECT_NEAR(kt, 0.1743 / 0.18257, 1e-12);
   EXPECT_NEAR(kq, 0.0296 / 0.0318, 1e-12);
   EXPECT_GT(std::abs(kt - 0.979), 0.02);

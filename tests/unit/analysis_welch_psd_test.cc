@@ -1,11 +1,10 @@
-#include "engine/analysis/welch_psd.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <random>
 
+#include "engine/analysis/welch_psd.h"
 #include "engine/common/constants.h"
 
 namespace seaprop {

@@ -1,9 +1,8 @@
-#include "engine/analysis/zero_crossing.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "engine/analysis/zero_crossing.h"
 #include "engine/common/constants.h"
 
 namespace seaprop {
