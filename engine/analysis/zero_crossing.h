@@ -1,7 +1,7 @@
 // Zero up-crossing wave statistics of a uniformly sampled record (the
 // time-domain counterpart of record_statistics' spectral H1/3 = 4√m0 and
-// Tz = 2π√(m0/m2); ITTC 7.5-02-07-02.1 wave analysis; IAHR list of sea
-// state parameters).
+// Tz = 2π√(m0/m2); definitions as in IAHR (1989), "List of sea-state
+// parameters", J. Waterway, Port, Coastal and Ocean Eng. 115(6)).
 //
 // The record is taken about its mean (or about zero, see options). An
 // up-crossing is a pair x_i < 0 ≤ x_{i+1}; its time is linearly
