@@ -1,8 +1,11 @@
 // Engine run time for the two reference runs (one core, best of N):
 //   - a 60 s DTC regular-wave AD run with 100 Hz output (examples/dtc_waves_case3.yaml),
 //   - a 6-minute full-scale irregular run with 200 wave components
-//     (examples/teu14000_sea_state.yaml without its calm run-in).
-// Target: each under 0.5 s. Run with bench/run (Release build).
+//     (examples/teu14000_sea_state.yaml without its calm run-in);
+// target: each under 0.5 s; and
+//   - a 30 s DTC regular-wave run with the blade-resolved model at 2° per
+//     step, 5 blades × 20 strips; target under 2 s.
+// Run with bench/run (Release build).
 #include <chrono>
 #include <cstdio>
 #include <string>
@@ -61,10 +64,16 @@ int main(int argc, char** argv) {
   const int repeats = argc > 1 ? std::atoi(argv[1]) : 5;
   const Figure regular = time_case("dtc_waves_case3.yaml", {"numerics.duration_s=60"}, repeats);
   const Figure irregular = time_case("teu14000_sea_state.yaml", {"numerics.duration_s=360", "numerics.calm_run_in_s=0"}, repeats);
+  const Figure blade = time_case("dtc_waves_case3.yaml",
+                                 {"model.kind=blade", "numerics.angle_increment_deg=2", "numerics.duration_s=30",
+                                  "model.blade_resolved.strips_per_blade=20"},
+                                 repeats);
   std::printf("engine_bench (best of %d, create + run + summary, one thread)\n", repeats);
   std::printf("  DTC regular waves, AD, 60 s at 100 Hz output     %7.3f s  (%zu samples)  target < 0.5 s: %s\n",
               regular.best_s, regular.samples, regular.best_s < 0.5 ? "met" : "NOT met");
   std::printf("  14 000 TEU irregular, AD, 6 min, 200 components %7.3f s  (%zu samples)  target < 0.5 s: %s\n",
               irregular.best_s, irregular.samples, irregular.best_s < 0.5 ? "met" : "NOT met");
+  std::printf("  DTC regular waves, blade-resolved 5 x 20, 2 deg/step, 30 s %5.3f s  (%zu samples)  target < 2 s: %s\n",
+              blade.best_s, blade.samples, blade.best_s < 2.0 ? "met" : "NOT met");
   return 0;
 }

@@ -222,6 +222,17 @@ void check_model(RuleChecker& c, const v1::CaseSpec& spec, const CaseContext& ct
       ctx.duration_s > 0) {
     c.less_than("model.activation_time_s", m.activation_time_s(), ctx.duration_s, "numerics.duration_s");
   }
+  if (m.has_blade_resolved()) {
+    const v1::BladeResolvedParameters& b = m.blade_resolved();
+    const std::string q = "model.blade_resolved";
+    if (b.has_strips_per_blade()) c.within(q + ".strips_per_blade", b.strips_per_blade(), 2, 200);
+    if (b.has_unsteady_lag_chords()) c.within(q + ".unsteady_lag_chords", b.unsteady_lag_chords(), 0.0, 20.0);
+    if (b.has_chord_075_m()) c.positive(q + ".chord_075_m", b.chord_075_m());
+    if (b.pitch_deviation_size() > std::max(spec.propeller().blade_count(), 1))
+      c.fail(q + ".pitch_deviation", std::to_string(b.pitch_deviation_size()) + " values",
+            "must have at most propeller.blade_count values");
+    c.each_within(q + ".pitch_deviation", b.pitch_deviation(), -0.1, 0.1);
+  }
   if (!m.has_actuator_disk()) return;
   const v1::ActuatorDiskParameters& a = m.actuator_disk();
   const std::string p = "model.actuator_disk";

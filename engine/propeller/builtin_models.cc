@@ -3,6 +3,7 @@
 #include "engine/propeller/builtin_models.h"
 
 #include "engine/propeller/actuator_disk.h"
+#include "engine/propeller/blade_resolved_propeller.h"
 
 namespace seaprop {
 namespace {
@@ -18,7 +19,24 @@ ActuatorDiskSettings actuator_disk_settings_from(const v1::ActuatorDiskParameter
   return s;
 }
 
+BladeResolvedSettings blade_settings_from(const PropellerModelContext& context) {
+  const v1::BladeResolvedParameters& p = context.parameters.blade_resolved();
+  BladeResolvedSettings s;
+  if (p.has_strips_per_blade()) s.strips_per_blade = p.strips_per_blade();
+  if (p.has_unsteady_lag_chords()) s.unsteady_lag_chords = p.unsteady_lag_chords();
+  s.pitch_deviation.assign(p.pitch_deviation().begin(), p.pitch_deviation().end());
+  if (p.has_chord_075_m()) s.chord_075_m = p.chord_075_m();
+  s.expanded_area_ratio = context.expanded_area_ratio;
+  s.time_step_s = context.time_step_s;
+  return s;
+}
+
 bool register_all() {
+  PropellerModelRegistry::add("blade", [](const PropellerModelContext& context) -> Result<std::unique_ptr<PropellerModel>> {
+    auto blade = BladeResolvedPropeller::create(context, blade_settings_from(context));
+    if (!blade.is_ok()) return blade.status();
+    return std::unique_ptr<PropellerModel>(std::move(*blade));
+  });
   PropellerModelRegistry::add("ad", [](const PropellerModelContext& context) -> Result<std::unique_ptr<PropellerModel>> {
     auto disk = ActuatorDisk::create(context, actuator_disk_settings_from(context.parameters.actuator_disk()));
     if (!disk.is_ok()) return disk.status();

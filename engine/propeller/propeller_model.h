@@ -51,6 +51,8 @@ struct PropellerModelContext {
   const OpenWaterCurve* open_water = nullptr;  // outlives the model
   const PropellerInflow* inflow = nullptr;     // outlives the model
   v1::PropulsionModel parameters;              // the case's model section
+  double time_step_s = 0;                      // the run's step (lag filters)
+  double expanded_area_ratio = 0.6;            // AE/A0 (chord estimates)
 };
 
 class PropellerModel {

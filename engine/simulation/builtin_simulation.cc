@@ -55,7 +55,8 @@ Result<std::unique_ptr<BuiltinSimulation>> BuiltinSimulation::create(std::shared
   sim->inflow_ = std::make_unique<PropellerInflow>(model->wake_shape, sim->waves_.get());
   ensure_builtin_propeller_models();
   PropellerModelContext context{model->geometry, model->fluid, model->open_water.get(), sim->inflow_.get(),
-                                model->spec.model()};
+                                model->spec.model(), model->time_step_s,
+                                model->spec.propeller().has_expanded_area_ratio() ? model->spec.propeller().expanded_area_ratio() : 0.6};
   auto propeller = PropellerModelRegistry::create(model->model_name, context);
   if (!propeller.is_ok()) return propeller.status();
   sim->propeller_ = std::move(*propeller);

@@ -117,6 +117,15 @@ Status build_numerics(const v1::CaseSpec& spec, CaseModel& model) {
   if (model.sea == SeaKind::kRegular) encounter_period = kTwoPi / model.encounter_frequency_radps;
   if (n.has_time_step_s()) {
     model.time_step_s = n.time_step_s();
+  } else if (model.model_name == "blade") {
+    // Blade-resolved: the angle increment sets the step, Δt = Δθ / (2π n)
+    // (ENGINE.md §5.4), at the fixed rate or the rate estimated at J = 0.7.
+    const double angle_deg = n.has_angle_increment_deg() ? n.angle_increment_deg() : 2.0;
+    double rps = model.governor.mode() == SpeedGovernor::Mode::kFixedRps ? model.governor.set_value() : 0.0;
+    if (rps <= 0) rps = model.speed_mps * (1.0 - model.wake_fraction) / (0.7 * model.geometry.diameter_m);
+    model.time_step_s = angle_deg / (360.0 * rps);
+    if (!n.has_angle_increment_deg())
+      model.estimates.push_back({"numerics.angle_increment_deg", angle_deg, "default 2 degrees per step (thesis: 1-5)"});
   } else if (model.sea == SeaKind::kRegular) {
     model.time_step_s = encounter_period / 100.0;
   } else if (model.sea == SeaKind::kIrregular) {
@@ -127,7 +136,7 @@ Status build_numerics(const v1::CaseSpec& spec, CaseModel& model) {
   } else {
     model.time_step_s = 0.01 * model.lpp_m / model.speed_mps;
   }
-  if (!n.has_time_step_s())
+  if (!n.has_time_step_s() && model.model_name != "blade")
     model.estimates.push_back({"numerics.time_step_s", model.time_step_s,
                                model.sea == SeaKind::kRegular     ? "encounter period / 100"
                                : model.sea == SeaKind::kIrregular ? "shortest component encounter period / 20"

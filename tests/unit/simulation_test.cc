@@ -70,6 +70,20 @@ TEST(Simulation, ResumeFromACheckpointIsBitIdentical) {
   for (std::size_t i = 0; i < resumed.steps.size(); ++i) ASSERT_EQ(resumed.steps[i], static_cast<std::int64_t>(i));
 }
 
+TEST(Simulation, BladeResolvedResumeIsBitIdenticalToo) {
+  const auto spec = load_example("dtc_waves_case1.yaml", {"model.kind=blade", "numerics.duration_s=6",
+                                                          "model.blade_resolved.unsteady_lag_chords=1"});
+  auto whole = make_simulation(spec);
+  CsvCollector reference, resumed;
+  run_to_end(*whole, reference, 300);
+  auto first = make_simulation(spec);
+  ASSERT_TRUE(first->advance(700, resumed).is_ok());
+  auto second = make_simulation(spec);
+  ASSERT_TRUE(second->restore(first->checkpoint()).is_ok());
+  run_to_end(*second, resumed, 300);
+  EXPECT_EQ(resumed.csv(), reference.csv());
+}
+
 TEST(Simulation, CheckpointOfAnotherCaseOrTruncatedIsRejected) {
   auto a = make_simulation(short_irregular());
   CsvCollector sink;
