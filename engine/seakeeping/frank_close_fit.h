@@ -1,0 +1,100 @@
+// Frank close-fit method for the heave added mass and damping of a symmetric
+// ship section in deep water (Frank 1967, "Oscillation of cylinders in or
+// below the free surface of deep fluids", NSRDC Report 2375; ENGINE.md §3.1).
+//
+// The radiation potential of heave with unit velocity amplitude is a source
+// distribution over the wetted contour (constant strength per straight
+// panel, mirrored on the port side) with the pulsating source G
+// (pulsating_source.h): φ = (1/2π)∫σG ds. Collocation at panel midpoints of
+//   σ_i/2 + (1/2π) Σ_j σ_j ∫_j ∂G/∂n_i ds = n_z,i
+// (n out of the body into the fluid). ln r and ln r1 are integrated
+// analytically over each panel, the regular rest by Gauss–Legendre.
+// Pressure p = iωρφ gives the force −∫p n_z ds = (iω a33 − b33)·V, so
+//   a33 = −ρ Re ∮φ n_z ds,  b33 = −ρω Im ∮φ n_z ds   (both sides of the contour).
+// The far field φ → Φ_far e^(νz) e^(iν|y|) gives the amplitude ratio
+// Ā = ω²|Φ_far|/g and the energy identity b33 = ρω|Φ_far|².
+//
+// Irregular frequencies. The source formulation fails where the interior
+// Dirichlet problem (φ = 0 on the contour, ∂φ/∂z = νφ on the interior
+// waterline) has an eigenvalue (John 1950). Rule used here (documented, per
+// frequency, never silently smoothed): a frequency is flagged when
+//   (1) ν ≥ 0.9·ν_rect, ν_rect = (π/B) coth(πT/B) the first symmetric eigenvalue of the
+//       circumscribing B × T rectangle, which is a lower bound of the
+//       section's own first irregular frequency (domain monotonicity); and
+//   (2) the reciprocal condition number of the collocation matrix (Eigen's
+//       LU estimate) is below `irregular_rcond_threshold`.
+// Usage:
+//   auto fit = FrankCloseFit::create(contour, {});
+//   auto c = fit->heave(omega_radps);   // c->added_mass_kgpm, c->damping_kgpms
+#pragma once
+
+#include <complex>
+#include <vector>
+
+#include "engine/common/status.h"
+#include "engine/seakeeping/section_contour.h"
+
+namespace seaprop {
+
+struct FrankCloseFitOptions {
+  double density_kgpm3 = 1025.0;
+  double gravity_mps2 = 9.80665;
+  int gauss_points_near = 6;       // panels within near_distance_panels lengths
+  int gauss_points_far = 2;
+  double near_distance_panels = 3.0;
+  double irregular_rcond_threshold = 0.1;
+  double irregular_bound_margin = 0.9;  // discretisation lowers the eigenvalue a little
+};
+
+// Per unit length of section, for heave with velocity amplitude 1 m/s.
+struct SectionHeaveCoefficients {
+  double omega_radps = 0.0;
+  double added_mass_kgpm = 0.0;            // a33
+  double damping_kgpms = 0.0;              // b33
+  std::complex<double> far_field_potential;  // Φ_far (m²/s per m/s)
+  double amplitude_ratio = 0.0;            // Ā = wave amplitude / heave amplitude
+  double damping_from_far_field_kgpms = 0.0;  // ρω|Φ_far|²
+  double rcond = 0.0;                      // of the collocation matrix
+  bool irregular_frequency_suspected = false;
+};
+
+class FrankCloseFit {
+ public:
+  // Validates the contour (≥ 2 points, first on y = 0, last on z = 0, y ≥ 0,
+  // z ≤ 0, no zero-length panel) and precomputes the frequency-independent
+  // ln r + ln r1 influence matrices.
+  static Result<FrankCloseFit> create(const SectionContour& contour,
+                                      const FrankCloseFitOptions& options);
+
+  // Heave coefficients at ω > 0 (InvalidArgument otherwise).
+  Result<SectionHeaveCoefficients> heave(double omega_radps) const;
+
+  // ν_rect = (π/B) coth(πT/B) in rad/m (see the irregular-frequency rule).
+  double irregular_wavenumber_lower_bound_radpm() const;
+
+  int panel_count() const { return static_cast<int>(panels_.size()); }
+
+  struct Panel {
+    double ya, za, yb, zb;  // end points
+    double ym, zm;          // midpoint (collocation point)
+    double length, ny, nz;  // unit normal into the fluid
+  };
+  struct QuadraturePoint {
+    double eta, zeta, weight;
+  };
+
+ private:
+  FrankCloseFit() = default;
+
+  FrankCloseFitOptions options_;
+  double beam_m_ = 0.0;
+  double draught_m_ = 0.0;
+  std::vector<Panel> panels_;
+  std::vector<std::vector<QuadraturePoint>> near_points_;  // per panel
+  std::vector<std::vector<QuadraturePoint>> far_points_;
+  std::vector<std::vector<bool>> is_near_;  // [collocation][panel]
+  std::vector<double> log_potential_;       // row-major n×n, ∫(ln r + ln r1)
+  std::vector<double> log_normal_derivative_;
+};
+
+}  // namespace seaprop

@@ -1,0 +1,158 @@
+#include "engine/seakeeping/lewis_section.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "engine/common/constants.h"
+#include "engine/seakeeping/pulsating_source.h"
+
+namespace seaprop {
+namespace {
+
+using Complex = std::complex<double>;
+
+Status require_positive(const char* name, double value) {
+  if (value > 0.0 && std::isfinite(value)) return Status::ok();
+  return Status::invalid_argument(std::string(name) + " = " + std::to_string(value) +
+                                  "; must be finite and > 0");
+}
+
+// Physical point, gradient basis and contour geometry at ρ = 1, angle θ.
+struct ContourSample {
+  Complex zeta;       // mapped-plane point e^(iθ)
+  Complex dq_dzeta;   // map derivative
+  double y, z;        // physical point
+  double ny, nz;      // normal into the fluid
+  double ds_dtheta;   // arc length rate
+};
+
+ContourSample sample(const LewisForm& l, double theta) {
+  ContourSample s;
+  s.zeta = std::polar(1.0, theta);
+  const Complex z2 = s.zeta * s.zeta;
+  s.dq_dzeta = l.scale_m() * (1.0 + l.a1() / z2 - 3.0 * l.a3() / (z2 * z2));
+  const SectionPoint p = l.point(theta);
+  s.y = p.y_m;
+  s.z = p.z_m;
+  const Complex dq_dtheta = s.dq_dzeta * Complex(0.0, 1.0) * s.zeta;
+  const double ty = dq_dtheta.imag(), tz = -dq_dtheta.real();  // (y, z) = (Im q, −Re q)
+  s.ds_dtheta = std::hypot(ty, tz);
+  s.ny = tz / s.ds_dtheta;
+  s.nz = -ty / s.ds_dtheta;
+  return s;
+}
+
+// φ_2m and its physical gradient (∂/∂y, ∂/∂z) at a contour sample.
+void multipole(const LewisForm& l, double nu, int m, const ContourSample& s, double& value,
+               double& d_dy, double& d_dz) {
+  const double nm = nu * l.scale_m();
+  const int k = 2 * m;
+  const double c[4] = {1.0, nm / (k - 1.0), nm * l.a1() / (k + 1.0), -3.0 * nm * l.a3() / (k + 3.0)};
+  const int powers[4] = {k, k - 1, k + 1, k + 3};
+  Complex f = 0.0, df = 0.0;
+  for (int t = 0; t < 4; ++t) {
+    const Complex zp = std::pow(s.zeta, -powers[t]);
+    f += c[t] * zp;
+    df += -c[t] * static_cast<double>(powers[t]) * zp / s.zeta;
+  }
+  const Complex df_dq = df / s.dq_dzeta;  // q = d + iy
+  value = f.real();
+  d_dy = -df_dq.imag();
+  d_dz = -df_dq.real();  // ∂/∂z = −∂/∂d
+}
+
+}  // namespace
+
+Result<LewisForm> LewisForm::create(double beam_m, double draught_m, double area_m2) {
+  if (Status s = require_positive("beam_m", beam_m); !s.is_ok()) return s;
+  if (Status s = require_positive("draught_m", draught_m); !s.is_ok()) return s;
+  if (Status s = require_positive("area_m2", area_m2); !s.is_ok()) return s;
+  LewisForm l;
+  l.beam_m_ = beam_m;
+  l.draught_m_ = draught_m;
+  const double h0 = beam_m / (2.0 * draught_m);
+  l.sigma_requested_ = area_m2 / (beam_m * draught_m);
+  const double lower = 3.0 * kPi / 32.0 * (h0 <= 1.0 ? 2.0 - h0 : 2.0 - 1.0 / h0);
+  const double upper = kPi / 32.0 * (10.0 + h0 + 1.0 / h0);
+  l.sigma_used_ = std::clamp(l.sigma_requested_, lower, upper);
+  // REFERENCE_FORMULAS.md "Lewis forms" (Lewis 1929; Journée 1992).
+  const double ratio = (h0 - 1.0) / (h0 + 1.0);
+  const double f = 4.0 * l.sigma_used_ / kPi;
+  const double c1 = 3.0 + f + (1.0 - f) * ratio * ratio;
+  l.a3_ = (-c1 + 3.0 + std::sqrt(std::max(0.0, 9.0 - 2.0 * c1))) / c1;
+  l.a1_ = ratio * (l.a3_ + 1.0);
+  l.scale_m_ = beam_m / (2.0 * (1.0 + l.a1_ + l.a3_));
+  return l;
+}
+
+SectionPoint LewisForm::point(double theta_rad) const {
+  const double y = scale_m_ * ((1.0 + a1_) * std::sin(theta_rad) - a3_ * std::sin(3.0 * theta_rad));
+  const double d = scale_m_ * ((1.0 - a1_) * std::cos(theta_rad) + a3_ * std::cos(3.0 * theta_rad));
+  return {y, -d};
+}
+
+SectionContour LewisForm::contour(int panel_count) const {
+  SectionContour c;
+  for (int k = 0; k <= panel_count; ++k) c.points.push_back(point(0.5 * kPi * k / panel_count));
+  c.points.front().y_m = 0.0;
+  c.points.back().z_m = 0.0;
+  return c;
+}
+
+Result<SectionHeaveCoefficients> ursell_tasai_heave(const LewisForm& lewis, double omega_radps,
+                                                    const UrsellTasaiOptions& options) {
+  if (Status s = require_positive("omega_radps", omega_radps); !s.is_ok()) return s;
+  const int n = options.multipoles;
+  const int k_pts = options.collocation_points;
+  if (n < 1 || k_pts < n + 1 || options.quadrature_points < 2) {
+    return Status::invalid_argument("UrsellTasaiOptions: need multipoles >= 1, "
+                                    "collocation_points > multipoles, quadrature_points >= 2");
+  }
+  const double g = options.gravity_mps2;
+  const double nu = omega_radps * omega_radps / g;
+  // Unknowns x = (s, p_1..p_N); least squares on ∂φ/∂n = n_z.
+  Eigen::MatrixXcd a(k_pts, n + 1);
+  Eigen::VectorXcd rhs(k_pts);
+  for (int k = 0; k < k_pts; ++k) {
+    const ContourSample s = sample(lewis, 0.5 * kPi * (k + 0.5) / k_pts);
+    const SourceInfluence g0 = pulsating_source(s.y, s.z, 0.0, 0.0, nu);
+    a(k, 0) = s.ny * g0.d_dy + s.nz * g0.d_dz;
+    for (int m = 1; m <= n; ++m) {
+      double v, dy, dz;
+      multipole(lewis, nu, m, s, v, dy, dz);
+      a(k, m) = s.ny * dy + s.nz * dz;
+    }
+    rhs(k) = s.nz;
+  }
+  const Eigen::VectorXcd x = a.colPivHouseholderQr().solve(rhs);
+
+  // Pressure integral ∮φ n_z ds over θ ∈ (0, π/2), doubled for both sides.
+  const int nq = options.quadrature_points;
+  Complex integral = 0.0;
+  for (int k = 0; k < nq; ++k) {
+    // Midpoint rule: the integrand is smooth on the closed interval.
+    const double theta = 0.5 * kPi * (k + 0.5) / nq;
+    const ContourSample s = sample(lewis, theta);
+    Complex phi = x(0) * pulsating_source(s.y, s.z, 0.0, 0.0, nu).potential;
+    for (int m = 1; m <= n; ++m) {
+      double v, dy, dz;
+      multipole(lewis, nu, m, s, v, dy, dz);
+      phi += x(m) * v;
+    }
+    integral += 2.0 * phi * s.nz * s.ds_dtheta * (0.5 * kPi / nq);
+  }
+  SectionHeaveCoefficients out;
+  out.omega_radps = omega_radps;
+  const double rho = options.density_kgpm3;
+  out.added_mass_kgpm = -rho * integral.real();
+  out.damping_kgpms = -rho * omega_radps * integral.imag();
+  // Only G0 radiates: G0 → −2πi e^(νz) e^(iν|y|).
+  out.far_field_potential = Complex(0.0, -2.0 * kPi) * x(0);
+  out.amplitude_ratio = omega_radps * omega_radps * std::abs(out.far_field_potential) / g;
+  out.damping_from_far_field_kgpms = rho * omega_radps * std::norm(out.far_field_potential);
+  return out;
+}
+
+}  // namespace seaprop

@@ -1,0 +1,69 @@
+// Lewis sections and their heave coefficients by the Ursell–Tasai multipole
+// method: the fast option for parametric hulls (ENGINE.md §3.1).
+//
+// Lewis (1929) map of the unit circle, θ from the keel (θ = 0) to the
+// waterline (θ = π/2), depth d = −z (REFERENCE_FORMULAS.md "Lewis forms"):
+//   y = M[(1 + a1) sin θ − a3 sin 3θ],  d = M[(1 − a1) cos θ + a3 cos 3θ],
+// i.e. d + iy = M(ζ − a1/ζ + a3/ζ³) with ζ = ρe^(iθ), ρ ≥ 1 the fluid.
+// Coefficients from H0 = B/(2T) and σ = A/(BT); σ is clamped to the
+// admissible range 3π/32·(2 − H0) (H0 ≤ 1; 2 − 1/H0 above) ≤ σ ≤
+// π/32·(10 + H0 + 1/H0), and the clamp is reported.
+//
+// Ursell (1949) / Tasai (1959): φ = s·G0 + Σ_m p_m φ_2m with G0 the pulsating
+// source at the origin (pulsating_source.h) and the wave-free multipoles
+//   φ_2m = Re{ζ^(−2m) + νM[ζ^(1−2m)/(2m−1) + a1 ζ^(−1−2m)/(2m+1)
+//                             − 3a3 ζ^(−3−2m)/(2m+3)]},
+// which satisfy ∂φ/∂z = νφ on z = 0 exactly (derived from the map; reduces to
+// Ursell's cos 2mθ/ρ^2m + νR cos(2m−1)θ/((2m−1)ρ^(2m−1)) for the circle).
+// The body condition ∂φ/∂n = n_z is met in the least-squares sense at
+// collocation points; the pressure integral is by the midpoint rule in θ.
+// Usage:
+//   auto lewis = LewisForm::create(beam_m, draught_m, area_m2);
+//   auto c = ursell_tasai_heave(*lewis, omega_radps, {});
+#pragma once
+
+#include "engine/common/status.h"
+#include "engine/seakeeping/frank_close_fit.h"
+#include "engine/seakeeping/section_contour.h"
+
+namespace seaprop {
+
+class LewisForm {
+ public:
+  // B > 0, T > 0, A > 0 (InvalidArgument naming the parameter otherwise).
+  static Result<LewisForm> create(double beam_m, double draught_m, double area_m2);
+
+  double a1() const { return a1_; }
+  double a3() const { return a3_; }
+  double scale_m() const { return scale_m_; }          // M
+  double sigma_requested() const { return sigma_requested_; }
+  double sigma_used() const { return sigma_used_; }
+  bool sigma_clamped() const { return sigma_used_ != sigma_requested_; }
+  double beam_m() const { return beam_m_; }
+  double draught_m() const { return draught_m_; }
+
+  // Contour point at θ ∈ [0, π/2] (ρ = 1).
+  SectionPoint point(double theta_rad) const;
+  // n + 1 points from keel to waterline, equally spaced in θ.
+  SectionContour contour(int panel_count) const;
+
+ private:
+  double a1_ = 0.0, a3_ = 0.0, scale_m_ = 0.0;
+  double sigma_requested_ = 0.0, sigma_used_ = 0.0;
+  double beam_m_ = 0.0, draught_m_ = 0.0;
+};
+
+struct UrsellTasaiOptions {
+  double density_kgpm3 = 1025.0;
+  double gravity_mps2 = 9.80665;
+  int multipoles = 12;          // N wave-free multipoles
+  int collocation_points = 48;  // on 0 < θ < π/2
+  int quadrature_points = 64;   // pressure integral
+};
+
+// Heave a33, b33 and the far-field amplitude (no irregular frequencies: the
+// flag is always false; rcond is not computed and left 0).
+Result<SectionHeaveCoefficients> ursell_tasai_heave(const LewisForm& lewis, double omega_radps,
+                                                    const UrsellTasaiOptions& options);
+
+}  // namespace seaprop
