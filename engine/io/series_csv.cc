@@ -1,6 +1,7 @@
 #include "engine/io/series_csv.h"
 
 #include <charconv>
+#include <sstream>
 
 namespace seaprop {
 
@@ -29,6 +30,53 @@ void write_series_csv_rows(std::ostream& out, const SampleBatch& batch) {
     text += '\n';
   }
   out << text;
+}
+
+namespace {
+
+// Splits "thrust_N" into ("thrust", "N") for the engine's unit suffixes.
+ChannelInfo channel_from_column(const std::string& column) {
+  static const char* kUnits[] = {"N", "Nm", "rps", "mps", "W", "m", "rad", "radps", "s"};
+  const auto underscore = column.rfind('_');
+  if (underscore != std::string::npos) {
+    const std::string unit = column.substr(underscore + 1);
+    for (const char* known : kUnits)
+      if (unit == known) return {column.substr(0, underscore), unit, ""};
+  }
+  return {column, "-", ""};
+}
+
+}  // namespace
+
+Result<Series> read_series_csv(const std::string& text, std::size_t max_rows) {
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("t_s", 0) != 0)
+    return Status::invalid_argument("series.csv line 1: expected a header starting with t_s");
+  Series series;
+  std::istringstream header(line.substr(3));
+  std::string column;
+  while (std::getline(header, column, ','))
+    if (!column.empty()) series.channels.push_back(channel_from_column(column));
+  const std::size_t width = series.channels.size() + 1;
+  std::size_t number = 1;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty()) continue;
+    if (series.rows() >= max_rows) return Status::invalid_argument("series.csv: more than " + std::to_string(max_rows) + " rows");
+    const char* p = line.data();
+    const char* end = line.data() + line.size();
+    for (std::size_t field = 0; field < width; ++field) {
+      double v = 0;
+      auto r = std::from_chars(p, end, v);
+      if (r.ec != std::errc() || (field + 1 < width && (r.ptr == end || *r.ptr != ',')))
+        return Status::invalid_argument("series.csv line " + std::to_string(number) + ": expected " + std::to_string(width) +
+                                        " numbers");
+      (field == 0 ? series.times_s : series.values).push_back(v);
+      p = r.ptr + 1;
+    }
+  }
+  return series;
 }
 
 }  // namespace seaprop

@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/common/status.h"
 #include "engine/simulation/sample_sink.h"
+#include "engine/summary/series.h"
 
 namespace seaprop {
 
@@ -18,5 +20,10 @@ void write_series_csv_header(std::ostream& out, const std::vector<ChannelInfo>& 
 void write_series_csv_rows(std::ostream& out, const SampleBatch& batch);
 // Appends the shortest round-trip representation of v to `out`.
 void append_double(std::string& out, double v);
+
+// Reads a series.csv back: channel names and units from the header
+// (name_unit columns; units are the known suffixes), every row. Errors name
+// the line. At most `max_rows` rows.
+Result<Series> read_series_csv(const std::string& text, std::size_t max_rows = 50'000'000);
 
 }  // namespace seaprop

@@ -1,0 +1,187 @@
+// `seaprop analyze`: the analysis library on a run directory (series.csv +
+// summary.json from `seaprop run` or `seaprop series`), and the
+// discretisation-uncertainty helper on three values.
+//
+//   seaprop analyze out/case3 --channels thrust,torque --harmonics 3 --psd
+//   seaprop analyze out/case3 --savgol-te --channels thrust      # Te/20 window
+//   seaprop analyze --gci 0.1708,0.1743,0.18257 --ratio 1.41421356
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "cli/command_registry.h"
+#include "engine/analysis/harmonic_series.h"
+#include "engine/analysis/harmonics.h"
+#include "engine/analysis/savitzky_golay.h"
+#include "engine/analysis/verification.h"
+#include "engine/analysis/welch_psd.h"
+#include "engine/analysis/zero_crossing.h"
+#include "engine/common/constants.h"
+#include "engine/io/series_csv.h"
+
+namespace seaprop::cli {
+namespace {
+
+using nlohmann::ordered_json;
+
+struct AnalyzeOptions {
+  std::string run_dir;
+  std::vector<std::string> channels;
+  double omega_radps = 0;  // 0: the encounter frequency from summary.json
+  int harmonics = 3;
+  double from_s = -1;      // -1: the summary's analysis window
+  bool psd = false;
+  std::size_t segment = 0;
+  std::vector<int> savgol;  // window, order
+  bool savgol_te = false;
+  std::vector<double> gci;
+  double ratio = 0;
+};
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return in ? text.str() : std::string();
+}
+
+ordered_json analyze_gci(const AnalyzeOptions& o) {
+  auto g = grid_convergence({o.gci[0], o.gci[1], o.gci[2], o.ratio});
+  if (!g.is_ok()) return {{"error", g.status().message()}};
+  ordered_json j = {{"fine", o.gci[0]}, {"medium", o.gci[1]}, {"coarse", o.gci[2]}, {"refinement_ratio", o.ratio},
+                    {"R", g->convergence_ratio}, {"type", convergence_type_name(g->type)},
+                    {"range_uncertainty_eq56", g->range_uncertainty}};
+  if (g->richardson) {
+    const auto& r = *g->richardson;
+    j["observed_order"] = r.observed_order;
+    j["richardson_error"] = r.richardson_error;
+    j["gci21"] = r.gci21;
+    j["gci32"] = r.gci32;
+    j["asymptotic_ratio_eq54"] = r.asymptotic_ratio;
+    j["stern_correction_factor"] = r.correction_factor;
+    j["grid_uncertainty"] = r.grid_uncertainty;
+  }
+  return j;
+}
+
+ordered_json analyze_channel(const Series& s, std::size_t c, std::size_t first, double omega, const AnalyzeOptions& o,
+                             const std::string& dir) {
+  const auto values = s.column(c, first);
+  const std::vector<double> times(s.times_s.begin() + static_cast<std::ptrdiff_t>(first), s.times_s.end());
+  const double dt = times.size() > 1 ? times[1] - times[0] : 0;
+  const SignalStatistics st = signal_statistics(values);
+  ordered_json j = {{"unit", s.channels[c].unit}, {"mean", st.mean}, {"std", st.standard_deviation},
+                    {"min", st.min}, {"max", st.max}, {"p2p", st.peak_to_peak}};
+  if (omega > 0) {
+    auto h = harmonic_series(times, values, omega, o.harmonics);
+    if (h.is_ok()) {
+      ordered_json list = ordered_json::array();
+      for (const auto& k : h->harmonics)
+        list.push_back({{"order", k.order}, {"omega_radps", k.omega_radps}, {"amplitude", k.amplitude},
+                        {"phase_deg", k.phase_rad * 180 / kPi}});
+      j["harmonics"] = {{"fundamental_radps", omega}, {"periods", h->periods}, {"components", list}};
+    } else {
+      j["harmonics"] = {{"error", h.status().message()}};
+    }
+  }
+  auto zc = zero_crossing_statistics(values, dt);
+  if (zc.is_ok()) j["zero_crossing"] = {{"waves", zc->wave_count()}, {"mean_period_s", zc->mean_period_s},
+                                        {"H13", zc->significant_height}, {"Hmax", zc->max_height}};
+  if (o.psd) {
+    WelchOptions w;
+    if (o.segment > 0) w.segment_samples = o.segment;
+    auto psd = welch_psd(values, dt, w);
+    if (psd.is_ok()) {
+      std::ofstream out(dir + "/psd_" + s.channels[c].name + ".csv");
+      out << "f_Hz,omega_radps,S_per_Hz\n";
+      for (std::size_t i = 0; i < psd->frequency_hz.size(); ++i)
+        out << psd->frequency_hz[i] << ',' << psd->omega_radps[i] << ',' << psd->density_per_hz[i] << '\n';
+      auto peak = spectral_peak(*psd);
+      j["psd"] = {{"file", dir + "/psd_" + s.channels[c].name + ".csv"}, {"segments", psd->segments},
+                  {"variance", spectral_variance(*psd)}};
+      if (peak.is_ok()) j["psd"]["peak_frequency_hz"] = peak->frequency_hz;
+    }
+  }
+  std::optional<std::pair<std::size_t, std::size_t>> sg;
+  if (o.savgol.size() == 2) sg = {static_cast<std::size_t>(o.savgol[0]), static_cast<std::size_t>(o.savgol[1])};
+  if (o.savgol_te && omega > 0) {
+    auto preset = savitzky_golay_preset(kTwoPi / omega, dt);
+    if (preset.is_ok()) sg = {preset->window_samples, preset->order};
+  }
+  if (sg) {
+    auto smooth = savitzky_golay_smooth(values, sg->first, sg->second);
+    if (smooth.is_ok()) {
+      std::ofstream out(dir + "/smoothed_" + s.channels[c].name + ".csv");
+      out << "t_s," << s.channels[c].column() << '\n';
+      for (std::size_t i = 0; i < smooth->size(); ++i) out << times[i] << ',' << (*smooth)[i] << '\n';
+      j["savitzky_golay"] = {{"window", sg->first}, {"order", sg->second}, {"std", signal_statistics(*smooth).standard_deviation}};
+    } else {
+      j["savitzky_golay"] = {{"error", smooth.status().message()}};
+    }
+  }
+  return j;
+}
+
+int analyze(const AnalyzeOptions& o) {
+  if (!o.gci.empty()) {
+    if (o.gci.size() != 3 || !(o.ratio > 1)) {
+      std::cerr << "seaprop analyze: --gci takes fine,medium,coarse and --ratio r > 1\n";
+      return kExitUsage;
+    }
+    std::cout << analyze_gci(o).dump(2) << "\n";
+    return kExitOk;
+  }
+  const std::string csv = read_file(o.run_dir + "/series.csv");
+  if (csv.empty()) {
+    std::cerr << "seaprop analyze: cannot read " << o.run_dir << "/series.csv\n";
+    return kExitNotFound;
+  }
+  auto series = read_series_csv(csv);
+  if (!series.is_ok()) {
+    std::cerr << "seaprop analyze: " << series.status().message() << "\n";
+    return kExitFailure;
+  }
+  const auto summary = ordered_json::parse(read_file(o.run_dir + "/summary.json"), nullptr, false);
+  double omega = o.omega_radps, from = o.from_s;
+  if (!summary.is_discarded()) {
+    if (omega <= 0 && summary["environment"].contains("omega_e_radps")) omega = summary["environment"]["omega_e_radps"];
+    if (from < 0) from = summary["numerics"]["analysis_start_s"];
+  }
+  const std::size_t first = series->first_row_at(std::max(from, 0.0) - 1e-9);
+  ordered_json out = {{"run_dir", o.run_dir}, {"window_start_s", first < series->rows() ? series->times_s[first] : 0.0}};
+  std::vector<std::string> names = o.channels;
+  if (names.empty()) names = {"thrust", "torque", "power"};
+  for (const auto& name : names) {
+    auto c = series->channel_index(name);
+    if (!c) {
+      std::cerr << "seaprop analyze: no channel '" << name << "' in series.csv\n";
+      return kExitUsage;
+    }
+    out["channels"][name] = analyze_channel(*series, *c, first, omega, o, o.run_dir);
+  }
+  std::cout << out.dump(2) << "\n";
+  return kExitOk;
+}
+
+const bool registered = CommandRegistry::add("analyze", [](CLI::App& app) {
+  auto o = std::make_shared<AnalyzeOptions>();
+  auto* cmd = app.add_subcommand("analyze", "Statistics, harmonics, Welch PSD, Savitzky-Golay and zero crossings of a run "
+                                            "directory; or GCI of three solutions");
+  cmd->add_option("dir", o->run_dir, "run directory holding series.csv (and summary.json)");
+  cmd->add_option("--channels", o->channels, "channels to analyse (default thrust,torque,power)")->delimiter(',');
+  cmd->add_option("--omega", o->omega_radps, "fundamental for the harmonics, rad/s (default: encounter frequency)");
+  cmd->add_option("--harmonics", o->harmonics, "number of harmonics")->capture_default_str();
+  cmd->add_option("--from", o->from_s, "window start, s (default: the summary's analysis window)");
+  cmd->add_flag("--psd", o->psd, "Welch PSD, written to DIR/psd_<channel>.csv");
+  cmd->add_option("--segment", o->segment, "Welch segment length in samples (default 256)");
+  cmd->add_option("--savgol", o->savgol, "Savitzky-Golay window,order; writes DIR/smoothed_<channel>.csv")->delimiter(',')->expected(2);
+  cmd->add_flag("--savgol-te", o->savgol_te, "Savitzky-Golay with the thesis's Te/20 window (Section 6.3.2)");
+  cmd->add_option("--gci", o->gci, "fine,medium,coarse solutions for the GCI (thesis Eqs. 51-56)")->delimiter(',');
+  cmd->add_option("--ratio", o->ratio, "refinement ratio r for --gci");
+  cmd->callback([o] { set_exit_code(analyze(*o)); });
+});
+
+}  // namespace
+}  // namespace seaprop::cli

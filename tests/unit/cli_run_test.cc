@@ -1,0 +1,99 @@
+// The local `seaprop run` and `seaprop analyze` commands as a user calls
+// them: files written, exit codes, errors on stderr naming the field.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "engine/io/series_csv.h"
+#include "tests/support/test_cases.h"
+
+namespace seaprop {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Outcome seaprop(const std::string& arguments) {
+  const std::string command = std::string(SEAPROP_BINARY_DIR) + "/cli/seaprop " + arguments + " 2>&1";
+  Outcome o;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return o;
+  char buffer[4096];
+  while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) o.output.append(buffer, n);
+  const int status = pclose(pipe);
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+std::string slurp(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct CliFixture : ::testing::Test {
+  fs::path dir = fs::temp_directory_path() / ("seaprop_cli_" + std::to_string(::getpid()));
+  void SetUp() override { fs::create_directories(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+};
+
+TEST_F(CliFixture, RunWritesSummaryAndSeriesThatMatchTheEngine) {
+  const auto out = seaprop("run " + std::string(SEAPROP_SOURCE_DIR) + "/examples/dtc_calm.yaml --quiet --out " +
+                           (dir / "calm").string());
+  ASSERT_EQ(out.exit_code, 0) << out.output;
+  const std::string csv = slurp(dir / "calm" / "series.csv");
+  EXPECT_EQ(csv.rfind("t_s,thrust_N,torque_Nm,n_rps,J,KT,KQ,VA_mps,VAD_mps,power_W,speed_mps,", 0), 0u);
+  // The same bytes as the engine's own samples for the same case.
+  auto sim = testing::make_simulation(testing::load_example("dtc_calm.yaml"));
+  testing::CsvCollector collector;
+  testing::run_to_end(*sim, collector);
+  EXPECT_EQ(csv.substr(csv.find('\n') + 1), collector.csv());
+  auto series = read_series_csv(csv);
+  ASSERT_TRUE(series.is_ok()) << series.status().message();
+  EXPECT_EQ(series->channels[0].name, "thrust");
+  EXPECT_EQ(series->channels[0].unit, "N");
+  const auto summary = nlohmann::json::parse(slurp(dir / "calm" / "summary.json"));
+  for (const char* key : {"mean", "std", "min", "max", "p2p", "unit"}) EXPECT_TRUE(summary["channels"]["thrust"].contains(key)) << key;
+  for (const char* key : {"t", "w", "eta0", "etaH", "etaR", "etaD"}) EXPECT_TRUE(summary["propulsive_factors"].contains(key)) << key;
+}
+
+TEST_F(CliFixture, InvalidCaseExitsThreeAndNamesTheField) {
+  std::string text = slurp(std::string(SEAPROP_SOURCE_DIR) + "/examples/dtc_calm.yaml");
+  text.replace(text.find("diameter_m: 0.140"), 17, "diameter_m: -0.14");
+  std::ofstream(dir / "bad.yaml") << text;
+  const auto out = seaprop("run " + (dir / "bad.yaml").string() + " --out " + (dir / "bad").string());
+  EXPECT_EQ(out.exit_code, 3) << out.output;
+  EXPECT_NE(out.output.find("propeller.diameter_m"), std::string::npos) << out.output;
+  EXPECT_FALSE(fs::exists(dir / "bad" / "summary.json"));
+  const auto bad_set = seaprop("run " + std::string(SEAPROP_SOURCE_DIR) + "/examples/dtc_calm.yaml --set hull.nonsense=1");
+  EXPECT_EQ(bad_set.exit_code, 3) << bad_set.output;
+  EXPECT_NE(bad_set.output.find("hull.nonsense"), std::string::npos) << bad_set.output;
+}
+
+TEST_F(CliFixture, AnalyzeReportsTheFirstHarmonicAndTheGci) {
+  const std::string run = (dir / "waves").string();
+  ASSERT_EQ(seaprop("run " + std::string(SEAPROP_SOURCE_DIR) + "/examples/dtc_waves_case1.yaml --quiet --out " + run).exit_code, 0);
+  const auto out = seaprop("analyze " + run + " --channels wave_cg --harmonics 2 --psd");
+  ASSERT_EQ(out.exit_code, 0) << out.output;
+  const auto j = nlohmann::json::parse(out.output.substr(out.output.find('{')));
+  // The elevation at the CG is the regular wave itself: amplitude H/2.
+  EXPECT_NEAR(double(j["channels"]["wave_cg"]["harmonics"]["components"][0]["amplitude"]), 0.03, 1e-6);
+  EXPECT_TRUE(fs::exists(dir / "waves" / "psd_wave_cg.csv"));
+  // Thesis Table 2 KT (fine, medium, coarse), r = √2: Eq. 54 ratio 0.979.
+  const auto gci = seaprop("analyze --gci 0.1708,0.1743,0.18257 --ratio 1.4142135623730951");
+  ASSERT_EQ(gci.exit_code, 0) << gci.output;
+  EXPECT_NEAR(double(nlohmann::json::parse(gci.output)["asymptotic_ratio_eq54"]), 0.979, 0.005);
+}
+
+}  // namespace
+}  // namespace seaprop
