@@ -1,0 +1,25 @@
+# seaprop-worker configuration (seaprop-worker --config /etc/seaprop/worker.yaml).
+# Every key is also a flag (--server, --batch-samples, ...); flags win.
+
+server: seaprop.example.org:50051   # host:port of seaprop-server
+token_file: /etc/seaprop/worker.token  # a token made with `seaprop-server token create --role worker`
+# token: sp_...                     # or inline (token_file is preferred)
+tls: false                          # true when the server has tls.cert/tls.key
+# ca_file: /etc/ssl/certs/seaprop-ca.pem
+
+name: ""                            # worker id on runs; default hostname-pid
+concurrency: 2                      # runs at the same time (one engine thread each)
+models: []                          # empty = every model a backend runs (ad, blade)
+
+batch_samples: 1000                 # send a batch at this many samples ...
+batch_max_ms: 200                   # ... or when its oldest sample is this old
+max_in_flight_batches: 32           # unacknowledged batches before the engine waits
+heartbeat_ms: 0                     # 0 = the interval the server suggests with the lease
+checkpoint_interval_s: 10           # wall seconds between engine checkpoints
+checkpoint_samples: 0               # also every N samples (0 = off)
+
+acquire_wait_ms: 10000              # long-poll budget per AcquireJob
+backoff_initial_ms: 100             # reconnect delay while the server is down, doubling ...
+backoff_max_ms: 5000                # ... up to this
+
+log_level: info
