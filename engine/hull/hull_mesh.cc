@@ -152,8 +152,9 @@ MeshTopology analyse_topology(const TriangleMesh& mesh, double weld_tolerance_m)
 }
 
 std::string MeshTopology::summary() const {
-  std::string s = closed() ? "closed" : "open (" + std::to_string(boundary_edges) + " boundary edges, lowest at z = " +
-                                            std::to_string(lowest_open_z_m) + " m)";
+  std::string s = closed() ? "closed"
+                           : "open (" + std::to_string(boundary_edges) +
+                                 " boundary edges, lowest at z = " + std::to_string(lowest_open_z_m) + " m)";
   if (non_manifold_edges > 0) s += ", " + std::to_string(non_manifold_edges) + " non-manifold edges";
   s += consistently_oriented() ? ", consistently oriented"
                                : ", " + std::to_string(misoriented_edges) + " misoriented edges";
@@ -163,8 +164,7 @@ std::string MeshTopology::summary() const {
 }
 
 bool is_half_hull(const TriangleMesh& mesh, const MeshTopology& topology, double tolerance_m) {
-  return !mesh.vertices.empty() && mesh.bounds().min.y() >= -tolerance_m &&
-         topology.boundary_edges_on_centreplane > 0;
+  return !mesh.vertices.empty() && mesh.bounds().min.y() >= -tolerance_m && topology.boundary_edges_on_centreplane > 0;
 }
 
 Result<HullSurface> load_hull_surface(const std::string& path, const HullLoadOptions& options) {
@@ -184,8 +184,8 @@ Result<HullSurface> load_hull_surface(const std::string& path, const HullLoadOpt
     hull.mirrored = true;
   }
   hull.description = "STL '" + path + "': " + std::to_string(read->triangle_count()) + " triangles, scale " +
-                     std::to_string(options.scale) + (hull.mirrored ? ", one side mirrored" : ", both sides") +
-                     ", " + hull.topology.summary();
+                     std::to_string(options.scale) + (hull.mirrored ? ", one side mirrored" : ", both sides") + ", " +
+                     hull.topology.summary();
   return hull;
 }
 

@@ -53,10 +53,10 @@ TriangleMesh to_waterline_frame(const TriangleMesh& keel_frame_mesh, const Water
 struct MeshTopology {
   std::size_t unique_vertices = 0;
   std::size_t edges = 0;
-  std::size_t boundary_edges = 0;       // used by one triangle: open surface
-  std::size_t non_manifold_edges = 0;   // used by more than two triangles
-  std::size_t misoriented_edges = 0;    // two triangles traverse it the same way
-  std::size_t degenerate_triangles = 0; // two corners welded together
+  std::size_t boundary_edges = 0;                 // used by one triangle: open surface
+  std::size_t non_manifold_edges = 0;             // used by more than two triangles
+  std::size_t misoriented_edges = 0;              // two triangles traverse it the same way
+  std::size_t degenerate_triangles = 0;           // two corners welded together
   std::size_t boundary_edges_on_centreplane = 0;  // open edges with both ends at y = 0
   // Lowest z of any boundary edge point (keel frame): an open surface is
   // usable for hydrostatics only below this height. +inf when closed.
@@ -88,7 +88,7 @@ struct HullLoadOptions {
 struct HullSurface {
   TriangleMesh mesh;  // keel frame
   MeshTopology topology;
-  bool mirrored = false;  // the file held one side only
+  bool mirrored = false;    // the file held one side only
   std::string description;  // e.g. "STL 'dtc.stl.gz': 116062 triangles, ×0.93334, closed, ..."
 };
 

@@ -12,9 +12,9 @@ namespace {
 // Sums over the wetted surface (waterline frame, z = 0 the waterplane).
 struct WetSums {
   double area = 0;
-  double v = 0, vx = 0, vy = 0, vz = 0;                    // ∫ {1, x, y, z} dV
-  double a = 0, ax = 0, ay = 0, axx = 0, ayy = 0;           // waterplane ∫ {1, x, y, x², y²} dA
-  double contour_area = 0;                                  // waterplane area by Green's theorem
+  double v = 0, vx = 0, vy = 0, vz = 0;            // ∫ {1, x, y, z} dV
+  double a = 0, ax = 0, ay = 0, axx = 0, ayy = 0;  // waterplane ∫ {1, x, y, x², y²} dA
+  double contour_area = 0;                         // waterplane area by Green's theorem
   double wl_xmin = kInf, wl_xmax = -kInf, wl_ymin = kInf, wl_ymax = -kInf;
   double sub_xmin = kInf, sub_xmax = -kInf;
   static constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -126,10 +126,9 @@ Result<Hydrostatics> compute_hydrostatics(const TriangleMesh& mesh, const Hydros
     if (Status st = check_closed_below_water(s); !st.is_ok()) return st;
   }
   if (!(s.v > 0) || !(s.a > 0)) {
-    return Status::failed_precondition("hull is not immersed at draughts aft " +
-                                       std::to_string(input.placement.draughts.aft_m) + " m, fore " +
-                                       std::to_string(input.placement.draughts.fore_m) + " m (volume " +
-                                       std::to_string(s.v) + " m³)");
+    return Status::failed_precondition(
+        "hull is not immersed at draughts aft " + std::to_string(input.placement.draughts.aft_m) + " m, fore " +
+        std::to_string(input.placement.draughts.fore_m) + " m (volume " + std::to_string(s.v) + " m³)");
   }
   const WaterlinePlacement& pl = input.placement;
   const double rho_g = input.density_kgpm3 * input.gravity_mps2;

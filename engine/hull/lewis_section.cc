@@ -15,8 +15,8 @@ SigmaRange lewis_sigma_range(double h0) {
 
 Result<LewisSection> lewis_section(double beam_m, double draught_m, double sigma) {
   if (!(beam_m > 0) || !(draught_m > 0) || !std::isfinite(beam_m) || !std::isfinite(draught_m)) {
-    return Status::invalid_argument("Lewis section: beam_m = " + std::to_string(beam_m) + ", draught_m = " +
-                                    std::to_string(draught_m) + ": both must be finite and > 0");
+    return Status::invalid_argument("Lewis section: beam_m = " + std::to_string(beam_m) +
+                                    ", draught_m = " + std::to_string(draught_m) + ": both must be finite and > 0");
   }
   if (!(sigma > 0) || !(sigma <= 1)) {
     return Status::invalid_argument("Lewis section: sigma = " + std::to_string(sigma) + ": must be in (0, 1]");

@@ -43,7 +43,8 @@ Status validate(const MainParticulars& m) {
   for (auto [v, name] : {std::pair{m.block_coefficient, "block_coefficient"},
                          {m.midship_coefficient, "midship_coefficient"},
                          {m.waterplane_coefficient, "waterplane_coefficient"}}) {
-    if (!(v > 0 && v <= 1)) return Status::invalid_argument(std::string(name) + " = " + std::to_string(v) + ": must be in (0, 1]");
+    if (!(v > 0 && v <= 1))
+      return Status::invalid_argument(std::string(name) + " = " + std::to_string(v) + ": must be in (0, 1]");
   }
   if (m.block_coefficient > m.midship_coefficient) {
     return Status::invalid_argument("block_coefficient = " + std::to_string(m.block_coefficient) +
@@ -96,9 +97,9 @@ Result<ParametricHull> parametric_hull(const MainParticulars& m, const Parametri
   auto f = [&](double lr) { return sac_centroid(l, h.parallel_middle_body_m, h.sac_exponent, lr) - m.lcb_m; };
   const std::optional<RootBracket> br = find_sign_change(f, 1e-6 * ends, (1 - 1e-6) * ends, 64);
   if (!br) {
-    return Status::invalid_argument("lcb_m = " + std::to_string(m.lcb_m) + ": not reachable with this CP (SAC centroid " +
-                                    std::to_string(f(1e-6 * ends) + m.lcb_m) + " .. " +
-                                    std::to_string(f((1 - 1e-6) * ends) + m.lcb_m) + " m)");
+    return Status::invalid_argument(
+        "lcb_m = " + std::to_string(m.lcb_m) + ": not reachable with this CP (SAC centroid " +
+        std::to_string(f(1e-6 * ends) + m.lcb_m) + " .. " + std::to_string(f((1 - 1e-6) * ends) + m.lcb_m) + " m)");
   }
   h.run_m = brent_root(f, *br, 1e-12 * l);
   h.entrance_m = ends - h.run_m;

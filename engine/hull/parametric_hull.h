@@ -34,8 +34,8 @@ struct MainParticulars {
 };
 
 struct ParametricHullOptions {
-  int stations = 40;             // cosine spacing over [0, Lpp]
-  int points_per_section = 32;   // contour points keel → waterline
+  int stations = 40;            // cosine spacing over [0, Lpp]
+  int points_per_section = 32;  // contour points keel → waterline
 };
 
 struct ParametricHull {

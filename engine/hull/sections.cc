@@ -39,8 +39,10 @@ bool clip_to_quadrant(Point& p, Point& q) {
       continue;
     }
     const double t = -f0[k] / df[k];
-    if (df[k] > 0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
+    if (df[k] > 0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
   }
   if (t0 >= t1) return false;
   // Unclipped ends keep their exact bits (chains are joined by exact match).
@@ -139,9 +141,12 @@ void submerged_extent(const TriangleMesh& mesh, double& x_min, double& x_max) {
       const Eigen::Vector3d& a = mesh.vertices[3 * t + k];
       const Eigen::Vector3d& b = mesh.vertices[3 * t + (k + 1) % 3];
       double x = 0;
-      if (a.z() < 0) x = a.x();
-      else if (b.z() < 0) x = a.x() + (b.x() - a.x()) * (a.z() / (a.z() - b.z()));
-      else continue;
+      if (a.z() < 0)
+        x = a.x();
+      else if (b.z() < 0)
+        x = a.x() + (b.x() - a.x()) * (a.z() / (a.z() - b.z()));
+      else
+        continue;
       x_min = std::min(x_min, x);
       x_max = std::max(x_max, x);
     }

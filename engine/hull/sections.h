@@ -17,13 +17,13 @@
 namespace seaprop {
 
 struct HullSection {
-  double x_m = 0;      // station, waterline frame
-  double width_m = 0;  // length of the strip it stands for (widths sum to the hull length)
+  double x_m = 0;                        // station, waterline frame
+  double width_m = 0;                    // length of the strip it stands for (widths sum to the hull length)
   std::vector<Eigen::Vector2d> contour;  // (y, z), keel → waterline
-  double beam_m = 0;     // 2·y at the waterline; 0 for a section below the water (a bulb)
-  double draught_m = 0;  // −min z
-  double area_m2 = 0;    // both sides
-  double sigma = 0;      // area/(beam·draught), 0 when the beam is 0
+  double beam_m = 0;                     // 2·y at the waterline; 0 for a section below the water (a bulb)
+  double draught_m = 0;                  // −min z
+  double area_m2 = 0;                    // both sides
+  double sigma = 0;                      // area/(beam·draught), 0 when the beam is 0
   bool pierces_waterline = false;
   double max_gap_m = 0;  // largest gap bridged while joining the cut (0 for a clean mesh)
 };

@@ -14,9 +14,7 @@ namespace {
 constexpr std::size_t kBinaryHeaderBytes = 84;  // 80-byte header + uint32 count
 constexpr std::size_t kBinaryFacetBytes = 50;   // normal, 3 vertices, attribute
 
-std::string where(std::string_view source, const std::string& what) {
-  return std::string(source) + ": " + what;
-}
+std::string where(std::string_view source, const std::string& what) { return std::string(source) + ": " + what; }
 
 // Tokenizer over ASCII STL that tracks the line number for messages.
 class AsciiCursor {
@@ -104,8 +102,8 @@ Result<TriangleMesh> parse_ascii(std::string_view text, std::string_view source,
       }
       if (w != "facet") return expected(source, c, "'facet' or 'endsolid'", w);
       if (mesh.triangle_count() >= options.max_triangles) {
-        return Status::resource_exhausted(where(source, "more than max_triangles = " +
-                                                            std::to_string(options.max_triangles) + " facets"));
+        return Status::resource_exhausted(
+            where(source, "more than max_triangles = " + std::to_string(options.max_triangles) + " facets"));
       }
       if (Status s = parse_ascii_facet(c, source, mesh); !s.is_ok()) return s;
     }
@@ -115,8 +113,8 @@ Result<TriangleMesh> parse_ascii(std::string_view text, std::string_view source,
 }
 
 float read_float_le(const unsigned char* p) {
-  std::uint32_t bits = std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 |
-                       std::uint32_t(p[3]) << 24;
+  std::uint32_t bits =
+      std::uint32_t(p[0]) | std::uint32_t(p[1]) << 8 | std::uint32_t(p[2]) << 16 | std::uint32_t(p[3]) << 24;
   float f;
   std::memcpy(&f, &bits, sizeof f);
   return f;
@@ -129,14 +127,14 @@ std::uint64_t binary_count(std::string_view bytes) {
 
 Result<TriangleMesh> parse_binary(std::string_view bytes, std::string_view source, const StlReadOptions& options) {
   if (bytes.size() < kBinaryHeaderBytes) {
-    return Status::data_loss(where(source, "binary STL header truncated (" + std::to_string(bytes.size()) +
-                                               " bytes, need 84)"));
+    return Status::data_loss(
+        where(source, "binary STL header truncated (" + std::to_string(bytes.size()) + " bytes, need 84)"));
   }
   const std::uint64_t n = binary_count(bytes);
   if (n > options.max_triangles) {
-    return Status::resource_exhausted(where(source, "header declares " + std::to_string(n) +
-                                                        " facets, more than max_triangles = " +
-                                                        std::to_string(options.max_triangles)));
+    return Status::resource_exhausted(
+        where(source, "header declares " + std::to_string(n) +
+                          " facets, more than max_triangles = " + std::to_string(options.max_triangles)));
   }
   const std::uint64_t need = kBinaryHeaderBytes + kBinaryFacetBytes * n;
   if (bytes.size() < need) {

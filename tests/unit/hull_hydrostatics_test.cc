@@ -1,11 +1,10 @@
-#include "engine/hull/hydrostatics.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "engine/hull/analytic_shapes.h"
 #include "engine/hull/hull_mesh.h"
+#include "engine/hull/hydrostatics.h"
 
 namespace seaprop {
 namespace {
@@ -126,7 +125,7 @@ TEST(BoxBargeEquilibrium, CheckModeReportsTheImbalance) {
   const EquilibriumCheck c = check_equilibrium(*h, in, 780.0);
   EXPECT_NEAR(c.displacement_kg, 800.0, 1e-9);
   EXPECT_NEAR(c.imbalance_kg, 20.0, 1e-9);
-  EXPECT_NEAR(c.lever_m, 0.1, 1e-12);  // LCB 2.0 − LCG 1.9
+  EXPECT_NEAR(c.lever_m, 0.1, 1e-12);                          // LCB 2.0 − LCG 1.9
   EXPECT_NEAR(c.trimming_moment_nm, -kG * 800.0 * 0.1, 1e-9);  // buoyancy forward of G: bow up
 }
 
@@ -149,7 +148,8 @@ TEST(BoxBargeEquilibrium, FreeSinkageAndTrimSatisfyTheClosedFormBalance) {
   EXPECT_GT(ta, tf);  // CG aft of mid-length: trimmed by the stern
   EXPECT_NEAR(kRho * kB * kL * (ta + tf) / 2, 900.0, 1e-5);
   WaterlinePlacement pl{kL, {ta, tf}};
-  const Eigen::Vector3d b_keel(kL * (ta + 2 * tf) / (3 * (ta + tf)), 0, (ta * ta + ta * tf + tf * tf) / (3 * (ta + tf)));
+  const Eigen::Vector3d b_keel(kL * (ta + 2 * tf) / (3 * (ta + tf)), 0,
+                               (ta * ta + ta * tf + tf * tf) / (3 * (ta + tf)));
   EXPECT_NEAR(pl.to_waterline(b_keel).x(), pl.to_waterline(in.reference_point_m).x(), 1e-8);
 }
 

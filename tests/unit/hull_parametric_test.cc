@@ -1,8 +1,8 @@
-#include "engine/hull/parametric_hull.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdio>
+
+#include "engine/hull/parametric_hull.h"
 
 namespace seaprop {
 namespace {
@@ -10,8 +10,13 @@ namespace {
 // DTC-like particulars at 1:59.407 (THESIS_CASES.md A: Lpp, B, T, CB; CM,
 // CWP and LCB are illustrative values of a container ship).
 MainParticulars dtc_like() {
-  return {.lpp_m = 5.976, .beam_m = 0.859, .draught_m = 0.244, .block_coefficient = 0.661,
-          .midship_coefficient = 0.98, .waterplane_coefficient = 0.82, .lcb_m = 0.49 * 5.976};
+  return {.lpp_m = 5.976,
+          .beam_m = 0.859,
+          .draught_m = 0.244,
+          .block_coefficient = 0.661,
+          .midship_coefficient = 0.98,
+          .waterplane_coefficient = 0.82,
+          .lcb_m = 0.49 * 5.976};
 }
 
 TEST(ParametricHull, SectionsIntegrateToTheGivenBlockCoefficientAndLcb) {
@@ -30,9 +35,9 @@ TEST(ParametricHull, SectionsIntegrateToTheGivenBlockCoefficientAndLcb) {
     length += s.width_m;
   }
   const double lbt = m.lpp_m * m.beam_m * m.draught_m;
-  std::printf("CB %.4f (given %.3f), LCB %.4f m (given %.4f), CWP %.4f (given %.2f), %d sections clamped\n",
-              vol / lbt, m.block_coefficient, moment / vol, m.lcb_m, awp / (m.lpp_m * m.beam_m),
-              m.waterplane_coefficient, h->clamped_sections);
+  std::printf("CB %.4f (given %.3f), LCB %.4f m (given %.4f), CWP %.4f (given %.2f), %d sections clamped\n", vol / lbt,
+              m.block_coefficient, moment / vol, m.lcb_m, awp / (m.lpp_m * m.beam_m), m.waterplane_coefficient,
+              h->clamped_sections);
   EXPECT_NEAR(length, m.lpp_m, 1e-12);
   // Clamped end sections carry a little more area than the SAC asks for.
   EXPECT_NEAR(vol / lbt, m.block_coefficient, 0.01 * m.block_coefficient);
@@ -86,8 +91,8 @@ TEST(ParametricHull, InconsistentParticularsAreRejectedNamingTheField) {
     MainParticulars m;
   };
   MainParticulars base = dtc_like();
-  Case cases[] = {{"lpp_m", base}, {"block_coefficient", base}, {"waterplane_coefficient", base},
-                  {"lcb_m", base}, {"lcb_m", base}};
+  Case cases[] = {
+      {"lpp_m", base}, {"block_coefficient", base}, {"waterplane_coefficient", base}, {"lcb_m", base}, {"lcb_m", base}};
   cases[0].m.lpp_m = -1;
   cases[1].m.block_coefficient = 0.99;  // above CM
   cases[2].m.waterplane_coefficient = 0.3;

@@ -1,5 +1,3 @@
-#include "engine/hull/sections.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,6 +6,7 @@
 #include "engine/hull/analytic_shapes.h"
 #include "engine/hull/hull_mesh.h"
 #include "engine/hull/lewis_section.h"
+#include "engine/hull/sections.h"
 
 namespace seaprop {
 namespace {
@@ -77,7 +76,9 @@ TEST(LewisSections, ContourReproducesBeamDraughtAndArea) {
   // A Lewis contour of (B, T, σ) inside the admissible range has exactly
   // that beam, draught and area σBT (Lewis 1929); the area is measured here
   // by the shoelace formula on a fine polygon, independent of the mapping.
-  struct Case { double beam, draught, sigma; };
+  struct Case {
+    double beam, draught, sigma;
+  };
   for (const Case c : {Case{0.8, 0.228, 0.95}, Case{1.0, 0.5, kPi / 4}, Case{0.3, 0.4, 0.7}, Case{0.5, 0.1, 0.6}}) {
     Result<LewisSection> l = lewis_section(c.beam, c.draught, c.sigma);
     ASSERT_TRUE(l.is_ok()) << l.status().message();

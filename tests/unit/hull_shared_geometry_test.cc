@@ -141,6 +141,30 @@ TEST(SharedDtcStl, ThesisModelDisplacementWithinOnePercentOfTable9) {
   EXPECT_NEAR(h->waterline_beam_m, 0.801, 0.005 * 0.801);  // Table 9 B
 }
 
+TEST(SharedDtcStl, FreeFloatingDraughtsAtTheThesisMassAndLcg) {
+  // Table 9: m = 672.6 kg, LCG 2.721 m, VCG 0.314 m, T = 0.228 m even keel
+  // (fresh water). The rest draughts that balance m and LCG must stay near
+  // the table's even keel: within 2 mm mean, trim below 0.1° either way.
+  const HullSurface hull = load_dtc(kDtcScale / kThesisScale);
+  HydrostaticsInput in;
+  in.placement = {5.577, {0.20, 0.20}};  // deliberately off the answer
+  in.density_kgpm3 = 998.8;
+  in.reference_point_m = {2.721, 0, 0.314};
+  Result<Draughts> d = solve_equilibrium_draughts(hull.mesh, in, 672.6);
+  ASSERT_TRUE(d.is_ok()) << d.status().message();
+  in.placement.draughts = *d;
+  Result<Hydrostatics> h = compute_hydrostatics(hull.mesh, in);
+  ASSERT_TRUE(h.is_ok());
+  const double trim_deg = in.placement.trim_rad() * 180 / 3.14159265358979;
+  std::printf(
+      "DTC 1:63.65 free floating at 672.6 kg, LCG 2.721 m: TA %.4f m, TF %.4f m, trim %+.3f° (+ bow down), "
+      "displacement %.3f kg, C33 %.1f N/m, C35 %.1f N, C55 %.1f N·m\n",
+      d->aft_m, d->fore_m, trim_deg, h->displacement_kg, h->c33_npm, h->c35_n, h->c55_nm);
+  EXPECT_NEAR(h->displacement_kg, 672.6, 1e-5);
+  EXPECT_NEAR(0.5 * (d->aft_m + d->fore_m), 0.228, 0.002);
+  EXPECT_LT(std::abs(trim_deg), 0.1);
+}
+
 TEST(SharedDtcStl, BenchmarkScaleVolumeAndWettedSurface) {
   // el Moctar et al. 2012 (THESIS_CASES.md A), 1:59.407, Tm 0.244 m, trim 0:
   // ∇ 0.827 m³, S 6.243 m² (without appendages), Bwl 0.859 m, CB 0.661.
@@ -183,9 +207,10 @@ TEST(SharedDtcStl, ReadHydrostaticsAndFortySectionsTiming) {
   const double cpu_ms = 1e3 * static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
   ASSERT_TRUE(h.is_ok() && s.is_ok());
   auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
-  std::printf("DTC timing: read+topology %.1f ms (%zu vertices), hydrostatics %.1f ms, 40 sections %.1f ms, "
-              "total %.1f ms wall, %.1f ms CPU\n",
-              ms(t0, t1), hull.mesh.vertices.size(), ms(t1, t2), ms(t2, t3), ms(t0, t3), cpu_ms);
+  std::printf(
+      "DTC timing: read+topology %.1f ms (%zu vertices), hydrostatics %.1f ms, 40 sections %.1f ms, "
+      "total %.1f ms wall, %.1f ms CPU\n",
+      ms(t0, t1), hull.mesh.vertices.size(), ms(t1, t2), ms(t2, t3), ms(t0, t3), cpu_ms);
   double area_sum = 0;
   for (const HullSection& sec : s->sections) area_sum += sec.area_m2 * sec.width_m;
   std::printf("  %zu sections; Σ A·Δx = %.4f m³ vs ∇ = %.4f m³\n", s->sections.size(), area_sum, h->volume_m3);

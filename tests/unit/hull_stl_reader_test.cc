@@ -1,5 +1,3 @@
-#include "engine/hull/stl_reader.h"
-
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -11,6 +9,7 @@
 #include <string>
 
 #include "engine/hull/analytic_shapes.h"
+#include "engine/hull/stl_reader.h"
 
 namespace seaprop {
 namespace {
@@ -85,9 +84,9 @@ void expect_same_mesh(const TriangleMesh& got, const TriangleMesh& want, double 
 TEST_F(StlFiles, BinaryAsciiAndGzippedFilesGiveTheSameBox) {
   const TriangleMesh box = box_mesh(2.0, 0.5, 0.3);
   const std::string ascii = ascii_stl(box);
-  for (const std::string& path : {write("box.stl", binary_stl(box, "binary box")), write("box_ascii.stl", ascii),
-                                  write_gz("box_ascii.stl.gz", ascii),
-                                  write_gz("box.stl.gz", binary_stl(box, "binary box"))}) {
+  for (const std::string& path :
+       {write("box.stl", binary_stl(box, "binary box")), write("box_ascii.stl", ascii),
+        write_gz("box_ascii.stl.gz", ascii), write_gz("box.stl.gz", binary_stl(box, "binary box"))}) {
     SCOPED_TRACE(path);
     Result<TriangleMesh> m = read_stl_file(path);
     ASSERT_TRUE(m.is_ok()) << m.status().message();
@@ -141,10 +140,15 @@ TEST(StlParse, MalformedAndTruncatedInputGivesErrorsNamingWhatAndWhere) {
       {"binary header only", bin.substr(0, 84), "facet 1: truncated"},
       {"ascii cut mid-facet", ascii.substr(0, ascii.size() / 2), "expected"},
       {"ascii missing endsolid", one_facet, "line 9: expected 'facet' or 'endsolid', found end of file"},
-      {"ascii bad keyword", "solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertx 1 0 0\n", "line 5: expected 'vertex'"},
-      {"ascii bad number", "solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 0 zero\n", "line 4: expected a vertex coordinate"},
-      {"ascii nan coordinate", "solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 nan 0\n", "line 4: expected a vertex coordinate"},
-      {"ascii four vertices", "solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nvertex 1 1 0\n", "line 7: expected 'endloop'"},
+      {"ascii bad keyword", "solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertx 1 0 0\n",
+       "line 5: expected 'vertex'"},
+      {"ascii bad number", "solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 0 zero\n",
+       "line 4: expected a vertex coordinate"},
+      {"ascii nan coordinate", "solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 nan 0\n",
+       "line 4: expected a vertex coordinate"},
+      {"ascii four vertices",
+       "solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nvertex 1 1 0\n",
+       "line 7: expected 'endloop'"},
       {"ascii garbage after solid", one_facet + "endsolid a\nhello\n", "line 10: expected 'solid', found 'hello'"},
   };
   for (const MalformedCase& c : cases) {
