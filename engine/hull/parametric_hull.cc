@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "engine/common/bracketed_root.h"
 #include "engine/hull/lewis_section.h"
@@ -72,6 +73,39 @@ double ParametricHull::section_area_m2(double x_m) const {
 double ParametricHull::waterline_beam_m(double x_m) const {
   if (x_m < 0 || x_m > particulars.lpp_m) return 0;
   return particulars.beam_m * end_shape(*this, x_m, waterline_exponent);
+}
+
+TriangleMesh ParametricHull::mesh() const {
+  const double t = particulars.draught_m;
+  std::vector<std::pair<double, std::vector<Eigen::Vector2d>>> rings;
+  const std::size_t n = sections.sections.empty() ? 0 : sections.sections.front().contour.size();
+  auto stem = [&](double x) {  // zero-width end: the contour collapsed onto y = 0
+    std::vector<Eigen::Vector2d> c(n);
+    for (std::size_t k = 0; k < n; ++k) c[k] = {0.0, -t * (1.0 - static_cast<double>(k) / (n - 1))};
+    rings.emplace_back(x, std::move(c));
+  };
+  stem(0.0);
+  for (const HullSection& s : sections.sections) rings.emplace_back(s.x_m, s.contour);
+  stem(particulars.lpp_m);
+  TriangleMesh m;
+  auto p = [&](std::size_t i, std::size_t k, double side) {
+    const Eigen::Vector2d& q = rings[i].second[k];
+    return Eigen::Vector3d(rings[i].first, side * q[0], q[1] + t);
+  };
+  auto tri = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+    m.vertices.insert(m.vertices.end(), {a, b, c});
+  };
+  for (std::size_t i = 0; i + 1 < rings.size(); ++i) {
+    for (std::size_t k = 0; k + 1 < n; ++k) {  // port side faces +y, starboard −y
+      tri(p(i, k, 1), p(i, k + 1, 1), p(i + 1, k + 1, 1));
+      tri(p(i, k, 1), p(i + 1, k + 1, 1), p(i + 1, k, 1));
+      tri(p(i, k, -1), p(i + 1, k + 1, -1), p(i, k + 1, -1));
+      tri(p(i, k, -1), p(i + 1, k, -1), p(i + 1, k + 1, -1));
+    }
+    tri(p(i, n - 1, -1), p(i + 1, n - 1, -1), p(i + 1, n - 1, 1));  // deck
+    tri(p(i, n - 1, -1), p(i + 1, n - 1, 1), p(i, n - 1, 1));
+  }
+  return m;
 }
 
 Result<ParametricHull> parametric_hull(const MainParticulars& m, const ParametricHullOptions& options) {

@@ -20,6 +20,7 @@
 
 #include "engine/common/status.h"
 #include "engine/hull/sections.h"
+#include "engine/hull/stl_reader.h"
 
 namespace seaprop {
 
@@ -48,6 +49,11 @@ struct ParametricHull {
 
   double section_area_m2(double x_m) const;   // SAC
   double waterline_beam_m(double x_m) const;  // b(x)
+
+  // Closed surface through the section contours (both sides, keel frame,
+  // deck at z = T), ending in a stem line at the AP and the FP, for the
+  // mesh-based tools (hydrostatics, cut_sections).
+  TriangleMesh mesh() const;
 };
 
 // Errors (kInvalidArgument, naming the field) for non-positive dimensions,

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 
+#include "engine/hull/hydrostatics.h"
 #include "engine/hull/parametric_hull.h"
 
 namespace seaprop {
@@ -64,6 +65,24 @@ TEST(ParametricHull, MiddleBodySectionsAreTheMidshipSection) {
     EXPECT_NEAR(s.area_m2, m.midship_coefficient * m.beam_m * m.draught_m, 0.002 * m.beam_m * m.draught_m);
   }
   EXPECT_GE(inside, 4);
+}
+
+TEST(ParametricHull, MeshHasTheHydrostaticsOfItsSections) {
+  // The surface through the contours, cut by the exact clipper: volume and
+  // waterplane within 1 % of the particulars' CB·LBT and CWP·LB.
+  const MainParticulars m = dtc_like();
+  Result<ParametricHull> h = parametric_hull(m, {.stations = 60, .points_per_section = 48});
+  ASSERT_TRUE(h.is_ok());
+  HydrostaticsInput in;
+  in.placement = {m.lpp_m, {m.draught_m, m.draught_m}};
+  Result<Hydrostatics> hs = compute_hydrostatics(h->mesh(), in);
+  ASSERT_TRUE(hs.is_ok()) << hs.status().message();
+  const double lbt = m.lpp_m * m.beam_m * m.draught_m;
+  std::printf("parametric mesh: CB %.4f, CWP %.4f, LCB %.4f m\n", hs->volume_m3 / lbt,
+              hs->waterplane_area_m2 / (m.lpp_m * m.beam_m), hs->centre_of_buoyancy_m.x());
+  EXPECT_NEAR(hs->volume_m3 / lbt, m.block_coefficient, 0.01 * m.block_coefficient);
+  EXPECT_NEAR(hs->waterplane_area_m2 / (m.lpp_m * m.beam_m), m.waterplane_coefficient, 0.01);
+  EXPECT_NEAR(hs->centre_of_buoyancy_m.x(), m.lcb_m, 0.005 * m.lpp_m);
 }
 
 TEST(ParametricHull, ParallelMiddleBodyFollowsThePrismaticCoefficient) {
