@@ -177,6 +177,22 @@ double FrankCloseFit::irregular_wavenumber_lower_bound_radpm() const {
 }
 
 Result<SectionHeaveCoefficients> FrankCloseFit::heave(double omega_radps) const {
+  Result<HeaveRadiationSolution> solution = heave_solution(omega_radps);
+  if (!solution.is_ok()) return solution.status();
+  return solution->coefficients;
+}
+
+double FrankCloseFit::froude_krylov_heave_integral_m(double wavenumber_radpm) const {
+  double sum = 0.0;
+  for (std::size_t j = 0; j < panels_.size(); ++j) {
+    for (const QuadraturePoint& q : near_points_[j]) {
+      sum += 2.0 * q.weight * std::exp(wavenumber_radpm * q.zeta) * panels_[j].nz;
+    }
+  }
+  return sum;
+}
+
+Result<HeaveRadiationSolution> FrankCloseFit::heave_solution(double omega_radps) const {
   if (!(omega_radps > 0.0) || !std::isfinite(omega_radps)) {
     return Status::invalid_argument("omega_radps = " + std::to_string(omega_radps) +
                                     "; must be finite and > 0");
@@ -209,7 +225,9 @@ Result<SectionHeaveCoefficients> FrankCloseFit::heave(double omega_radps) const 
   const Eigen::VectorXcd sigma = lu.solve(rhs);
   const Eigen::VectorXcd phi = potential * sigma;
 
-  SectionHeaveCoefficients out;
+  HeaveRadiationSolution solution;
+  solution.panel_potential.assign(phi.data(), phi.data() + n);
+  SectionHeaveCoefficients& out = solution.coefficients;
   out.omega_radps = omega_radps;
   Complex pressure_integral = 0.0, far = 0.0;
   for (int j = 0; j < n; ++j) {
@@ -230,7 +248,7 @@ Result<SectionHeaveCoefficients> FrankCloseFit::heave(double omega_radps) const 
   out.irregular_frequency_suspected =
       nu >= options_.irregular_bound_margin * irregular_wavenumber_lower_bound_radpm() &&
                                       out.rcond < options_.irregular_rcond_threshold;
-  return out;
+  return solution;
 }
 
 }  // namespace seaprop

@@ -39,9 +39,13 @@ namespace seaprop {
 struct FrankCloseFitOptions {
   double density_kgpm3 = 1025.0;
   double gravity_mps2 = 9.80665;
-  int gauss_points_near = 6;       // panels within near_distance_panels lengths
-  int gauss_points_far = 2;
-  double near_distance_panels = 3.0;
+  // Gauss points for the regular part: more where the collocation point is
+  // within near_distance_panels panel lengths of the panel's image (the ln r1
+  // gradient singularity). Accuracy at 30 panels is limited by the panels,
+  // not by these (seakeeping_frank_close_fit_test).
+  int gauss_points_near = 4;
+  int gauss_points_far = 1;
+  double near_distance_panels = 2.0;
   double irregular_rcond_threshold = 0.1;
   double irregular_bound_margin = 0.9;  // discretisation lowers the eigenvalue a little
 };
@@ -58,6 +62,14 @@ struct SectionHeaveCoefficients {
   bool irregular_frequency_suspected = false;
 };
 
+// The radiation solution on the panels, for the sectional exciting force the
+// strip theory computes from it (Froude–Krylov + diffraction, STF 1970 /
+// Haskind): φ̂ at each panel midpoint for unit heave velocity.
+struct HeaveRadiationSolution {
+  SectionHeaveCoefficients coefficients;
+  std::vector<std::complex<double>> panel_potential;  // φ̂ at midpoints (m²/s per m/s)
+};
+
 class FrankCloseFit {
  public:
   // Validates the contour (≥ 2 points, first on y = 0, last on z = 0, y ≥ 0,
@@ -68,6 +80,15 @@ class FrankCloseFit {
 
   // Heave coefficients at ω > 0 (InvalidArgument otherwise).
   Result<SectionHeaveCoefficients> heave(double omega_radps) const;
+  // The same plus the panel potentials.
+  Result<HeaveRadiationSolution> heave_solution(double omega_radps) const;
+
+  // ∮ e^(kz) n_z ds over both sides (m): the Froude–Krylov heave force per
+  // unit length of a head- or following-sea incident wave of amplitude ζa
+  // and wavenumber k is −ρgζa·(this)·e^(−ikx) (n into the fluid, so the
+  // integral is −B at k = 0: the hydrostatic restoring ρgB).
+  double froude_krylov_heave_integral_m(double wavenumber_radpm) const;
+
 
   // ν_rect = (π/B) coth(πT/B) in rad/m (see the irregular-frequency rule).
   double irregular_wavenumber_lower_bound_radpm() const;
@@ -82,6 +103,9 @@ class FrankCloseFit {
   struct QuadraturePoint {
     double eta, zeta, weight;
   };
+
+  // Panels (starboard half, keel to waterline) the potentials refer to.
+  const std::vector<Panel>& panels() const { return panels_; }
 
  private:
   FrankCloseFit() = default;

@@ -132,6 +132,28 @@ TEST(FrankCloseFit, DoesNotFlagTheSemicircleAtLowFrequencies) {
   }
 }
 
+TEST(FrankCloseFit, FroudeKrylovIntegralOfARectangleIsItsDecayedBottom) {
+  // Only the bottom (n_z = −1, depth T) carries n_z: ∮ e^(kz) n_z ds = −B e^(−kT).
+  const auto fit = FrankCloseFit::create(rectangle(3.0, 2.0, 20), options());
+  for (double k : {0.0, 0.1, 0.7}) {
+    EXPECT_NEAR(fit->froude_krylov_heave_integral_m(k), -6.0 * std::exp(-2.0 * k), 1e-12) << k;
+  }
+}
+
+TEST(FrankCloseFit, PanelPotentialsReproduceTheAddedMassAndDamping) {
+  const auto fit = FrankCloseFit::create(semicircle(20), options());
+  const double omega = std::sqrt(0.8 * kG / kR);
+  const auto sol = fit->heave_solution(omega);
+  ASSERT_TRUE(sol.is_ok());
+  ASSERT_EQ(sol->panel_potential.size(), fit->panels().size());
+  std::complex<double> integral = 0.0;
+  for (std::size_t j = 0; j < fit->panels().size(); ++j) {
+    integral += 2.0 * sol->panel_potential[j] * fit->panels()[j].nz * fit->panels()[j].length;
+  }
+  EXPECT_NEAR(-kRho * integral.real(), sol->coefficients.added_mass_kgpm, 1e-9);
+  EXPECT_NEAR(-kRho * omega * integral.imag(), sol->coefficients.damping_kgpms, 1e-9);
+}
+
 TEST(FrankCloseFit, RejectsMalformedContoursAndFrequencies) {
   SectionContour off_centre = semicircle(10);
   off_centre.points.front().y_m = 0.1;
