@@ -56,9 +56,9 @@ class LewisForm {
 struct UrsellTasaiOptions {
   double density_kgpm3 = 1025.0;
   double gravity_mps2 = 9.80665;
-  int multipoles = 12;          // N wave-free multipoles
-  int collocation_points = 48;  // on 0 < θ < π/2
-  int quadrature_points = 64;   // pressure integral
+  int multipoles = 8;           // N wave-free multipoles (6 vs 20: < 0.1 % on the semicircle)
+  int collocation_points = 24;  // on 0 < θ < π/2
+  int quadrature_points = 48;   // pressure integral
 };
 
 // Heave a33, b33 and the far-field amplitude (no irregular frequencies: the
