@@ -25,9 +25,7 @@ inline Complex inv(Complex a) {
 }
 
 // Upper side of the cut for Im w == 0 (either sign of zero), Re w < 0.
-Complex upper_side(Complex w) {
-  return (w.imag() == 0.0) ? Complex(w.real(), 0.0) : w;
-}
+Complex upper_side(Complex w) { return (w.imag() == 0.0) ? Complex(w.real(), 0.0) : w; }
 
 // A&S 5.1.11: E1(w) = −γ − ln w − Σ (−w)^n / (n·n!).
 Complex e1_series(Complex w) {

@@ -100,12 +100,10 @@ Status validate_contour(const SectionContour& c) {
   }
   for (std::size_t k = 0; k < p.size(); ++k) {
     if (p[k].y_m < -tol || p[k].z_m > tol) {
-      return Status::invalid_argument("contour.points[" + std::to_string(k) +
-                                      "]: need y_m >= 0 and z_m <= 0");
+      return Status::invalid_argument("contour.points[" + std::to_string(k) + "]: need y_m >= 0 and z_m <= 0");
     }
     if (k > 0 && std::hypot(p[k].y_m - p[k - 1].y_m, p[k].z_m - p[k - 1].z_m) <= tol) {
-      return Status::invalid_argument("contour.points[" + std::to_string(k) +
-                                      "]: zero-length panel (repeated point)");
+      return Status::invalid_argument("contour.points[" + std::to_string(k) + "]: zero-length panel (repeated point)");
     }
   }
   return Status::ok();
@@ -113,8 +111,7 @@ Status validate_contour(const SectionContour& c) {
 
 }  // namespace
 
-Result<FrankCloseFit> FrankCloseFit::create(const SectionContour& contour,
-                                            const FrankCloseFitOptions& options) {
+Result<FrankCloseFit> FrankCloseFit::create(const SectionContour& contour, const FrankCloseFitOptions& options) {
   if (Status s = validate_contour(contour); !s.is_ok()) return s;
   if (options.gauss_points_near < 1 || options.gauss_points_far < 1) {
     return Status::invalid_argument("FrankCloseFitOptions.gauss_points_*: must be >= 1");
@@ -153,16 +150,14 @@ Result<FrankCloseFit> FrankCloseFit::create(const SectionContour& contour,
       // Starboard panel, its image, port panel, port image: ln r + ln r1.
       for (double my : {1.0, -1.0}) {
         for (double mz : {1.0, -1.0}) {
-          const LogIntegral li =
-              log_segment(f.ym, f.zm, my * s.ya, mz * s.za, my * s.yb, mz * s.zb);
+          const LogIntegral li = log_segment(f.ym, f.zm, my * s.ya, mz * s.za, my * s.yb, mz * s.zb);
           pot += li.potential;
           dn += f.ny * li.d_dy + f.nz * li.d_dz;
         }
       }
       fit.log_potential_[i * n + j] = pot;
       fit.log_normal_derivative_[i * n + j] = dn;
-      const double d_image = std::min(std::hypot(f.ym - s.ym, f.zm + s.zm),
-                                      std::hypot(f.ym + s.ym, f.zm + s.zm));
+      const double d_image = std::min(std::hypot(f.ym - s.ym, f.zm + s.zm), std::hypot(f.ym + s.ym, f.zm + s.zm));
       fit.is_near_[i][j] = d_image < options.near_distance_panels * s.length;
     }
   }
@@ -194,8 +189,7 @@ double FrankCloseFit::froude_krylov_heave_integral_m(double wavenumber_radpm) co
 
 Result<HeaveRadiationSolution> FrankCloseFit::heave_solution(double omega_radps) const {
   if (!(omega_radps > 0.0) || !std::isfinite(omega_radps)) {
-    return Status::invalid_argument("omega_radps = " + std::to_string(omega_radps) +
-                                    "; must be finite and > 0");
+    return Status::invalid_argument("omega_radps = " + std::to_string(omega_radps) + "; must be finite and > 0");
   }
   const double g = options_.gravity_mps2;
   const double nu = omega_radps * omega_radps / g;
@@ -210,8 +204,7 @@ Result<HeaveRadiationSolution> FrankCloseFit::heave_solution(double omega_radps)
       Complex pot = 0.0, dn = 0.0;
       for (const QuadraturePoint& q : quad) {
         for (double my : {1.0, -1.0}) {
-          const SourceInfluence s =
-              pulsating_source_regular_part(f.ym, f.zm, my * q.eta, q.zeta, nu);
+          const SourceInfluence s = pulsating_source_regular_part(f.ym, f.zm, my * q.eta, q.zeta, nu);
           pot += q.weight * s.potential;
           dn += q.weight * (f.ny * s.d_dy + f.nz * s.d_dz);
         }
@@ -247,7 +240,7 @@ Result<HeaveRadiationSolution> FrankCloseFit::heave_solution(double omega_radps)
   out.rcond = lu.rcond();
   out.irregular_frequency_suspected =
       nu >= options_.irregular_bound_margin * irregular_wavenumber_lower_bound_radpm() &&
-                                      out.rcond < options_.irregular_rcond_threshold;
+      out.rcond < options_.irregular_rcond_threshold;
   return solution;
 }
 

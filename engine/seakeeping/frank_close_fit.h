@@ -53,12 +53,12 @@ struct FrankCloseFitOptions {
 // Per unit length of section, for heave with velocity amplitude 1 m/s.
 struct SectionHeaveCoefficients {
   double omega_radps = 0.0;
-  double added_mass_kgpm = 0.0;            // a33
-  double damping_kgpms = 0.0;              // b33
-  std::complex<double> far_field_potential;  // Φ_far (m²/s per m/s)
-  double amplitude_ratio = 0.0;            // Ā = wave amplitude / heave amplitude
+  double added_mass_kgpm = 0.0;               // a33
+  double damping_kgpms = 0.0;                 // b33
+  std::complex<double> far_field_potential;   // Φ_far (m²/s per m/s)
+  double amplitude_ratio = 0.0;               // Ā = wave amplitude / heave amplitude
   double damping_from_far_field_kgpms = 0.0;  // ρω|Φ_far|²
-  double rcond = 0.0;                      // of the collocation matrix
+  double rcond = 0.0;                         // of the collocation matrix
   bool irregular_frequency_suspected = false;
 };
 
@@ -75,8 +75,7 @@ class FrankCloseFit {
   // Validates the contour (≥ 2 points, first on y = 0, last on z = 0, y ≥ 0,
   // z ≤ 0, no zero-length panel) and precomputes the frequency-independent
   // ln r + ln r1 influence matrices.
-  static Result<FrankCloseFit> create(const SectionContour& contour,
-                                      const FrankCloseFitOptions& options);
+  static Result<FrankCloseFit> create(const SectionContour& contour, const FrankCloseFitOptions& options);
 
   // Heave coefficients at ω > 0 (InvalidArgument otherwise).
   Result<SectionHeaveCoefficients> heave(double omega_radps) const;
@@ -88,7 +87,6 @@ class FrankCloseFit {
   // and wavenumber k is −ρgζa·(this)·e^(−ikx) (n into the fluid, so the
   // integral is −B at k = 0: the hydrostatic restoring ρgB).
   double froude_krylov_heave_integral_m(double wavenumber_radpm) const;
-
 
   // ν_rect = (π/B) coth(πT/B) in rad/m (see the irregular-frequency rule).
   double irregular_wavenumber_lower_bound_radpm() const;

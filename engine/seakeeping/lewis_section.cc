@@ -15,17 +15,16 @@ using Complex = std::complex<double>;
 
 Status require_positive(const char* name, double value) {
   if (value > 0.0 && std::isfinite(value)) return Status::ok();
-  return Status::invalid_argument(std::string(name) + " = " + std::to_string(value) +
-                                  "; must be finite and > 0");
+  return Status::invalid_argument(std::string(name) + " = " + std::to_string(value) + "; must be finite and > 0");
 }
 
 // Physical point, gradient basis and contour geometry at ρ = 1, angle θ.
 struct ContourSample {
-  Complex zeta;       // mapped-plane point e^(iθ)
-  Complex dq_dzeta;   // map derivative
-  double y, z;        // physical point
-  double ny, nz;      // normal into the fluid
-  double ds_dtheta;   // arc length rate
+  Complex zeta;      // mapped-plane point e^(iθ)
+  Complex dq_dzeta;  // map derivative
+  double y, z;       // physical point
+  double ny, nz;     // normal into the fluid
+  double ds_dtheta;  // arc length rate
 };
 
 ContourSample sample(const LewisForm& l, double theta) {
@@ -45,8 +44,8 @@ ContourSample sample(const LewisForm& l, double theta) {
 }
 
 // φ_2m and its physical gradient (∂/∂y, ∂/∂z) at a contour sample.
-void multipole(const LewisForm& l, double nu, int m, const ContourSample& s, double& value,
-               double& d_dy, double& d_dz) {
+void multipole(const LewisForm& l, double nu, int m, const ContourSample& s, double& value, double& d_dy,
+               double& d_dz) {
   const double nm = nu * l.scale_m();
   const int k = 2 * m;
   const double c[4] = {1.0, nm / (k - 1.0), nm * l.a1() / (k + 1.0), -3.0 * nm * l.a3() / (k + 3.0)};
@@ -107,8 +106,9 @@ Result<SectionHeaveCoefficients> ursell_tasai_heave(const LewisForm& lewis, doub
   const int n = options.multipoles;
   const int k_pts = options.collocation_points;
   if (n < 1 || k_pts < n + 1 || options.quadrature_points < 2) {
-    return Status::invalid_argument("UrsellTasaiOptions: need multipoles >= 1, "
-                                    "collocation_points > multipoles, quadrature_points >= 2");
+    return Status::invalid_argument(
+        "UrsellTasaiOptions: need multipoles >= 1, "
+        "collocation_points > multipoles, quadrature_points >= 2");
   }
   const double g = options.gravity_mps2;
   const double nu = omega_radps * omega_radps / g;

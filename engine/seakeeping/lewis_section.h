@@ -35,7 +35,7 @@ class LewisForm {
 
   double a1() const { return a1_; }
   double a3() const { return a3_; }
-  double scale_m() const { return scale_m_; }          // M
+  double scale_m() const { return scale_m_; }  // M
   double sigma_requested() const { return sigma_requested_; }
   double sigma_used() const { return sigma_used_; }
   bool sigma_clamped() const { return sigma_used_ != sigma_requested_; }

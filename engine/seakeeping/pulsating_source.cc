@@ -13,8 +13,7 @@ constexpr double kEulerGamma = 0.57721566490153286061;
 
 }  // namespace
 
-SourceInfluence pulsating_source_regular_part(double y_m, double z_m, double eta_m,
-                                              double zeta_m, double nu_radpm) {
+SourceInfluence pulsating_source_regular_part(double y_m, double z_m, double eta_m, double zeta_m, double nu_radpm) {
   const double big_y = y_m - eta_m;
   const double big_z = z_m + zeta_m;
   const double r1_sq = big_y * big_y + big_z * big_z;
@@ -44,10 +43,8 @@ SourceInfluence pulsating_source_regular_part(double y_m, double z_m, double eta
   return out;
 }
 
-SourceInfluence pulsating_source(double y_m, double z_m, double eta_m, double zeta_m,
-                                 double nu_radpm) {
-  SourceInfluence out =
-      pulsating_source_regular_part(y_m, z_m, eta_m, zeta_m, nu_radpm);
+SourceInfluence pulsating_source(double y_m, double z_m, double eta_m, double zeta_m, double nu_radpm) {
+  SourceInfluence out = pulsating_source_regular_part(y_m, z_m, eta_m, zeta_m, nu_radpm);
   const double dy = y_m - eta_m;
   const double dz = z_m - zeta_m;
   const double dz1 = z_m + zeta_m;

@@ -28,13 +28,11 @@ struct SourceInfluence {
 };
 
 // G and ∇G. Contract: ν > 0, z ≤ 0, ζ ≤ 0, (y, z) ≠ (η, ζ), r1 > 0.
-SourceInfluence pulsating_source(double y_m, double z_m, double eta_m, double zeta_m,
-                                 double nu_radpm);
+SourceInfluence pulsating_source(double y_m, double z_m, double eta_m, double zeta_m, double nu_radpm);
 
 // G − ln r − ln r1 = −2·PV∫ − 2 ln r1 − 2πi e^(νZ) cos νY and its gradient.
 // Finite as r1 → 0 (limit 2γ + 2 ln ν); its gradient grows only like ln r1.
 // Contract: ν > 0, Z ≤ 0; r1 = 0 returns the limit value with zero gradient.
-SourceInfluence pulsating_source_regular_part(double y_m, double z_m, double eta_m,
-                                              double zeta_m, double nu_radpm);
+SourceInfluence pulsating_source_regular_part(double y_m, double z_m, double eta_m, double zeta_m, double nu_radpm);
 
 }  // namespace seaprop

@@ -177,8 +177,7 @@ TEST(FrankCloseFit, PrintsTimePerSectionFrequencySolve) {
   for (int k = 0; k < n; ++k) sink += fit->heave(0.5 + 0.03 * k)->added_mass_kgpm;
   const auto t1 = std::chrono::steady_clock::now();
   const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count() / n;
-  std::printf("  close-fit, 30 panels: %.3f ms per (section, frequency); 40 x 100 -> %.2f s\n",
-              ms, ms * 4.0);
+  std::printf("  close-fit, 30 panels: %.3f ms per (section, frequency); 40 x 100 -> %.2f s\n", ms, ms * 4.0);
   EXPECT_GT(sink, 0.0);
 }
 

@@ -21,8 +21,8 @@ TEST(LewisForm, SemicircleHasZeroCoefficientsAndUnitScale) {
 }
 
 TEST(LewisForm, ReproducesBeamDraughtAndArea) {
-  for (const auto& [b, t, sigma] : {std::tuple{20.0, 8.0, 0.92}, std::tuple{10.0, 6.0, 0.7},
-                                    std::tuple{4.0, 5.0, 0.6}}) {
+  for (const auto& [b, t, sigma] :
+       {std::tuple{20.0, 8.0, 0.92}, std::tuple{10.0, 6.0, 0.7}, std::tuple{4.0, 5.0, 0.6}}) {
     const auto l = LewisForm::create(b, t, sigma * b * t);
     ASSERT_TRUE(l.is_ok());
     ASSERT_FALSE(l->sigma_clamped());
@@ -48,8 +48,8 @@ TEST(LewisForm, ClampsInadmissibleAreaCoefficientAndReportsIt) {
 TEST(UrsellTasai, AgreesWithCloseFitForSemicircleAndLewisSections) {
   FrankCloseFitOptions fo;
   UrsellTasaiOptions uo;
-  for (const auto& [b, t, sigma] : {std::tuple{2.0, 1.0, kPi / 4.0}, std::tuple{20.0, 8.0, 0.92},
-                                    std::tuple{10.0, 6.0, 0.7}}) {
+  for (const auto& [b, t, sigma] :
+       {std::tuple{2.0, 1.0, kPi / 4.0}, std::tuple{20.0, 8.0, 0.92}, std::tuple{10.0, 6.0, 0.7}}) {
     const auto l = LewisForm::create(b, t, sigma * b * t);
     const auto fit = FrankCloseFit::create(l->contour(60), fo);
     ASSERT_TRUE(fit.is_ok());

@@ -21,8 +21,8 @@ Complex g_at(double y, double z) { return pulsating_source(y, z, kEta, kZeta, kN
 TEST(PulsatingSource, SatisfiesLaplaceByFiniteDifferences) {
   const double h = 1e-3;
   for (const auto& [y, z] : {std::pair{1.5, -0.3}, std::pair{-0.8, -1.9}, std::pair{3.0, -0.05}}) {
-    const Complex lap = (g_at(y + h, z) + g_at(y - h, z) + g_at(y, z + h) + g_at(y, z - h) -
-                         4.0 * g_at(y, z)) / (h * h);
+    const Complex lap =
+        (g_at(y + h, z) + g_at(y - h, z) + g_at(y, z + h) + g_at(y, z - h) - 4.0 * g_at(y, z)) / (h * h);
     EXPECT_LT(std::abs(lap), 1e-4) << y << " " << z;
   }
 }
@@ -52,9 +52,8 @@ TEST(PulsatingSource, AnalyticGradientMatchesFiniteDifferences) {
 TEST(PulsatingSource, RadiatesOutgoingWavesInTheFarField) {
   for (double y : {60.0, -80.0}) {
     const double z = -0.5;
-    const Complex expected =
-        Complex(0.0, -2.0 * 3.141592653589793) * std::exp(kNu * (z + kZeta)) *
-        std::exp(Complex(0.0, kNu * std::fabs(y - kEta)));
+    const Complex expected = Complex(0.0, -2.0 * 3.141592653589793) * std::exp(kNu * (z + kZeta)) *
+                             std::exp(Complex(0.0, kNu * std::fabs(y - kEta)));
     // Non-wave terms decay like 1/(ν|y|)²; 2e-3 at ν|y| ≈ 80.
     EXPECT_LT(std::abs(g_at(y, z) - expected), 2e-3) << y;
   }
