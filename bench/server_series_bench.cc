@@ -27,6 +27,8 @@ int main(int argc, char** argv) {
   DatabaseOptions o;
   o.path = dir + "/bench.db";
   o.synchronous = "NORMAL";  // loading speed only; the query is what is timed
+  if (argc > 3) o.page_size = std::atoi(argv[3]);
+  if (argc > 4) o.reader_mmap_bytes = std::atoll(argv[4]);
   auto db = std::move(Database::open(o)).value();
   (void)apply_migrations(*db, builtin_migrations());
   int64_t run = 0;
@@ -52,7 +54,8 @@ int main(int argc, char** argv) {
     }
     (void)db->write([&](Connection& c) { return append_samples(c, run, b).status(); });
   }
-  std::printf("command: %s %lld %d\n", argv[0], static_cast<long long>(total), points);
+  std::printf("command: %s %lld %d %d %lld  (samples, max_points, page_size, reader mmap bytes)\n", argv[0],
+              static_cast<long long>(total), points, o.page_size, static_cast<long long>(o.reader_mmap_bytes));
   for (const bool all_channels : {false, true}) {
     SeriesQuery q;
     q.run_id = run;

@@ -134,14 +134,18 @@ Result<std::unique_ptr<Database>> Database::open(const DatabaseOptions& options)
   if (!writer.is_ok()) return writer.status();
   db->writer_ = std::move(writer).value();
   sqlite3_busy_timeout(db->writer_->raw(), options.busy_timeout_ms);
-  Status s = db->writer_->exec("PRAGMA journal_mode=WAL; PRAGMA foreign_keys=ON; PRAGMA synchronous=" +
+  // The page size only takes effect on a new database (before WAL).
+  Status s = db->writer_->exec("PRAGMA page_size=" + std::to_string(options.page_size) + ";");
+  if (!s.is_ok()) return s;
+  s = db->writer_->exec("PRAGMA journal_mode=WAL; PRAGMA foreign_keys=ON; PRAGMA synchronous=" +
                                options.synchronous + ";");
   if (!s.is_ok()) return s;
   for (int i = 0; i < std::max(1, options.reader_connections); ++i) {
     auto reader = Connection::open(options.path, false);
     if (!reader.is_ok()) return reader.status();
     sqlite3_busy_timeout(reader.value()->raw(), options.busy_timeout_ms);
-    s = reader.value()->exec("PRAGMA foreign_keys=ON; PRAGMA query_only=1;");
+    s = reader.value()->exec("PRAGMA foreign_keys=ON; PRAGMA query_only=1; PRAGMA mmap_size=" +
+                             std::to_string(options.reader_mmap_bytes) + ";");
     if (!s.is_ok()) return s;
     db->readers_.push_back(std::move(reader).value());
   }

@@ -90,6 +90,8 @@ struct DatabaseOptions {
   std::string synchronous = "FULL";  // FULL or NORMAL
   int reader_connections = 4;
   int busy_timeout_ms = 5000;
+  int page_size = 65536;  // bytes; applies when the file is created (bench/server_series_bench.cc)
+  int64_t reader_mmap_bytes = 0;  // PRAGMA mmap_size of reader connections (0 = pread)
 };
 
 class Database {

@@ -18,6 +18,7 @@ Result<int> current_version(Connection& c) {
 }
 
 Status apply_one(Connection& c, const Migration& m) {
+  c.reset_all();  // an unfinished cached SELECT would lock tables a migration drops
   Status s = c.exec("BEGIN IMMEDIATE");
   if (!s.is_ok()) return s;
   s = c.exec(m.sql);
