@@ -3,6 +3,8 @@
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
 # Server benchmarks (server_*_bench.cc) need the service; see the end.
 list(FILTER bench_sources EXCLUDE REGEX "/server_[^/]*_bench\\.cc$")
+# Worker end-to-end benchmarks (worker_*_bench.cc) need the service too.
+list(FILTER bench_sources EXCLUDE REGEX "/worker_[^/]*_bench\\.cc$")
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -17,5 +19,12 @@ if(SEAPROP_BUILD_SERVICE)
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
     target_link_libraries(${name} PRIVATE seaprop_server_lib)
+  endforeach()
+  # They drive real server/worker processes through the integration harness.
+  file(GLOB worker_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/worker_*_bench.cc)
+  foreach(src ${worker_bench_sources})
+    get_filename_component(name ${src} NAME_WE)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE seaprop_service_harness)
   endforeach()
 endif()

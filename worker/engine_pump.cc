@@ -120,7 +120,10 @@ void EnginePump::run() {
   BatchBuilder builder(run_id_, lease_id_, attempt_);
   const std::int64_t first_step = backend_.next_output_step();
   // Small chunks keep a stop request's latency low without per-sample overhead.
-  const int chunk_limit = std::max(1, std::min(config_.batch_samples, 256));
+  int chunk_limit = std::max(1, std::min(config_.batch_samples, 256));
+  // Throttled: chunks of ~50 ms of samples so the pace is even.
+  if (config_.max_samples_per_s > 0)
+    chunk_limit = std::min(chunk_limit, std::max(1, static_cast<int>(config_.max_samples_per_s / 20)));
   Status error;
   while (!backend_.finished()) {
     if (!wait_for_room()) break;

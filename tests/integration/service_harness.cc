@@ -1,0 +1,214 @@
+#include "tests/integration/service_harness.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+namespace seaprop::testing {
+namespace {
+
+pid_t spawn(const std::vector<std::string>& argv, const std::string& out_path, const std::string& err_path,
+            const std::vector<std::string>& env) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  const int out = open(out_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  const int err = open(err_path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  dup2(out, STDOUT_FILENO);
+  dup2(err, STDERR_FILENO);
+  for (const auto& e : env) putenv(const_cast<char*>(e.c_str()));
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  execv(args[0], args.data());
+  _exit(127);
+}
+
+}  // namespace
+
+Process::Process(std::vector<std::string> argv, const std::string& log_path)
+    : pid_(spawn(argv, log_path, log_path, {})) {}
+
+Process::~Process() {
+  if (running()) signal(SIGKILL);
+  wait();
+}
+
+void Process::signal(int sig) {
+  if (pid_ > 0 && !reaped_) ::kill(pid_, sig);
+}
+
+int Process::wait() {
+  if (!reaped_ && pid_ > 0) {
+    waitpid(pid_, &status_, 0);
+    reaped_ = true;
+  }
+  return WIFEXITED(status_) ? WEXITSTATUS(status_) : 128 + WTERMSIG(status_);
+}
+
+bool Process::running() {
+  if (reaped_ || pid_ <= 0) return false;
+  if (waitpid(pid_, &status_, WNOHANG) == pid_) reaped_ = true;
+  return !reaped_;
+}
+
+bool wait_until(const std::function<bool()>& condition, std::chrono::milliseconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  while (!condition()) {
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string binary_path(const std::string& relative) { return std::string(SEAPROP_BINARY_DIR) + "/" + relative; }
+// SEAPROP_TEST_SERVER_BINARY overrides the server under test (e.g. a build
+// of another revision); default the one in this build tree.
+std::string server_binary() {
+  const char* override_path = std::getenv("SEAPROP_TEST_SERVER_BINARY");
+  return override_path && *override_path ? override_path : binary_path("server/seaprop-server");
+}
+
+std::string source_path(const std::string& relative) { return std::string(SEAPROP_SOURCE_DIR) + "/" + relative; }
+
+ServiceHarness::ServiceHarness(ServerFlags flags) : flags_(std::move(flags)) {
+  char pattern[] = "/tmp/seaprop-it-XXXXXX";
+  dir_ = mkdtemp(pattern);
+  user_token_ = create_token("user");
+  worker_token_ = create_token("worker");
+  start_server();
+  client_ = std::make_unique<client::SeapropClient>(client_config(user_token_));
+}
+
+ServiceHarness::~ServiceHarness() {
+  workers_.clear();
+  server_.reset();
+  if (std::getenv("SEAPROP_KEEP_TEST_DIR") == nullptr) std::system(("rm -rf '" + dir_ + "'").c_str());
+}
+
+std::string ServiceHarness::create_token(const std::string& role) {
+  const std::string out = dir_ + "/token-" + role;
+  const pid_t pid = spawn({server_binary(), "token", "create", "--role", role, "--db",
+                           dir_ + "/seaprop.db"},
+                          out, dir_ + "/token.log", {});
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::string token = read_file(out);
+  while (!token.empty() && (token.back() == '\n' || token.back() == '\r')) token.pop_back();
+  if (token.empty()) throw std::runtime_error("token create failed: " + read_file(dir_ + "/token.log"));
+  return token;
+}
+
+void ServiceHarness::start_server() {
+  const std::string log = dir_ + "/server-" + std::to_string(server_starts_++) + ".log";
+  std::vector<std::string> argv = {server_binary(), "--db", dir_ + "/seaprop.db", "--listen",
+                                   "127.0.0.1:" + std::to_string(port_), "--lease-ms",
+                                   std::to_string(flags_.lease_ms), "--heartbeat-interval-ms",
+                                   std::to_string(flags_.heartbeat_interval_ms), "--reaper-interval-ms",
+                                   std::to_string(flags_.reaper_interval_ms)};
+  argv.insert(argv.end(), flags_.extra.begin(), flags_.extra.end());
+  server_ = std::make_unique<Process>(argv, log);
+  const std::regex listening("event=listening .*port=([0-9]+)");
+  std::smatch match;
+  std::string text;
+  const bool up = wait_until([&] {
+    text = read_file(log);
+    return std::regex_search(text, match, listening) || !server_->running();
+  }, std::chrono::seconds(20));
+  if (!up || !std::regex_search(text, match, listening)) throw std::runtime_error("server did not start: " + text);
+  port_ = std::stoi(match[1]);
+}
+
+void ServiceHarness::kill_server(int sig) {
+  server_->signal(sig);
+  server_->wait();
+}
+
+std::size_t ServiceHarness::start_worker(const std::string& name, std::vector<std::string> extra) {
+  std::vector<std::string> argv = {binary_path("worker/seaprop-worker"), "--server", address(), "--token",
+                                   worker_token_, "--name", name, "--acquire-wait-ms", "500", "--backoff-max-ms",
+                                   "300", "--batch-max-ms", "50"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  workers_.push_back(std::make_unique<Process>(argv, dir_ + "/worker-" + name + ".log"));
+  return workers_.size() - 1;
+}
+
+client::ClientConfig ServiceHarness::client_config(const std::string& token) const {
+  client::ClientConfig config;
+  config.server = address();
+  config.token = token;
+  return config;
+}
+
+int ServiceHarness::run_cli(const std::vector<std::string>& args, std::string* out, std::string* err) {
+  static int counter = 0;
+  const std::string base = dir_ + "/cli-" + std::to_string(counter++);
+  std::vector<std::string> argv = {binary_path("cli/seaprop")};
+  argv.insert(argv.end(), args.begin(), args.end());
+  const pid_t pid = spawn(argv, base + ".out", base + ".err",
+                          {"SEAPROP_SERVER=" + address(), "SEAPROP_TOKEN=" + user_token_, "HOME=" + dir_});
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (out) *out = read_file(base + ".out");
+  if (err) *err = read_file(base + ".err");
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::int64_t ServiceHarness::create_case(const std::string& path) {
+  std::string out, err;
+  if (run_cli({"case", "create", path}, &out, &err) != 0) throw std::runtime_error("case create: " + err);
+  return std::stoll(out);
+}
+
+std::int64_t ServiceHarness::submit(std::int64_t case_id, const std::vector<std::string>& overrides) {
+  v1::SubmitRunRequest request;
+  request.set_case_id(case_id);
+  request.set_model("ad");
+  for (const auto& o : overrides) request.add_overrides(o);
+  v1::Run run;
+  const grpc::Status status = client_->submit_run(request, &run);
+  if (!status.ok()) throw std::runtime_error("submit: " + status.error_message());
+  return run.id();
+}
+
+v1::Run ServiceHarness::get_run(std::int64_t run_id) {
+  v1::Run run;
+  (void)client_->get_run(run_id, &run);
+  return run;
+}
+
+v1::Run ServiceHarness::wait_final(std::int64_t run_id, std::chrono::milliseconds timeout) {
+  v1::Run run;
+  wait_until([&] {
+    run = get_run(run_id);
+    return run.state() == v1::SUCCEEDED || run.state() == v1::FAILED || run.state() == v1::CANCELLED;
+  }, timeout);
+  return run;
+}
+
+LocalRun run_locally(const std::string& case_path, const std::string& dir,
+                     const std::vector<std::string>& overrides) {
+  const std::string out_dir = dir + "/local";
+  std::vector<std::string> argv = {binary_path("cli/seaprop"), "run", case_path, "--quiet", "--out", out_dir};
+  for (const auto& o : overrides) argv.insert(argv.end(), {"--set", o});
+  const pid_t pid = spawn(argv, dir + "/local.out", dir + "/local.err", {});
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return {read_file(out_dir + "/series.csv"), read_file(out_dir + "/summary.json")};
+}
+
+}  // namespace seaprop::testing

@@ -1,0 +1,107 @@
+// ServiceHarness: real seaprop processes on loopback for integration tests.
+//
+// A harness owns a temporary directory with the SQLite file, the tokens
+// (made with `seaprop-server token create`), a seaprop-server listening on a
+// free port (port 0, read back from its log) and any number of
+// seaprop-worker processes. Processes are killed when the harness goes away.
+// Waiting is always on a condition with a deadline (wait_until), never a
+// fixed sleep.
+#pragma once
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "client/seaprop_client.h"
+
+namespace seaprop::testing {
+
+// A child process with stdout/stderr in files.
+class Process {
+ public:
+  Process(std::vector<std::string> argv, const std::string& log_path);
+  ~Process();
+  pid_t pid() const { return pid_; }
+  void signal(int sig);
+  // Waits for the exit; returns the exit status (or 128 + signal).
+  int wait();
+  bool running();
+
+ private:
+  pid_t pid_ = -1;
+  bool reaped_ = false;
+  int status_ = 0;
+};
+
+// Polls `condition` every few milliseconds until it holds or `timeout` ends.
+bool wait_until(const std::function<bool()>& condition, std::chrono::milliseconds timeout);
+
+std::string read_file(const std::string& path);
+std::string binary_path(const std::string& relative);  // under SEAPROP_BINARY_DIR
+std::string source_path(const std::string& relative);  // under SEAPROP_SOURCE_DIR
+
+struct ServerFlags {
+  int lease_ms = 1500;
+  int heartbeat_interval_ms = 250;
+  int reaper_interval_ms = 100;
+  std::vector<std::string> extra;
+};
+
+class ServiceHarness {
+ public:
+  explicit ServiceHarness(ServerFlags flags = {});
+  ~ServiceHarness();
+
+  void start_server();        // on the same port after the first start
+  void kill_server(int sig);  // and wait for it
+  pid_t server_pid() const { return server_->pid(); }
+  // Starts a worker named `name`; returns its index.
+  std::size_t start_worker(const std::string& name, std::vector<std::string> extra = {});
+  Process& worker(std::size_t index) { return *workers_[index]; }
+  std::string worker_log(const std::string& name) const { return read_file(dir_ + "/worker-" + name + ".log"); }
+
+  const std::string& dir() const { return dir_; }
+  std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
+  const std::string& user_token() const { return user_token_; }
+  const std::string& worker_token() const { return worker_token_; }
+  client::ClientConfig client_config(const std::string& token) const;
+  client::SeapropClient& client() { return *client_; }
+
+  // Runs the `seaprop` CLI with SEAPROP_SERVER/SEAPROP_TOKEN set; returns
+  // the exit code and puts stdout/stderr into the strings.
+  int run_cli(const std::vector<std::string>& args, std::string* out = nullptr, std::string* err = nullptr);
+
+  // Creates the case in `path` on the server; returns its id.
+  std::int64_t create_case(const std::string& path);
+  std::int64_t submit(std::int64_t case_id, const std::vector<std::string>& overrides = {});
+  v1::Run get_run(std::int64_t run_id);
+  // Waits for a final state; returns the run.
+  v1::Run wait_final(std::int64_t run_id, std::chrono::milliseconds timeout);
+
+ private:
+  std::string create_token(const std::string& role);
+
+  ServerFlags flags_;
+  std::string dir_;
+  int port_ = 0;
+  int server_starts_ = 0;
+  std::string user_token_, worker_token_;
+  std::unique_ptr<Process> server_;
+  std::vector<std::unique_ptr<Process>> workers_;
+  std::unique_ptr<client::SeapropClient> client_;
+};
+
+// The series.csv and summary.json of a local `seaprop run` of `case_path`
+// with `overrides` applied (written to dir/local).
+struct LocalRun {
+  std::string series_csv;
+  std::string summary_json;
+};
+LocalRun run_locally(const std::string& case_path, const std::string& dir,
+                     const std::vector<std::string>& overrides = {});
+
+}  // namespace seaprop::testing
