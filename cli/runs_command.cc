@@ -6,6 +6,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/remote_common.h"
+#include "cli/summary_table.h"
 
 namespace seaprop::cli {
 namespace {
@@ -79,7 +80,8 @@ void show_run(RunsArgs& args) {
   if (!run.error().empty()) std::cout << "error: " << run.error() << "\n";
   for (const auto& [key, value] : run.labels()) std::cout << "label " << key << "=" << value << "\n";
   for (const auto& o : run.overrides()) std::cout << "override " << o << "\n";
-  if (!summary.summary_json().empty()) std::cout << summary.summary_json() << "\n";
+  // The same table `seaprop run` prints; `--json` gives the raw summary.
+  if (!summary.summary_json().empty()) std::cout << "\n" << render_summary_table(summary.summary_json());
 }
 
 }  // namespace

@@ -6,9 +6,3 @@ add_library(seaprop_client STATIC
   seaprop_client.cc)
 target_link_libraries(seaprop_client PUBLIC seaprop_api_proto seaprop_engine gRPC::grpc++ PRIVATE yaml-cpp)
 
-# cli/ is configured before client/, so its `if(TARGET seaprop_client)` cannot
-# see this target yet: link the `seaprop` command from here.
-if(TARGET seaprop)
-  target_link_libraries(seaprop PRIVATE seaprop_client)
-  target_compile_definitions(seaprop PRIVATE SEAPROP_WITH_CLIENT=1)
-endif()
