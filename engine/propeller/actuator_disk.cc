@@ -66,6 +66,7 @@ void ActuatorDisk::build_cells() {
     column_axial_weight_[cell.column] += cell.axial_weight;
   }
   undisturbed_.resize(cells_.size());
+  for (const auto& cell : cells_) points_.push_back(cell.point);
 }
 
 // Volume-weighted mean axial inflow with the disk's own annular-momentum
@@ -87,9 +88,7 @@ double ActuatorDisk::sampled_inflow_mps(double thrust_n) const {
 
 Result<PropellerLoads> ActuatorDisk::solve(const InflowConditions& conditions, const SpeedGovernor& governor,
                                            bool active) {
-  std::vector<DiskPoint> points(cells_.size());
-  for (std::size_t i = 0; i < cells_.size(); ++i) points[i] = cells_[i].point;
-  context_.inflow->axial_inflow_mps(points, context_.geometry.axis_body, conditions, undisturbed_);
+  context_.inflow->axial_inflow_mps(points_, context_.geometry.axis_body, conditions, undisturbed_);
 
   const double rho = context_.fluid.water_density_kgpm3;
   const double d = context_.geometry.diameter_m;

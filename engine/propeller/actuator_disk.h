@@ -90,6 +90,7 @@ class ActuatorDisk final : public PropellerModel {
   PropellerModelContext context_;
   ActuatorDiskSettings settings_;
   std::vector<DiskCell> cells_;
+  std::vector<DiskPoint> points_;             // cells_[i].point, for the inflow query
   std::vector<double> column_area_m2_;       // disk-plane area of each column
   std::vector<double> column_axial_weight_;  // Σ axial weights of its cells
   mutable std::vector<double> undisturbed_;  // per-cell V0 of the current step

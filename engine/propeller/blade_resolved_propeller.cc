@@ -82,7 +82,10 @@ Result<PropellerLoads> BladeResolvedPropeller::solve(const InflowConditions& con
   const int z = g.blade_count, ns = settings_.strips_per_blade;
   const double rho = context_.fluid.water_density_kgpm3, d = g.diameter_m;
   const Eigen::Vector3d axis = conditions.pose.rotate(g.axis_body);
-  std::vector<double> axial(static_cast<std::size_t>(z * ns)), tangential(axial.size());
+  std::vector<double>& axial = axial_mps_;
+  std::vector<double>& tangential = tangential_mps_;
+  axial.resize(static_cast<std::size_t>(z * ns));
+  tangential.resize(axial.size());
   double va_mean = 0;
   for (int k = 0; k < z; ++k) {
     const double theta = g.rotation_sign * rotation_angle_rad_ + kTwoPi * k / z;

@@ -82,6 +82,7 @@ class BladeResolvedPropeller final : public PropellerModel {
   std::vector<double> lagged_kt_, lagged_kq_;  // per blade × strip
   bool lag_initialised_ = false;
   std::vector<double> blade_thrust_n_, blade_torque_nm_;
+  std::vector<double> axial_mps_, tangential_mps_;  // per-step scratch, blade × strip
 };
 
 }  // namespace seaprop

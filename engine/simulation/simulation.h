@@ -44,7 +44,8 @@ class Simulation {
   virtual Status advance(std::size_t max_samples, SampleSink& sink) = 0;
 
   // Opaque, versioned state blob; restore() rejects a blob from another case
-  // or engine version with a DataLoss/FailedPrecondition status.
+  // or engine version with a DataLoss/FailedPrecondition status. After a
+  // failed restore() the Simulation is in an unspecified state: discard it.
   virtual std::string checkpoint() const = 0;
   virtual Status restore(std::string_view blob) = 0;
 
