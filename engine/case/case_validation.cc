@@ -2,6 +2,7 @@
 
 #include <google/protobuf/descriptor.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -398,6 +399,44 @@ void check_numerics(RuleChecker& c, const v1::CaseSpec& spec, const CaseContext&
   }
 }
 
+void check_stl_hull(RuleChecker& c, const std::string& p, const v1::StlHull& stl) {
+  if (c.oneof_set(p, stl, "file")) {
+    if (stl.has_path() && (stl.path().empty() || stl.path().size() > 4096)) {
+      c.fail(p + ".path", std::to_string(stl.path().size()) + " characters", "must be 1..4096 characters");
+    }
+    if (stl.has_artifact_sha256()) {
+      const std::string& h = stl.artifact_sha256();
+      const bool hex = h.size() == 64 && std::all_of(h.begin(), h.end(), [](char ch) {
+                         return (ch >= '0' && ch <= '9') || (ch >= 'a' && ch <= 'f');
+                       });
+      if (!hex) c.fail(p + ".artifact_sha256", h, "must be 64 lower-case hex digits");
+    }
+  }
+  c.at_least(p + ".scale_ratio", stl.scale_ratio(), 1.0);
+}
+
+// Motions (case.proto "Motions"): geometry source, station count, and the
+// method combinations the strip theory and added resistance support.
+void check_motions(RuleChecker& c, const v1::CaseSpec& spec) {
+  if (!spec.has_motions()) return;
+  const v1::Motions& m = spec.motions();
+  const std::string p = "motions";
+  if (m.has_geometry() && c.oneof_set(p + ".geometry", m.geometry(), "source") && m.geometry().has_stl()) {
+    check_stl_hull(c, p + ".geometry.stl", m.geometry().stl());
+  }
+  if (m.has_station_count()) c.within(p + ".station_count", m.station_count(), 20, 200);
+  if (m.added_resistance() == v1::GERRITSMA_BEUKELMAN_FALTINSEN && m.mode() != v1::MOTIONS_STRIP_THEORY) {
+    c.fail(p + ".added_resistance", "GERRITSMA_BEUKELMAN_FALTINSEN",
+           "needs motions.mode MOTIONS_STRIP_THEORY (the radiated energy comes from the computed motions)");
+  }
+  if (m.slowly_varying_drift() && !(spec.has_environment() && spec.environment().has_irregular())) {
+    c.fail(p + ".slowly_varying_drift", "true", "applies to irregular seas only (environment.irregular)");
+  }
+  if (m.slowly_varying_drift() && m.added_resistance() == v1::ADDED_RESISTANCE_NONE) {
+    c.fail(p + ".slowly_varying_drift", "true", "needs an added-resistance method (not ADDED_RESISTANCE_NONE)");
+  }
+}
+
 }  // namespace
 
 std::vector<FieldError> validate_case(const v1::CaseSpec& spec) {
@@ -421,6 +460,7 @@ std::vector<FieldError> validate_case(const v1::CaseSpec& spec) {
   check_operation(c, spec, &ctx);
   check_environment(c, spec, ctx);
   check_numerics(c, spec, ctx);
+  check_motions(c, spec);
   return errors;
 }
 

@@ -96,6 +96,21 @@ std::vector<Malformed> malformed_cases() {
        "environment.regular.height_m", "must be < 1/7"},
       {"beam seas", patched(kCalm, kCalm + "  heading_deg: 90\n"), "environment.heading_deg",
        "only head seas (180) are supported"},
+      {"10 strip-theory stations", minimal_text() + "motions: {mode: MOTIONS_STRIP_THEORY, station_count: 10}\n",
+       "motions.station_count", "must be within 20..200"},
+      {"STL hull without a file", minimal_text() + "motions: {geometry: {stl: {scale_ratio: 59.407}}}\n",
+       "motions.geometry.stl.file", "one of path, artifact_sha256 is required"},
+      {"STL scale below 1", minimal_text() + "motions: {geometry: {stl: {path: dtc.stl, scale_ratio: 0.5}}}\n",
+       "motions.geometry.stl.scale_ratio", "must be >= 1"},
+      {"artifact digest not hex", minimal_text() + "motions: {geometry: {stl: {artifact_sha256: ABC, scale_ratio: 1}}}\n",
+       "motions.geometry.stl.artifact_sha256", "64 lower-case hex digits"},
+      {"empty geometry", minimal_text() + "motions: {geometry: {}}\n", "motions.geometry.source",
+       "one of stl, parametric is required"},
+      {"Gerritsma-Beukelman with motions held",
+       minimal_text() + "motions: {mode: MOTIONS_HELD, added_resistance: GERRITSMA_BEUKELMAN_FALTINSEN}\n",
+       "motions.added_resistance", "needs motions.mode MOTIONS_STRIP_THEORY"},
+      {"slowly varying drift in calm water", minimal_text() + "motions: {slowly_varying_drift: true}\n",
+       "motions.slowly_varying_drift", "irregular seas only"},
       {"wrong enum name", patched("kind: ACTUATOR_DISK", "kind: PROPELLER_MAGIC"), "model.kind",
        "must be one of ACTUATOR_DISK, BLADE_RESOLVED"},
       {"huge text", minimal_text() + "# " + std::string(1 << 20, 'x') + "\n", "", "at most 1048576 bytes"},
@@ -202,6 +217,19 @@ TEST(CaseValidation, ThesisRegularWavesAreValid) {
     wave->set_height_m(height_m);
     wave->set_wavelength_over_lpp(lambda_over_lpp);
     EXPECT_TRUE(validate_case(spec).empty()) << join_errors(validate_case(spec));
+  }
+}
+
+// The motions block of examples/dtc_waves_case*.yaml and the parametric
+// default are valid (case.proto "Motions").
+TEST(CaseValidation, StripTheoryMotionsWithAnStlOrParametricHullAreValid) {
+  for (const std::string motions :
+       {"motions:\n  mode: MOTIONS_STRIP_THEORY\n  geometry: {stl: {path: DTC-scaled.stl.gz, scale_ratio: 59.407}}\n"
+        "  station_count: 40\n  added_resistance: GERRITSMA_BEUKELMAN_FALTINSEN\n",
+        "motions: {mode: MOTIONS_STRIP_THEORY, geometry: {parametric: {}}, section_method: LEWIS_URSELL_TASAI}\n",
+        "motions: {added_resistance: LIU_PAPANIKOLAOU}\n"}) {
+    const auto errors = errors_of(minimal_text() + motions);
+    EXPECT_TRUE(errors.empty()) << motions << join_errors(errors);
   }
 }
 
