@@ -1,0 +1,288 @@
+#include "engine/seakeeping/frequency_domain_analysis.h"
+
+#include <cmath>
+#include <cstdio>
+
+#include "engine/common/fluid.h"
+#include "engine/hull/hull_mesh.h"
+#include "engine/hull/parametric_hull.h"
+#include "engine/hull/sections.h"
+#include "seaprop/v1/case.pb.h"
+
+namespace seaprop {
+namespace {
+
+std::string fmt(const char* format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, format, v);
+  return buf;
+}
+
+Status with_field(const std::string& field, const Status& s) {
+  return with_context(s, field);
+}
+
+}  // namespace
+
+// The steps of FrequencyDomainAnalysis::build(), in order.
+struct FrequencyDomainBuilder {
+  const v1::CaseSpec& spec;
+  const ShipResponseContext& context;
+  FrequencyDomainAnalysis& out;
+  TriangleMesh keel_mesh;  // empty for the parametric hull until meshed
+  std::optional<ParametricHull> parametric;
+  WaterlinePlacement placement;
+
+  void fluid_and_speed() {
+    const v1::Fluid& f = spec.fluid();
+    out.density_kgpm3_ = f.has_water_density_kgpm3() ? f.water_density_kgpm3() : FluidProperties{}.water_density_kgpm3;
+    out.gravity_mps2_ = f.has_gravity_mps2() ? f.gravity_mps2() : kStandardGravity_mps2;
+    if (f.has_water_depth_m()) out.water_depth_m_ = f.water_depth_m();
+    const v1::Operation& op = spec.operation();
+    out.lpp_m_ = spec.hull().lpp_m();
+    if (op.has_speed_kn()) out.speed_mps_ = op.speed_kn() * kKnot_mps;
+    else if (op.has_froude_number()) out.speed_mps_ = op.froude_number() * std::sqrt(out.gravity_mps2_ * out.lpp_m_);
+    else out.speed_mps_ = op.speed_mps();
+  }
+
+  Status stl_geometry(const v1::StlHull& stl) {
+    const std::string field = stl.has_path() ? "motions.geometry.stl.path" : "motions.geometry.stl.artifact_sha256";
+    Result<TriangleMesh> read = Status::invalid_argument("no file");
+    std::string source;
+    if (stl.has_path()) {
+      std::filesystem::path p(stl.path());
+      if (p.is_relative()) p = context.case_directory / p;
+      source = p.string();
+      read = read_stl_file(source);
+    } else {
+      if (!context.artifact_resolver) return Status::failed_precondition(field + ": no artifact store in this run");
+      Result<std::string> bytes = context.artifact_resolver(stl.artifact_sha256());
+      if (!bytes.is_ok()) return with_field(field, bytes.status());
+      source = "artifact " + stl.artifact_sha256().substr(0, 12);
+      read = parse_stl(*bytes, source);
+    }
+    if (!read.is_ok()) return with_field(field, read.status());
+    if (read->triangle_count() == 0) return Status::data_loss(field + ": no triangles");
+    const double factor = stl.scale_ratio() / spec.hull().scale_ratio();
+    const double keel_z = stl.has_keel_z_m() ? stl.keel_z_m() : read->bounds().min.z();
+    const double ap_x = stl.has_ap_x_m() ? stl.ap_x_m() : 0.0;
+    keel_mesh = translated(scaled(*read, factor), Eigen::Vector3d(-ap_x * factor, 0, -keel_z * factor));
+    const double tol = 1e-7 * keel_mesh.bounds().size().maxCoeff();
+    const MeshTopology topology = analyse_topology(keel_mesh, tol);
+    const bool half = is_half_hull(keel_mesh, topology, tol);
+    if (half) keel_mesh = with_mirrored_half(keel_mesh);
+    out.notes_.push_back("geometry: STL " + source + ", " + std::to_string(read->triangle_count()) +
+                         " triangles, scaled ×" + fmt("%.6g", factor) + " (1:" + fmt("%.6g", stl.scale_ratio()) +
+                         " → 1:" + fmt("%.6g", spec.hull().scale_ratio()) + ")" + (half ? ", one side mirrored" : "") +
+                         ", AP at STL x = " + fmt("%.6g", ap_x) + (stl.has_keel_z_m() ? ", keel at the given z" :
+                                                                    ", keel at the mesh's lowest z"));
+    return Status::ok();
+  }
+
+  Status parametric_geometry() {
+    const v1::Hull& h = spec.hull();
+    MainParticulars mp;
+    mp.lpp_m = h.lpp_m();
+    mp.beam_m = h.beam_m();
+    mp.draught_m = 0.5 * (h.draught_aft_m() + h.draught_fore_m());
+    mp.block_coefficient = h.block_coefficient();
+    mp.midship_coefficient = h.has_midship_coefficient() ? h.midship_coefficient() : 0.98;
+    mp.waterplane_coefficient = h.has_waterplane_coefficient() ? h.waterplane_coefficient()
+                                                               : 0.18 + 0.86 * mp.block_coefficient / mp.midship_coefficient;
+    mp.lcb_m = 0.5 * h.lpp_m() + 0.01 * h.lcb_percent_lpp() * h.lpp_m();
+    ParametricHullOptions po;
+    po.stations = spec.motions().has_station_count() ? spec.motions().station_count() : 40;
+    Result<ParametricHull> ph = parametric_hull(mp, po);
+    if (!ph.is_ok()) return with_field("hull", ph.status());
+    parametric = std::move(*ph);
+    keel_mesh = parametric->mesh();
+    out.notes_.push_back("geometry: parametric hull from particulars (SAC + Lewis sections; CM " +
+                         fmt("%.3f", mp.midship_coefficient) + ", CWP " + fmt("%.3f", mp.waterplane_coefficient) +
+                         ", LCB " + fmt("%.4f", mp.lcb_m) + " m), even keel at the mean draught");
+    return Status::ok();
+  }
+
+  Status hydrostatics_mass_and_cg() {
+    const v1::Hull& h = spec.hull();
+    const double t_mean = 0.5 * (h.draught_aft_m() + h.draught_fore_m());
+    placement.lpp_m = h.lpp_m();
+    placement.draughts = parametric ? Draughts{t_mean, t_mean} : Draughts{h.draught_aft_m(), h.draught_fore_m()};
+    out.mean_draught_m_ = t_mean;
+    HydrostaticsInput in;
+    in.placement = placement;
+    in.density_kgpm3 = out.density_kgpm3_;
+    in.gravity_mps2 = out.gravity_mps2_;
+    Result<Hydrostatics> first = compute_hydrostatics(keel_mesh, in);
+    if (!first.is_ok()) return with_field("motions.geometry", first.status());
+    const double lcg = h.has_lcg_m() ? h.lcg_m() : first->centre_of_buoyancy_m.x();
+    const double vcg = h.has_vcg_m() ? h.vcg_m() : t_mean;
+    if (!h.has_lcg_m()) out.notes_.push_back("hull.lcg_m estimated at the computed LCB, " + fmt("%.4f m", lcg));
+    if (!h.has_vcg_m()) out.notes_.push_back("hull.vcg_m estimated at the waterline (mean draught), " + fmt("%.4f m", vcg));
+    in.reference_point_m = {lcg, 0, vcg};
+    Result<Hydrostatics> hs = compute_hydrostatics(keel_mesh, in);
+    if (!hs.is_ok()) return with_field("motions.geometry", hs.status());
+    out.hydrostatics_ = *hs;
+    out.cg_waterline_m_ = placement.to_waterline(in.reference_point_m);
+    return Status::ok();
+  }
+
+  double mass_kg() {
+    const v1::Hull& h = spec.hull();
+    const double displaced = out.hydrostatics_.displacement_kg;
+    double m = displaced;
+    if (h.has_mass_kg()) m = h.mass_kg();
+    else if (h.has_displacement_volume_m3()) m = out.density_kgpm3_ * h.displacement_volume_m3();
+    else out.notes_.push_back("mass: the displacement of the geometry at the given draughts, " + fmt("%.6g kg", m));
+    const double imbalance = displaced / m - 1.0;
+    out.notes_.push_back("hydrostatics: displacement " + fmt("%.6g kg", displaced) + " (" + fmt("%+.2f", 100 * imbalance) +
+                         " % of the mass), LCB " + fmt("%.4f m", out.hydrostatics_.centre_of_buoyancy_m.x()) +
+                         ", GM_L " + fmt("%.4g m", out.hydrostatics_.gm_longitudinal_m));
+    return m;
+  }
+
+  Status sections_and_strip_theory() {
+    const v1::Hull& h = spec.hull();
+    const v1::Motions& mo = spec.motions();
+    const int stations = mo.has_station_count() ? mo.station_count() : 40;
+    const TriangleMesh waterline_mesh = to_waterline_frame(keel_mesh, placement);
+    HullSections sections;
+    if (parametric) {
+      sections = parametric->sections;
+    } else {
+      Result<HullSections> cut = cut_sections(waterline_mesh, {.stations = stations});
+      if (!cut.is_ok()) return with_field("motions.geometry", cut.status());
+      sections = std::move(*cut);
+    }
+    StripSectionOptions so;
+    so.solver = mo.section_method() == v1::LEWIS_URSELL_TASAI || (mo.section_method() != v1::FRANK_CLOSE_FIT && parametric)
+                    ? SectionSolver::kLewisUrsellTasai
+                    : SectionSolver::kCloseFit;
+    so.density_kgpm3 = out.density_kgpm3_;
+    so.gravity_mps2 = out.gravity_mps2_;
+    Result<StripSections> strips = build_strip_sections(sections, so);
+    if (!strips.is_ok()) return with_field("motions.geometry", strips.status());
+    StripTheoryInput in;
+    in.sections = strips->sections;
+    if (!parametric) {
+      Result<std::optional<HullSection>> transom = transom_section(
+          waterline_mesh, sections, out.hydrostatics_.submerged_x_min_m, out.hydrostatics_.submerged_x_max_m);
+      if (!transom.is_ok()) return with_field("motions.geometry", transom.status());
+      if (*transom) {
+        HullSections one;
+        one.sections.push_back(**transom);
+        Result<StripSections> t = build_strip_sections(one, so);
+        if (!t.is_ok()) return with_field("motions.geometry (transom)", t.status());
+        if (!t->sections.empty()) in.transom = t->sections.front();
+      }
+    }
+    const double m = mass_kg();
+    const double kyy = h.has_radius_of_gyration_pitch_m() ? h.radius_of_gyration_pitch_m() : 0.25 * h.lpp_m();
+    if (!h.has_radius_of_gyration_pitch_m()) out.notes_.push_back("hull.radius_of_gyration_pitch_m estimated as 0.25 Lpp");
+    in.centre_of_gravity_x_m = out.cg_waterline_m_.x();
+    in.mass_kg = m;
+    in.pitch_inertia_kgm2 = m * kyy * kyy;
+    in.c33_npm = out.hydrostatics_.c33_npm;
+    in.c35_n = out.hydrostatics_.c35_n;
+    in.c55_nm = out.hydrostatics_.c55_nm;
+    in.speed_mps = out.speed_mps_;
+    in.density_kgpm3 = out.density_kgpm3_;
+    in.gravity_mps2 = out.gravity_mps2_;
+    in.water_depth_m = out.water_depth_m_;
+    const bool transom = in.transom.has_value();
+    Result<StripTheory> st = StripTheory::create(std::move(in));
+    if (!st.is_ok()) return with_field("motions", st.status());
+    out.strip_ = std::make_unique<StripTheory>(std::move(*st));
+    out.notes_.push_back(
+        std::string("strip theory: Salvesen-Tuck-Faltinsen 1970, head seas, ") + std::to_string(strips->sections.size()) +
+        " strips, sections by " + (so.solver == SectionSolver::kCloseFit ? "Frank close-fit (30 panels)" :
+                                                                           "Lewis forms + Ursell-Tasai") +
+        (transom ? ", transom terms from the immersed transom section" : ", no immersed transom (no transom terms)"));
+    if (strips->submerged_sections_left_out > 0)
+      out.notes_.push_back(std::to_string(strips->submerged_sections_left_out) +
+                           " station(s) below the waterline (bulb) left out of the strips");
+    if (strips->sigma_clamped > 0)
+      out.notes_.push_back(std::to_string(strips->sigma_clamped) + " Lewis section(s) with σ clamped to the admissible range");
+    if (out.water_depth_m_) out.notes_.push_back("finite depth: wavenumbers from the finite-depth dispersion; the 2-D sections are deep water");
+
+    out.liu_.lpp_m = h.lpp_m();
+    out.liu_.beam_m = h.beam_m();
+    out.liu_.draught_aft_m = placement.draughts.aft_m;
+    out.liu_.draught_fore_m = placement.draughts.fore_m;
+    out.liu_.block_coefficient = h.block_coefficient();
+    out.liu_.pitch_gyradius_over_lpp = kyy / h.lpp_m();
+    out.liu_.speed_mps = out.speed_mps_;
+    out.liu_.entrance_length_m = parametric ? parametric->entrance_m
+                                            : entrance_length_m(sections, out.hydrostatics_.waterline_x_max_m);
+    out.liu_.density_kgpm3 = out.density_kgpm3_;
+    out.liu_.gravity_mps2 = out.gravity_mps2_;
+    out.bow_integral_m_ = bow_reflection_integral_m(out.strip_->input().sections);
+    out.notes_.push_back("entrance length LE " + fmt("%.4f m", out.liu_.entrance_length_m) +
+                         (parametric ? " (parametric hull)" : " (bow to 99 % of the largest beam)"));
+    return Status::ok();
+  }
+
+  Status methods() {
+    const v1::Motions& mo = spec.motions();
+    out.has_motions_ = mo.mode() == v1::MOTIONS_STRIP_THEORY;
+    switch (mo.added_resistance()) {
+      case v1::ADDED_RESISTANCE_NONE: out.added_resistance_ = AddedResistanceModel::kNone; break;
+      case v1::GERRITSMA_BEUKELMAN_FALTINSEN:
+        if (!out.has_motions_) {
+          return Status::invalid_argument("motions.added_resistance: GERRITSMA_BEUKELMAN_FALTINSEN needs MOTIONS_STRIP_THEORY");
+        }
+        out.added_resistance_ = AddedResistanceModel::kGerritsmaBeukelmanFaltinsen;
+        break;
+      default: out.added_resistance_ = AddedResistanceModel::kLiuPapanikolaou;
+    }
+    out.notes_.push_back(std::string("motions: ") + (out.has_motions_ ? "heave and pitch by strip theory" : "held"));
+    const char* ar = out.added_resistance_ == AddedResistanceModel::kNone ? "none"
+                     : out.added_resistance_ == AddedResistanceModel::kLiuPapanikolaou
+                         ? "Liu & Papanikolaou 2020 (ITTC 2021), head seas"
+                         : "Gerritsma-Beukelman radiated energy + Faltinsen short-wave term";
+    out.notes_.push_back(std::string("added resistance: ") + ar);
+    return Status::ok();
+  }
+};
+
+Result<std::unique_ptr<FrequencyDomainAnalysis>> FrequencyDomainAnalysis::build(const v1::CaseSpec& spec,
+                                                                                const ShipResponseContext& context) {
+  std::unique_ptr<FrequencyDomainAnalysis> analysis(new FrequencyDomainAnalysis());
+  FrequencyDomainBuilder b{spec, context, *analysis, {}, std::nullopt, {}};
+  if (Status s = b.methods(); !s.is_ok()) return s;
+  b.fluid_and_speed();
+  const v1::HullGeometry& geometry = spec.motions().geometry();
+  Status s = geometry.has_stl() ? b.stl_geometry(geometry.stl()) : b.parametric_geometry();
+  if (!s.is_ok()) return s;
+  if (s = b.hydrostatics_mass_and_cg(); !s.is_ok()) return s;
+  if (s = b.sections_and_strip_theory(); !s.is_ok()) return s;
+  return analysis;
+}
+
+Result<FrequencyDomainRow> FrequencyDomainAnalysis::at(double omega) const {
+  Result<StripTheoryResponse> strip = strip_->solve(omega);
+  if (!strip.is_ok()) return strip.status();
+  FrequencyDomainRow row;
+  row.strip = std::move(*strip);
+  row.wavelength_m = 2.0 * kPi / row.strip.wavenumber_radpm;
+  Result<AddedResistanceParts> lp = liu_papanikolaou(liu_, omega, row.wavelength_m);
+  if (!lp.is_ok()) return lp.status();
+  row.liu_papanikolaou = *lp;
+  const std::vector<StripSection>& sections = strip_->input().sections;
+  row.gerritsma_beukelman_n_per_m2 = gerritsma_beukelman(row.strip, sections, speed_mps_);
+  const double alpha_t = liu_papanikolaou_draught_factor(mean_draught_m_, row.wavelength_m, lpp_m_);
+  row.faltinsen_short_wave_n_per_m2 =
+      faltinsen_short_wave(bow_integral_m_, omega, speed_mps_, alpha_t, density_kgpm3_, gravity_mps2_);
+  switch (added_resistance_) {
+    case AddedResistanceModel::kNone: break;
+    case AddedResistanceModel::kLiuPapanikolaou: row.added_resistance_n_per_m2 = lp->total_n_per_m2(); break;
+    case AddedResistanceModel::kGerritsmaBeukelmanFaltinsen:
+      row.added_resistance_n_per_m2 = row.gerritsma_beukelman_n_per_m2 + row.faltinsen_short_wave_n_per_m2;
+  }
+  if (!has_motions_) {
+    row.strip.heave_per_amplitude = 0.0;
+    row.strip.pitch_per_amplitude = 0.0;
+  }
+  return row;
+}
+
+}  // namespace seaprop
