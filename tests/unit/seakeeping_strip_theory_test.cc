@@ -1,0 +1,228 @@
+// Strip theory (STF 1970) on an analytic Wigley hull: limits, symmetry and
+// resonance against values computed independently here (ENGINE.md §3.2).
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+
+#include "engine/common/constants.h"
+#include "engine/hull/analytic_shapes.h"
+#include "engine/hull/hull_mesh.h"
+#include "engine/hull/hydrostatics.h"
+#include "engine/hull/sections.h"
+#include "engine/seakeeping/strip_sections.h"
+#include "engine/seakeeping/strip_theory.h"
+
+namespace seaprop {
+namespace {
+
+constexpr double kL = 100.0, kB = 10.0, kT = 6.25, kRho = 1025.0, kG = 9.80665;
+
+struct WigleyModel {
+  StripTheory strip;
+  Hydrostatics hydrostatics;
+  StripSections strips;
+};
+
+// Parabolic Wigley (analytic_shapes.h), L/B 10, B/T 1.6, CG at the LCB on
+// the waterline, kyy = 0.25 L, 40 cosine stations. The mesh's deck is at
+// z = T: floated at 0.999 T so that the waterline cuts the sides, not the deck.
+WigleyModel wigley(double speed_mps, SectionSolver solver) {
+  const TriangleMesh mesh = wigley_mesh(kL, kB, kT, 80, 24);
+  HydrostaticsInput hin;
+  hin.placement = {kL, {0.999 * kT, 0.999 * kT}};
+  hin.density_kgpm3 = kRho;
+  hin.reference_point_m = {0.5 * kL, 0, kT};
+  Result<Hydrostatics> h = compute_hydrostatics(mesh, hin);
+  EXPECT_TRUE(h.is_ok());
+  Result<HullSections> cut = cut_sections(to_waterline_frame(mesh, hin.placement), {.stations = 40});
+  EXPECT_TRUE(cut.is_ok());
+  StripSectionOptions so;
+  so.solver = solver;
+  so.density_kgpm3 = kRho;
+  Result<StripSections> strips = build_strip_sections(*cut, so);
+  EXPECT_TRUE(strips.is_ok()) << strips.status().message();
+  StripTheoryInput in;
+  in.sections = strips->sections;
+  in.centre_of_gravity_x_m = 0.5 * kL;
+  in.mass_kg = h->displacement_kg;
+  in.pitch_inertia_kgm2 = h->displacement_kg * std::pow(0.25 * kL, 2);
+  in.c33_npm = h->c33_npm;
+  in.c35_n = h->c35_n;
+  in.c55_nm = h->c55_nm;
+  in.speed_mps = speed_mps;
+  in.density_kgpm3 = kRho;
+  in.gravity_mps2 = kG;
+  Result<StripTheory> st = StripTheory::create(in);
+  EXPECT_TRUE(st.is_ok()) << st.status().message();
+  return {std::move(*st), *h, std::move(*strips)};
+}
+
+double omega_for_wavelength(double lambda_m) { return std::sqrt(kG * 2 * kPi / lambda_m); }
+
+TEST(StripTheory, ZeroSpeedCouplingIsSymmetricAndEqualsTheSectionMoments) {
+  const WigleyModel m = wigley(0.0, SectionSolver::kCloseFit);
+  const double omega = omega_for_wavelength(kL);
+  Result<StripTheoryResponse> r = m.strip.solve(omega);
+  ASSERT_TRUE(r.is_ok()) << r.status().message();
+  // Independent: the section coefficients straight from the 2-D solver,
+  // summed over the strips with the moment arm from the CG.
+  double a33 = 0, a35 = 0, a55 = 0, b33 = 0;
+  for (const StripSection& s : m.strips.sections) {
+    Result<SectionWaveLoads> l = s.hydrodynamics->loads(omega, omega * omega / kG);
+    ASSERT_TRUE(l.is_ok());
+    const double xi = s.x_m - 0.5 * kL;
+    a33 += s.width_m * l->added_mass_kgpm;
+    b33 += s.width_m * l->damping_kgpms;
+    a35 -= s.width_m * xi * l->added_mass_kgpm;
+    a55 += s.width_m * xi * xi * l->added_mass_kgpm;
+  }
+  std::printf("Wigley U = 0, λ = L: A33 %.4g kg (%.3f m), A35 %.4g, A53 %.4g, A55 %.4g, B33 %.4g, B35 %.4g, B53 %.4g\n",
+              r->added_mass(0, 0), r->added_mass(0, 0) / m.hydrostatics.displacement_kg, r->added_mass(0, 1),
+              r->added_mass(1, 0), r->added_mass(1, 1), r->damping(0, 0), r->damping(0, 1), r->damping(1, 0));
+  EXPECT_NEAR(r->added_mass(0, 1), r->added_mass(1, 0), 1e-9 * std::abs(a55) / kL);
+  EXPECT_NEAR(r->damping(0, 1), r->damping(1, 0), 1e-9 * std::abs(b33) * kL);
+  EXPECT_NEAR(r->added_mass(0, 0), a33, 1e-9 * a33);
+  EXPECT_NEAR(r->added_mass(0, 1), a35, 1e-6 * std::abs(a33) * kL);
+  EXPECT_NEAR(r->added_mass(1, 1), a55, 1e-9 * a55);
+  // Fore-aft symmetric hull about its CG: the coupling is small beside
+  // A33·L (only the discretisation breaks the symmetry).
+  EXPECT_LT(std::abs(r->added_mass(0, 1)), 0.01 * a33 * kL);
+}
+
+TEST(StripTheory, ForwardSpeedCouplingDiffersBySTFSpeedTerms) {
+  // STF: A35 − A53 = −2(U/ωe²) B⁰33 and B35 − B53 = 2U A⁰33 without a
+  // transom (the Wigley ends in points).
+  const double U = 0.2 * std::sqrt(kG * kL);
+  const WigleyModel m = wigley(U, SectionSolver::kCloseFit);
+  Result<StripTheoryResponse> r = m.strip.solve(omega_for_wavelength(kL));
+  ASSERT_TRUE(r.is_ok());
+  const WigleyModel m0 = wigley(0.0, SectionSolver::kCloseFit);
+  Result<StripTheoryResponse> r0 = m0.strip.solve(r->encounter_frequency_radps);  // same ωe at U = 0
+  ASSERT_TRUE(r0.is_ok());
+  const double we2 = std::pow(r->encounter_frequency_radps, 2);
+  EXPECT_NEAR(r->added_mass(0, 1) - r->added_mass(1, 0), -2 * U / we2 * r0->damping(0, 0),
+              1e-6 * r0->added_mass(0, 0) * kL);
+  EXPECT_NEAR(r->damping(0, 1) - r->damping(1, 0), 2 * U * r0->added_mass(0, 0), 1e-6 * r0->damping(0, 0) * kL);
+}
+
+// Long waves: the ship follows the surface, η3 → ζ at the CG and
+// η5 → −ikζ (bow down under the rising slope: ξ-derivative of ζe^{ikξ}),
+// so |η5|/(kζ) → 1 (thesis Eqs. 66–67) with phase −90°.
+TEST(StripTheory, LongWaveLimitsOfHeaveAndPitch) {
+  for (double fn : {0.0, 0.2}) {
+    for (SectionSolver solver : {SectionSolver::kCloseFit, SectionSolver::kLewisUrsellTasai}) {
+      const WigleyModel m = wigley(fn * std::sqrt(kG * kL), solver);
+      Result<StripTheoryResponse> r = m.strip.solve(omega_for_wavelength(30 * kL));
+      ASSERT_TRUE(r.is_ok());
+      const double heave = std::abs(r->heave_per_amplitude);
+      const double pitch = std::abs(r->pitch_per_amplitude) / r->wavenumber_radpm;
+      const std::complex<double> pitch_phase = r->pitch_per_amplitude / std::complex<double>(0, -r->wavenumber_radpm);
+      std::printf("Wigley Fn %.1f %s λ = 30 L: |η3|/ζ %.4f (phase %+.2f°), |η5|/(kζ) %.4f (phase vs −90° %+.2f°)\n", fn,
+                  solver == SectionSolver::kCloseFit ? "close-fit" : "Lewis", heave,
+                  std::arg(r->heave_per_amplitude) * 180 / kPi, pitch, std::arg(pitch_phase) * 180 / kPi);
+      EXPECT_NEAR(heave, 1.0, 0.02);
+      EXPECT_NEAR(pitch, 1.0, 0.03);
+      EXPECT_NEAR(std::arg(r->heave_per_amplitude), 0.0, 0.05);
+      EXPECT_NEAR(std::arg(pitch_phase), 0.0, 0.05);
+    }
+  }
+}
+
+// Resonance. The wave excitation of a Wigley nearly cancels near λ ≈ L,
+// so at U = 0 the heave RAO itself shows no peak; the mechanical system
+// does: the heave response to a unit heave force, |[Z⁻¹]33|·C33 with
+// Z = −ωe²(M + A) + iωe B + C assembled here from the returned A and B,
+// peaks within 10 % of the natural frequency from C33 and m + A33(ωn).
+TEST(StripTheory, HeaveResonanceNearTheNaturalPeriod) {
+  const WigleyModel m = wigley(0.0, SectionSolver::kCloseFit);
+  Result<NaturalPeriods> tn = m.strip.natural_periods();
+  ASSERT_TRUE(tn.is_ok()) << tn.status().message();
+  const double wn = 2 * kPi / tn->heave_s, mass = m.hydrostatics.displacement_kg;
+  Result<StripTheoryResponse> at_n = m.strip.solve(wn);  // U = 0: ω = ωe
+  ASSERT_TRUE(at_n.is_ok());
+  EXPECT_NEAR(wn * wn * (mass + at_n->added_mass(0, 0)), m.hydrostatics.c33_npm, 1e-4 * m.hydrostatics.c33_npm);
+  Eigen::Matrix2d M = Eigen::Matrix2d::Zero(), C;
+  M(0, 0) = mass;
+  M(1, 1) = mass * std::pow(0.25 * kL, 2);
+  C << m.hydrostatics.c33_npm, m.hydrostatics.c35_n, m.hydrostatics.c35_n, m.hydrostatics.c55_nm;
+  double best_w = 0, best = 0;
+  for (int i = 0; i <= 100; ++i) {
+    const double w = wn * (0.5 + i / 100.0);
+    Result<StripTheoryResponse> r = m.strip.solve(w);
+    ASSERT_TRUE(r.is_ok());
+    const Eigen::Matrix2cd Z = (-w * w * (M + r->added_mass) + C).cast<std::complex<double>>() +
+                               std::complex<double>(0, w) * r->damping.cast<std::complex<double>>();
+    const double gain = std::abs(Z.inverse()(0, 0)) * m.hydrostatics.c33_npm;
+    if (gain > best) best = gain, best_w = w;
+  }
+  std::printf("Wigley U = 0: Tn heave %.3f s, pitch %.3f s; unit-force heave gain peaks at ω = %.4f (ωn %.4f), %.3f\n",
+              tn->heave_s, tn->pitch_s, best_w, wn, best);
+  EXPECT_NEAR(best_w, wn, 0.10 * wn);
+  EXPECT_GT(best, 1.0);  // dynamic amplification at resonance
+}
+
+// At Fn 0.2: physically plausible RAOs (no reference values for the
+// parabolic Wigley at hand; the measured Wigley I of Journée 1992 is the
+// modified form): small in short waves (λ/L 0.5), bounded by 2 everywhere
+// (damped motions), and approaching 1 from λ/L 2 on.
+TEST(StripTheory, WigleyRaosAtSpeedArePlausible) {
+  const WigleyModel m = wigley(0.2 * std::sqrt(kG * kL), SectionSolver::kCloseFit);
+  for (double lambda_over_l = 0.5; lambda_over_l <= 3.0; lambda_over_l += 0.25) {
+    Result<StripTheoryResponse> r = m.strip.solve(omega_for_wavelength(lambda_over_l * kL));
+    ASSERT_TRUE(r.is_ok());
+    const double heave = std::abs(r->heave_per_amplitude);
+    const double pitch = std::abs(r->pitch_per_amplitude) / r->wavenumber_radpm;
+    std::printf("  Fn 0.2 λ/L %.2f: |η3|/ζ %.3f, |η5|/(kζ) %.3f\n", lambda_over_l, heave, pitch);
+    EXPECT_LT(heave, 2.0);
+    EXPECT_LT(pitch, 2.0);
+    if (lambda_over_l <= 0.5) {
+      EXPECT_LT(std::max(heave, pitch), 0.1);
+    }
+    if (lambda_over_l >= 2.0) {
+      EXPECT_NEAR(heave, 1.0, 0.15);
+      EXPECT_NEAR(pitch, 1.0, 0.15);
+    }
+  }
+}
+
+// The two 2-D methods are independent: close-fit panels on the cut
+// sections and Lewis multipoles on the fitted forms; Wigley sections are
+// close to Lewis forms, so A33 and B33 agree within 10 %.
+TEST(StripTheory, CloseFitAndLewisAgreeOnTheWigley) {
+  const WigleyModel cf = wigley(0.0, SectionSolver::kCloseFit);
+  const WigleyModel lw = wigley(0.0, SectionSolver::kLewisUrsellTasai);
+  for (double lambda_over_l : {0.5, 1.0, 2.0}) {
+    const double w = omega_for_wavelength(lambda_over_l * kL);
+    Result<StripTheoryResponse> a = cf.strip.solve(w), b = lw.strip.solve(w);
+    ASSERT_TRUE(a.is_ok() && b.is_ok());
+    std::printf("λ/L %.1f: A33 close-fit %.4g, Lewis %.4g; B33 %.4g, %.4g; |F3| %.4g, %.4g\n", lambda_over_l,
+                a->added_mass(0, 0), b->added_mass(0, 0), a->damping(0, 0), b->damping(0, 0),
+                std::abs(a->heave_force_per_amplitude), std::abs(b->heave_force_per_amplitude));
+    EXPECT_NEAR(a->added_mass(0, 0), b->added_mass(0, 0), 0.10 * b->added_mass(0, 0));
+    EXPECT_NEAR(a->damping(0, 0), b->damping(0, 0), 0.10 * b->damping(0, 0));
+    EXPECT_NEAR(std::abs(a->heave_force_per_amplitude), std::abs(b->heave_force_per_amplitude),
+                0.10 * std::abs(b->heave_force_per_amplitude));
+  }
+}
+
+TEST(StripTheory, FroudeKrylovIntegralOfAPolygonIsExact) {
+  // Rectangle B × T: ∮e^{kz}n_z ds = −B e^{−kT} (bottom only; the sides have n_z = 0).
+  SectionContour box{{{0, -2}, {3, -2}, {3, 0}}};
+  EXPECT_NEAR(froude_krylov_integral_m(box, 0.0), -6.0, 1e-12);
+  EXPECT_NEAR(froude_krylov_integral_m(box, 0.5), -6.0 * std::exp(-1.0), 1e-12);
+  // Triangle (V) with y = 3(1 + z/2): −2∫₀³ e^{k(2y/3 − 2)} dy = −3(1 − e^{−2k})/k.
+  SectionContour vee{{{0, -2}, {3, 0}}};
+  EXPECT_NEAR(froude_krylov_integral_m(vee, 0.5), -3 * (1 - std::exp(-1.0)) / 0.5, 1e-12);
+}
+
+TEST(StripTheory, RejectsAnUnstableOrEmptyModel) {
+  StripTheoryInput in;
+  EXPECT_FALSE(StripTheory::create(in).is_ok());
+}
+
+}  // namespace
+}  // namespace seaprop
