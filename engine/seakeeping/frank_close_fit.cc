@@ -1,10 +1,10 @@
 #include "engine/seakeeping/frank_close_fit.h"
 
-#include <Eigen/Dense>
 #include <cmath>
 #include <string>
 
 #include "engine/common/constants.h"
+#include "engine/seakeeping/frank_close_fit_linear_system.h"
 #include "engine/seakeeping/pulsating_source.h"
 
 namespace seaprop {
@@ -13,6 +13,28 @@ namespace {
 using Complex = std::complex<double>;
 using Panel = FrankCloseFit::Panel;
 using QuadraturePoint = FrankCloseFit::QuadraturePoint;
+
+constexpr int kDirect = 0;            // source at (η, ζ), Y = y − η ≥ 0
+constexpr int kDirectNegativeY = 1;   // source at (η, ζ), Y < 0
+constexpr int kMirrored = 2;          // port mirror at (−η, ζ), Y = y + η ≥ 0
+// Automatic lid_panel_count: one lid panel per 4 body panel lengths, each
+// integrated by 2 Gauss points where the 1-point rule serves the body: the
+// lid only carries the smooth interior flow. On the 40-panel semicircle (7
+// lid panels) a33 is within 0.05 % and b33 within 0.6 % (νR ≤ 2, 1.1 % at
+// 2.6) of a 40-panel lid, and the energy identity holds to 0.2 %; the 1-point
+// rule on such a coarse lid spoils the far field (2.5 % at νR = 2.6).
+constexpr double kLidSpacingFactor = 0.25;
+constexpr int kLidGaussPointsFar = 2;
+constexpr double kInverseTwoPi = 1.0 / kTwoPi;
+
+// e^(ν(z + iy)): the field-point (or source-point) factor of e^w.
+inline Complex point_factor(double nu, double y, double z) {
+  const double decay = std::exp(nu * z);
+  return {decay * std::cos(nu * y), decay * std::sin(nu * y)};
+}
+inline Complex mul(Complex a, Complex b) {
+  return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
+}
 
 // Gauss–Legendre nodes and weights on [−1, 1] by Newton on P_n.
 void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
@@ -116,36 +138,78 @@ Result<FrankCloseFit> FrankCloseFit::create(const SectionContour& contour, const
   if (options.gauss_points_near < 1 || options.gauss_points_far < 1) {
     return Status::invalid_argument("FrankCloseFitOptions.gauss_points_*: must be >= 1");
   }
+  if (options.lid_panel_count < 0) {
+    return Status::invalid_argument("FrankCloseFitOptions.lid_panel_count: must be >= 0 (0 = automatic)");
+  }
   FrankCloseFit fit;
   fit.options_ = options;
   fit.beam_m_ = contour.beam_m();
   fit.draught_m_ = contour.draught_m();
-  const auto& pts = contour.points;
-  for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+  fit.build_panels(contour);
+  fit.build_influences();
+  return fit;
+}
+
+void FrankCloseFit::build_panels(const SectionContour& contour) {
+  auto make_panel = [](double ya, double za, double yb, double zb) {
     Panel p{};
-    p.ya = pts[k].y_m;
-    p.za = std::min(pts[k].z_m, 0.0);
-    p.yb = pts[k + 1].y_m;
-    p.zb = std::min(pts[k + 1].z_m, 0.0);
+    p.ya = ya;
+    p.za = std::min(za, 0.0);
+    p.yb = yb;
+    p.zb = std::min(zb, 0.0);
     p.ym = 0.5 * (p.ya + p.yb);
     p.zm = 0.5 * (p.za + p.zb);
     p.length = std::hypot(p.yb - p.ya, p.zb - p.za);
     p.ny = (p.zb - p.za) / p.length;  // tangent rotated by −90°: into the fluid
     p.nz = -(p.yb - p.ya) / p.length;
-    fit.panels_.push_back(p);
+    return p;
+  };
+  const auto& pts = contour.points;
+  double contour_length = 0.0;
+  for (std::size_t k = 0; k + 1 < pts.size(); ++k) {
+    panels_.push_back(make_panel(pts[k].y_m, pts[k].z_m, pts[k + 1].y_m, pts[k + 1].z_m));
+    contour_length += panels_.back().length;
   }
-  const std::size_t n = fit.panels_.size();
-  fit.log_potential_.assign(n * n, 0.0);
-  fit.log_normal_derivative_.assign(n * n, 0.0);
-  fit.is_near_.assign(n, std::vector<bool>(n, false));
-  for (const Panel& p : fit.panels_) {
-    fit.near_points_.push_back(panel_points(p, options.gauss_points_near));
-    fit.far_points_.push_back(panel_points(p, options.gauss_points_far));
+  const double half_lid = pts.back().y_m;
+  if (options_.remove_irregular_frequencies && half_lid > 0.0) {
+    int count = options_.lid_panel_count;
+    if (count == 0) {
+      const double body_spacing = contour_length / static_cast<double>(panels_.size());
+      count = std::max(2, static_cast<int>(std::ceil(kLidSpacingFactor * half_lid / body_spacing)));
+    }
+    // From the waterline end inwards; "normal" +z, the lid rows use no normal.
+    for (int k = 0; k < count; ++k) {
+      lid_panels_.push_back(make_panel(half_lid * (count - k) / count, 0.0, half_lid * (count - k - 1) / count, 0.0));
+    }
   }
-  for (std::size_t i = 0; i < n; ++i) {
-    const Panel& f = fit.panels_[i];
-    for (std::size_t j = 0; j < n; ++j) {
-      const Panel& s = fit.panels_[j];
+  for (int j = 0; j < source_count(); ++j) {
+    const Panel& p = source_panel(j);
+    near_begin_.push_back(static_cast<int>(source_points_.size()));
+    for (const QuadraturePoint& q : panel_points(p, options_.gauss_points_near)) source_points_.push_back(q);
+    far_begin_.push_back(static_cast<int>(source_points_.size()));
+    for (const QuadraturePoint& q : panel_points(p, far_points(j))) source_points_.push_back(q);
+  }
+}
+
+int FrankCloseFit::far_points(int j) const {
+  return j < static_cast<int>(panels_.size()) ? options_.gauss_points_far : std::max(options_.gauss_points_far, kLidGaussPointsFar);
+}
+
+const Panel& FrankCloseFit::source_panel(int j) const {
+  const int body = static_cast<int>(panels_.size());
+  return j < body ? panels_[j] : lid_panels_[j - body];
+}
+
+void FrankCloseFit::build_influences() {
+  const int body = static_cast<int>(panels_.size());
+  const int sources = source_count();  // rows == sources: one collocation point per panel
+  log_potential_.assign(static_cast<std::size_t>(sources) * sources, 0.0);
+  log_normal_derivative_.assign(static_cast<std::size_t>(body) * sources, 0.0);
+  std::vector<char> near(static_cast<std::size_t>(sources) * sources, 0);
+  for (int i = 0; i < sources; ++i) {
+    const Panel& f = source_panel(i);
+    for (int j = 0; j < sources; ++j) {
+      const Panel& s = source_panel(j);
       double pot = 0.0, dn = 0.0;
       // Starboard panel, its image, port panel, port image: ln r + ln r1.
       for (double my : {1.0, -1.0}) {
@@ -155,13 +219,40 @@ Result<FrankCloseFit> FrankCloseFit::create(const SectionContour& contour, const
           dn += f.ny * li.d_dy + f.nz * li.d_dz;
         }
       }
-      fit.log_potential_[i * n + j] = pot;
-      fit.log_normal_derivative_[i * n + j] = dn;
+      log_potential_[static_cast<std::size_t>(i) * sources + j] = pot;
+      if (i < body) log_normal_derivative_[static_cast<std::size_t>(i) * sources + j] = dn;
+      // More Gauss points where the collocation point is near the panel's image
+      // (the ln r1 gradient singularity of the regular part).
       const double d_image = std::min(std::hypot(f.ym - s.ym, f.zm + s.zm), std::hypot(f.ym + s.ym, f.zm + s.zm));
-      fit.is_near_[i][j] = d_image < options.near_distance_panels * s.length;
+      near[static_cast<std::size_t>(i) * sources + j] = d_image < options_.near_distance_panels * s.length;
     }
   }
-  return fit;
+  for (int i = 0; i < sources; ++i) {
+    const Panel& f = source_panel(i);
+    for (int j = 0; j < sources; ++j) {
+      const bool near_ij = near[static_cast<std::size_t>(i) * sources + j];
+      const bool near_ji = near[static_cast<std::size_t>(j) * sources + i];
+      if (i != j && !near_ij && !near_ji && far_points(i) == 1 && far_points(j) == 1) {
+        if (i < j) {
+          const Panel& s = source_panel(j);
+          midpoint_pairs_.push_back({i, j, source_pair_geometry(f.ym, f.zm, s.ym, s.zm),
+                                     source_pair_geometry(f.ym, f.zm, -s.ym, s.zm)});
+        }
+        continue;
+      }
+      const int begin = near_ij ? near_begin_[j] : far_begin_[j];
+      const int count = near_ij ? options_.gauss_points_near : far_points(j);
+      PanelPair pair{i, j, static_cast<int>(pair_terms_.size()), 0};
+      for (int q = begin; q < begin + count; ++q) {
+        const QuadraturePoint& sp = source_points_[q];
+        const int direct_kind = (f.ym - sp.eta < 0.0) ? kDirectNegativeY : kDirect;
+        pair_terms_.push_back({source_pair_geometry(f.ym, f.zm, sp.eta, sp.zeta), sp.weight, q, direct_kind});
+        pair_terms_.push_back({source_pair_geometry(f.ym, f.zm, -sp.eta, sp.zeta), sp.weight, q, kMirrored});
+      }
+      pair.end = static_cast<int>(pair_terms_.size());
+      panel_pairs_.push_back(pair);
+    }
+  }
 }
 
 double FrankCloseFit::irregular_wavenumber_lower_bound_radpm() const {
@@ -180,11 +271,72 @@ Result<SectionHeaveCoefficients> FrankCloseFit::heave(double omega_radps) const 
 double FrankCloseFit::froude_krylov_heave_integral_m(double wavenumber_radpm) const {
   double sum = 0.0;
   for (std::size_t j = 0; j < panels_.size(); ++j) {
-    for (const QuadraturePoint& q : near_points_[j]) {
-      sum += 2.0 * q.weight * std::exp(wavenumber_radpm * q.zeta) * panels_[j].nz;
+    for (int q = near_begin_[j]; q < near_begin_[j] + options_.gauss_points_near; ++q) {
+      sum += 2.0 * source_points_[q].weight * std::exp(wavenumber_radpm * source_points_[q].zeta) * panels_[j].nz;
     }
   }
   return sum;
+}
+
+void FrankCloseFit::integrate_regular_part(double nu, Complex* potential, Complex* normal) const {
+  const int body = static_cast<int>(panels_.size());
+  const int sources = source_count();
+  const double log_nu = std::log(nu);
+  const ScaledE1PlusLogTable& table = ScaledE1PlusLogTable::instance();
+  // e^w = e^(νZ) e^(iνY) = [e^(ν(z + iy))]·conj[e^(ν(ζ + iη))] (conjugated for
+  // Y < 0), and e^(ν(z + iy))·e^(ν(ζ + iη)) for the port mirror.
+  std::vector<Complex> field(sources), source(source_points_.size());
+  for (int i = 0; i < sources; ++i) field[i] = point_factor(nu, source_panel(i).ym, source_panel(i).zm);
+  for (std::size_t q = 0; q < source_points_.size(); ++q) {
+    source[q] = point_factor(nu, source_points_[q].eta, source_points_[q].zeta);
+  }
+  // One loop body for both evaluations of the regular part, instantiated
+  // for each so the tabulated one inlines.
+  auto integrate = [&](auto regular) {
+  for (const PanelPair& pair : panel_pairs_) {
+    const Panel& f = source_panel(pair.row);
+    Complex pot = 0.0, dn = 0.0;
+    for (int t = pair.begin; t < pair.end; ++t) {
+      const PairTerm& term = pair_terms_[t];
+      const QuadraturePoint& sp = source_points_[term.source_point];
+      const Complex b = source[term.source_point];
+      Complex e_w = mul(field[pair.row], term.kind == kMirrored ? b : std::conj(b));
+      if (term.kind == kDirectNegativeY) e_w = std::conj(e_w);
+      const double eta = term.kind == kMirrored ? -sp.eta : sp.eta;
+      const SourceInfluence s = regular(term.geometry, e_w, f.ym, f.zm, eta, sp.zeta);
+      pot += term.weight * s.potential;
+      dn += term.weight * (f.ny * s.d_dy + f.nz * s.d_dz);
+    }
+    const std::size_t ij = static_cast<std::size_t>(pair.row) * sources + pair.column;
+    potential[ij] += pot;
+    if (pair.row < body) normal[ij] += dn;
+  }
+  for (const MidpointPair& pair : midpoint_pairs_) {
+    const Panel& pi = source_panel(pair.i);
+    const Panel& pj = source_panel(pair.j);
+    Complex e_direct = mul(field[pair.i], std::conj(field[pair.j]));
+    if (pair.direct.sign_y < 0.0) e_direct = std::conj(e_direct);
+    const SourceInfluence d = regular(pair.direct, e_direct, pi.ym, pi.zm, pj.ym, pj.zm);
+    const SourceInfluence m = regular(pair.mirrored, mul(field[pair.i], field[pair.j]), pi.ym, pi.zm, -pj.ym, pj.zm);
+    const Complex pot = d.potential + m.potential;
+    const std::size_t ij = static_cast<std::size_t>(pair.i) * sources + pair.j;
+    const std::size_t ji = static_cast<std::size_t>(pair.j) * sources + pair.i;
+    potential[ij] += pj.length * pot;
+    potential[ji] += pi.length * pot;
+    // Seen from m_j the direct pair has Y → −Y (∂/∂y odd), the mirror is unchanged.
+    if (pair.i < body) normal[ij] += pj.length * (pi.ny * (d.d_dy + m.d_dy) + pi.nz * (d.d_dz + m.d_dz));
+    if (pair.j < body) normal[ji] += pi.length * (pj.ny * (m.d_dy - d.d_dy) + pj.nz * (d.d_dz + m.d_dz));
+  }
+  };
+  if (options_.tabulated_green_function) {
+    integrate([&](const SourcePairGeometry& geometry, Complex e_w, double, double, double, double) {
+      return pulsating_source_regular_part(geometry, nu, log_nu, e_w, table);
+    });
+  } else {
+    integrate([&](const SourcePairGeometry&, Complex, double y, double z, double eta, double zeta) {
+      return pulsating_source_regular_part(y, z, eta, zeta, nu);
+    });
+  }
 }
 
 Result<HeaveRadiationSolution> FrankCloseFit::heave_solution(double omega_radps) const {
@@ -194,42 +346,56 @@ Result<HeaveRadiationSolution> FrankCloseFit::heave_solution(double omega_radps)
   const double g = options_.gravity_mps2;
   const double nu = omega_radps * omega_radps / g;
   const int n = static_cast<int>(panels_.size());
-  Eigen::MatrixXcd system(n, n), potential(n, n);
-  Eigen::VectorXcd rhs(n);
-  for (int i = 0; i < n; ++i) {
-    const Panel& f = panels_[i];
-    rhs(i) = f.nz;
-    for (int j = 0; j < n; ++j) {
-      const auto& quad = is_near_[i][j] ? near_points_[j] : far_points_[j];
-      Complex pot = 0.0, dn = 0.0;
-      for (const QuadraturePoint& q : quad) {
-        for (double my : {1.0, -1.0}) {
-          const SourceInfluence s = pulsating_source_regular_part(f.ym, f.zm, my * q.eta, q.zeta, nu);
-          pot += q.weight * s.potential;
-          dn += q.weight * (f.ny * s.d_dy + f.nz * s.d_dz);
-        }
+  const int sources = source_count();
+  // Row-major regular-part integrals, then the collocation matrix: body rows
+  // σ_i/2 + (1/2π)∫∂G/∂n_i = n_z,i; lid rows ∂φ/∂z(0⁻) = νφ_i − σ_i = 0.
+  std::vector<Complex> regular_potential(static_cast<std::size_t>(sources) * sources, 0.0);
+  std::vector<Complex> regular_normal(static_cast<std::size_t>(n) * sources, 0.0);
+  integrate_regular_part(nu, regular_potential.data(), regular_normal.data());
+  std::vector<double> system_re(static_cast<std::size_t>(sources) * sources);
+  std::vector<double> system_im(system_re.size());
+  std::vector<Complex> sigma(sources, 0.0);
+  for (int i = 0; i < sources; ++i) {
+    for (int j = 0; j < sources; ++j) {
+      const std::size_t ij = static_cast<std::size_t>(i) * sources + j;
+      const std::size_t column_major = static_cast<std::size_t>(j) * sources + i;
+      Complex a;
+      if (i < n) {
+        a = ((i == j) ? 0.5 : 0.0) + (log_normal_derivative_[ij] + regular_normal[ij]) * kInverseTwoPi;
+      } else {
+        a = nu * kInverseTwoPi * (log_potential_[ij] + regular_potential[ij]) - ((i == j) ? 1.0 : 0.0);
       }
-      const double jump = (i == j) ? 0.5 : 0.0;
-      system(i, j) = jump + (log_normal_derivative_[i * n + j] + dn) / kTwoPi;
-      potential(i, j) = (log_potential_[i * n + j] + pot) / kTwoPi;
+      system_re[column_major] = a.real();
+      system_im[column_major] = a.imag();
     }
+    if (i < n) sigma[i] = panels_[i].nz;
   }
-  const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(system);
-  const Eigen::VectorXcd sigma = lu.solve(rhs);
-  const Eigen::VectorXcd phi = potential * sigma;
+  DenseComplexLu lu;
+  lu.factorize(sources, system_re, system_im);
+  lu.solve(sigma.data());
+  std::vector<Complex> phi(n, 0.0);  // φ_i = (1/2π) Σ_j (∫ln r + ln r1 + G_reg) σ_j
+  for (int i = 0; i < n; ++i) {
+    Complex sum = 0.0;
+    for (int j = 0; j < sources; ++j) {
+      const std::size_t ij = static_cast<std::size_t>(i) * sources + j;
+      sum += mul(log_potential_[ij] + regular_potential[ij], sigma[j]);
+    }
+    phi[i] = sum * kInverseTwoPi;
+  }
 
   HeaveRadiationSolution solution;
-  solution.panel_potential.assign(phi.data(), phi.data() + n);
+  solution.panel_potential = phi;
   SectionHeaveCoefficients& out = solution.coefficients;
   out.omega_radps = omega_radps;
   Complex pressure_integral = 0.0, far = 0.0;
-  for (int j = 0; j < n; ++j) {
-    pressure_integral += 2.0 * phi(j) * panels_[j].nz * panels_[j].length;
-    Complex strength_integral = 0.0;  // ∫ e^(νζ) cos νη ds over the panel
-    for (const QuadraturePoint& q : near_points_[j]) {
-      strength_integral += q.weight * std::exp(nu * q.zeta) * std::cos(nu * q.eta);
+  for (int j = 0; j < n; ++j) pressure_integral += 2.0 * phi[j] * panels_[j].nz * panels_[j].length;
+  for (int j = 0; j < sources; ++j) {
+    double strength_integral = 0.0;  // ∫ e^(νζ) cos νη ds over the panel
+    for (int q = near_begin_[j]; q < near_begin_[j] + options_.gauss_points_near; ++q) {
+      const QuadraturePoint& sp = source_points_[q];
+      strength_integral += sp.weight * std::exp(nu * sp.zeta) * std::cos(nu * sp.eta);
     }
-    far += sigma(j) * strength_integral;
+    far += sigma[j] * strength_integral;
   }
   const double rho = options_.density_kgpm3;
   out.added_mass_kgpm = -rho * pressure_integral.real();
@@ -238,9 +404,12 @@ Result<HeaveRadiationSolution> FrankCloseFit::heave_solution(double omega_radps)
   out.amplitude_ratio = omega_radps * omega_radps * std::abs(out.far_field_potential) / g;
   out.damping_from_far_field_kgpms = rho * omega_radps * std::norm(out.far_field_potential);
   out.rcond = lu.rcond();
-  out.irregular_frequency_suspected =
-      nu >= options_.irregular_bound_margin * irregular_wavenumber_lower_bound_radpm() &&
-      out.rcond < options_.irregular_rcond_threshold;
+  out.irregular_frequency_suppressed = !lid_panels_.empty();
+  out.above_irregular_frequency_bound =
+      nu >= options_.irregular_bound_margin * irregular_wavenumber_lower_bound_radpm();
+  const double threshold =
+      lid_panels_.empty() ? options_.irregular_rcond_threshold : options_.irregular_rcond_threshold_with_lid;
+  out.irregular_frequency_suspected = out.above_irregular_frequency_bound && out.rcond < threshold;
   return solution;
 }
 

@@ -14,15 +14,32 @@
 // The far field φ → Φ_far e^(νz) e^(iν|y|) gives the amplitude ratio
 // Ā = ω²|Φ_far|/g and the energy identity b33 = ρω|Φ_far|².
 //
-// Irregular frequencies. The source formulation fails where the interior
-// Dirichlet problem (φ = 0 on the contour, ∂φ/∂z = νφ on the interior
-// waterline) has an eigenvalue (John 1950). Rule used here (documented, per
-// frequency, never silently smoothed): a frequency is flagged when
+// Irregular frequencies. The plain source formulation fails where the
+// interior Dirichlet problem (φ = 0 on the contour, ∂φ/∂z = νφ on the
+// interior waterline) has an eigenvalue (John 1950). They are removed
+// (default, `remove_irregular_frequencies`) by the interior-lid method of
+// Ohmatsu (1975): sources also on the interior waterline ("lid", |y| < B/2,
+// z = 0) with the condition that the interior flow has no vertical velocity
+// there. At z = 0⁻ the source layer gives ∂φ/∂z = νφ − σ (∂G/∂z = νG on
+// z = 0 away from the source, and −2π δ from a source on z = 0), so the lid
+// rows read νφ_i − σ_i = 0. Uniqueness at every ν: with n_z = 0 the exterior
+// potential vanishes, the single layer is continuous, so the interior
+// potential is 0 on the contour with ∂φ/∂z = 0 on the lid, hence 0; both
+// source jumps then vanish.
+// Detection and report (documented rule, per frequency, never silently
+// smoothed): a frequency is flagged when
 //   (1) ν ≥ 0.9·ν_rect, ν_rect = (π/B) coth(πT/B) the first symmetric eigenvalue of the
 //       circumscribing B × T rectangle, which is a lower bound of the
 //       section's own first irregular frequency (domain monotonicity); and
-//   (2) the reciprocal condition number of the collocation matrix (Eigen's
-//       LU estimate) is below `irregular_rcond_threshold`.
+//   (2) the reciprocal condition number of the collocation matrix (LAPACK-
+//       style 1-norm estimate) is below `irregular_rcond_threshold`, or
+//       below `irregular_rcond_threshold_with_lid` for the lid system, whose
+//       rcond is lower but smooth in ν (0.015–0.1 on the semicircle and the
+//       B/T = 2 rectangle up to 1.5 ν_rect, no dip at their irregular
+//       frequencies; seakeeping_frank_close_fit_test): a value below 1e-3
+//       there means the lid did not remove a near-singularity.
+// The coefficients also say whether the lid was used and whether ν was above
+// the bound (1), i.e. where the plain formulation could have been spoilt.
 // Usage:
 //   auto fit = FrankCloseFit::create(contour, {});
 //   auto c = fit->heave(omega_radps);   // c->added_mass_kgpm, c->damping_kgpms
@@ -32,6 +49,7 @@
 #include <vector>
 
 #include "engine/common/status.h"
+#include "engine/seakeeping/pulsating_source.h"
 #include "engine/seakeeping/section_contour.h"
 
 namespace seaprop {
@@ -47,7 +65,15 @@ struct FrankCloseFitOptions {
   int gauss_points_far = 1;
   double near_distance_panels = 2.0;
   double irregular_rcond_threshold = 0.1;
+  double irregular_rcond_threshold_with_lid = 1e-3;
   double irregular_bound_margin = 0.9;  // discretisation lowers the eigenvalue a little
+  // Interior-lid irregular-frequency removal (see above); lid_panel_count 0
+  // chooses one lid panel per 4 mean body panel lengths (at least 2).
+  bool remove_irregular_frequencies = true;
+  int lid_panel_count = 0;
+  // The wave part of G from ScaledE1PlusLogTable (default) or from the direct
+  // E1 evaluation per quadrature point (the slower reference path).
+  bool tabulated_green_function = true;
 };
 
 // Per unit length of section, for heave with velocity amplitude 1 m/s.
@@ -59,7 +85,9 @@ struct SectionHeaveCoefficients {
   double amplitude_ratio = 0.0;               // Ā = wave amplitude / heave amplitude
   double damping_from_far_field_kgpms = 0.0;  // ρω|Φ_far|²
   double rcond = 0.0;                         // of the collocation matrix
-  bool irregular_frequency_suspected = false;
+  bool irregular_frequency_suspected = false;  // rule (1) and (2): do not use silently
+  bool irregular_frequency_suppressed = false;  // solved with the interior lid
+  bool above_irregular_frequency_bound = false;  // rule (1) alone
 };
 
 // The radiation solution on the panels, for the sectional exciting force the
@@ -92,6 +120,7 @@ class FrankCloseFit {
   double irregular_wavenumber_lower_bound_radpm() const;
 
   int panel_count() const { return static_cast<int>(panels_.size()); }
+  int lid_panel_count() const { return static_cast<int>(lid_panels_.size()); }
 
   struct Panel {
     double ya, za, yb, zb;  // end points
@@ -108,15 +137,49 @@ class FrankCloseFit {
  private:
   FrankCloseFit() = default;
 
+  // One quadrature point of a source panel (or its port mirror) seen from one
+  // collocation point: the frequency-independent part of the wave term.
+  struct PairTerm {
+    SourcePairGeometry geometry;
+    double weight;
+    int source_point;  // index into source_points_
+    int kind;          // kDirect, kDirectNegativeY, kMirrored
+  };
+  // Influence of panel j at collocation point i by its quadrature points.
+  struct PanelPair {
+    int row, column;
+    int begin, end;  // into pair_terms_
+  };
+  // Panels i < j far from each other's images, both integrated by their
+  // midpoint: the regular part is symmetric in the two midpoints (it depends
+  // on |y − η| and z + ζ), so one evaluation serves (i, j) and (j, i).
+  struct MidpointPair {
+    int i, j;
+    SourcePairGeometry direct;    // field m_i, source m_j
+    SourcePairGeometry mirrored;  // field m_i, source (−η_j, ζ_j)
+  };
+
+  void build_panels(const SectionContour& contour);
+  void build_influences();
+  int source_count() const { return static_cast<int>(panels_.size() + lid_panels_.size()); }
+  const Panel& source_panel(int j) const;
+  int far_points(int j) const;  // Gauss points of source panel j away from its image
+  // ∫ of the regular part of G and of its normal derivative at ν, row-major
+  // rows × sources (the normal derivative for body rows only).
+  void integrate_regular_part(double nu, std::complex<double>* potential, std::complex<double>* normal) const;
+
   FrankCloseFitOptions options_;
   double beam_m_ = 0.0;
   double draught_m_ = 0.0;
-  std::vector<Panel> panels_;
-  std::vector<std::vector<QuadraturePoint>> near_points_;  // per panel
-  std::vector<std::vector<QuadraturePoint>> far_points_;
-  std::vector<std::vector<bool>> is_near_;  // [collocation][panel]
-  std::vector<double> log_potential_;       // row-major n×n, ∫(ln r + ln r1)
-  std::vector<double> log_normal_derivative_;
+  std::vector<Panel> panels_;      // body: collocation rows 0..n_b−1, sources 0..n_b−1
+  std::vector<Panel> lid_panels_;  // interior waterline, after the body in both
+  std::vector<QuadraturePoint> source_points_;
+  std::vector<int> near_begin_, far_begin_;  // per source panel into source_points_
+  std::vector<PairTerm> pair_terms_;
+  std::vector<PanelPair> panel_pairs_;
+  std::vector<MidpointPair> midpoint_pairs_;
+  std::vector<double> log_potential_;  // rows × sources, ∫(ln r + ln r1)
+  std::vector<double> log_normal_derivative_;  // body rows × sources
 };
 
 }  // namespace seaprop

@@ -56,4 +56,15 @@ SourceInfluence pulsating_source(double y_m, double z_m, double eta_m, double ze
   return out;
 }
 
+SourcePairGeometry source_pair_geometry(double y_m, double z_m, double eta_m, double zeta_m) {
+  const double big_y = y_m - eta_m;
+  const double big_z = z_m + zeta_m;
+  SourcePairGeometry pair;
+  const double r1 = std::hypot(big_y, big_z);
+  pair.log_r1 = (r1 == 0.0) ? -std::numeric_limits<double>::infinity() : std::log(r1);
+  pair.sign_y = big_y < 0.0 ? -1.0 : 1.0;
+  pair.argument = ScaledE1PlusLogTable::instance().argument(std::atan2(std::fabs(big_y), big_z));
+  return pair;
+}
+
 }  // namespace seaprop

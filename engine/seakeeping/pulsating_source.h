@@ -16,7 +16,11 @@
 // wave integral behaves like +2 ln r1, which is split off this way.
 #pragma once
 
+#include <cmath>
 #include <complex>
+#include <limits>
+
+#include "engine/seakeeping/complex_exponential_integral.h"
 
 namespace seaprop {
 
@@ -34,5 +38,43 @@ SourceInfluence pulsating_source(double y_m, double z_m, double eta_m, double ze
 // Finite as r1 → 0 (limit 2γ + 2 ln ν); its gradient grows only like ln r1.
 // Contract: ν > 0, Z ≤ 0; r1 = 0 returns the limit value with zero gradient.
 SourceInfluence pulsating_source_regular_part(double y_m, double z_m, double eta_m, double zeta_m, double nu_radpm);
+
+// The frequency-independent geometry of one (field, source) pair for the
+// tabulated evaluation below: w = ν r1 e^(iθ), θ = arg(Z + i|Y|).
+struct SourcePairGeometry {
+  double log_r1 = 0.0;  // −∞ when the field point is the source's image
+  double sign_y = 1.0;  // sign of Y = y − η (Q and ∂/∂y are odd in Y)
+  ScaledE1PlusLogTable::Argument argument;
+};
+
+SourcePairGeometry source_pair_geometry(double y_m, double z_m, double eta_m, double zeta_m);
+
+// pulsating_source_regular_part from the pair's geometry, with
+// C = e^w(E1(w) + iπ) = H(w) − ln w + iπe^w and H from ScaledE1PlusLogTable:
+//   G_reg = −2 Re H + 2 ln ν + 2π Im e^w − 2πi Re e^w,
+//   ∂G_reg/∂z = −2ν Re C − 2πiν Re e^w,  ∂G_reg/∂y = sign(Y)(2ν Im C + 2πiν Im e^w).
+// The caller supplies ln ν and e^w = e^(νZ) e^(iν|Y|): the latter factorises
+// into a field-point and a source-point factor, so the close-fit assembly
+// gets it by one complex product instead of exp, sin and cos per pair.
+// Agrees with the direct evaluation to ~1e-9 (seakeeping_pulsating_source_test).
+inline SourceInfluence pulsating_source_regular_part(const SourcePairGeometry& pair, double nu_radpm,
+                                                     double log_nu, std::complex<double> e_w,
+                                                     const ScaledE1PlusLogTable& table = ScaledE1PlusLogTable::instance()) {
+  constexpr double kPiValue = 3.14159265358979323846;
+  constexpr double kEulerGamma = 0.57721566490153286061;
+  if (pair.log_r1 == -std::numeric_limits<double>::infinity()) {
+    return {std::complex<double>(2.0 * kEulerGamma + 2.0 * log_nu, -2.0 * kPiValue), 0.0, 0.0};
+  }
+  const double s = log_nu + pair.log_r1;
+  const std::complex<double> h = table.evaluate(s, pair.argument);
+  const double p = h.real() - s - kPiValue * e_w.imag();
+  const double q_abs = h.imag() - pair.argument.theta + kPiValue * e_w.real();
+  const double wave = 2.0 * kPiValue * nu_radpm;
+  SourceInfluence out;
+  out.potential = {-2.0 * h.real() + 2.0 * log_nu + 2.0 * kPiValue * e_w.imag(), -2.0 * kPiValue * e_w.real()};
+  out.d_dy = {pair.sign_y * 2.0 * nu_radpm * q_abs, pair.sign_y * wave * e_w.imag()};
+  out.d_dz = {-2.0 * nu_radpm * p, -wave * e_w.real()};
+  return out;
+}
 
 }  // namespace seaprop

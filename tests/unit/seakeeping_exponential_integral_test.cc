@@ -2,8 +2,11 @@
 // defining integral.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstdio>
+#include <limits>
 
 #include "engine/seakeeping/complex_exponential_integral.h"
 
@@ -72,6 +75,45 @@ TEST(ExponentialIntegral, ScaledFormIsContinuousAcrossTheMethodBoundaries) {
       EXPECT_LT(std::abs(below - above) / std::abs(above), 1e-10) << r << " " << angle;
     }
   }
+}
+
+TEST(ScaledE1PlusLog, IsTheScaledE1PlusTheLogarithm) {
+  // H(w) = e^w E1(w) + ln w; A&S Table 5.1 values at w = 1 and w = i, and
+  // H(0) = −γ (A&S 5.1.11).
+  const Complex h1 = scaled_e1_plus_log(Complex(1.0, 0.0));
+  EXPECT_NEAR(h1.real(), std::exp(1.0) * 0.219383934395520, 1e-14);
+  const Complex hi = scaled_e1_plus_log(Complex(0.0, 1.0));
+  const Complex expected_i = std::exp(Complex(0.0, 1.0)) * Complex(-0.337403922900968, -0.624713256427714) +
+                             Complex(0.0, 0.5 * 3.141592653589793);
+  EXPECT_LT(std::abs(hi - expected_i), 1e-13);
+  EXPECT_NEAR(scaled_e1_plus_log(Complex(0.0, 0.0)).real(), -0.57721566490153286, 1e-15);
+  // Small |w| branch (|w| ≤ 0.5) against the quadrature of E1 (its ray
+  // needs Im w > 0).
+  for (const Complex w : {Complex(-0.3, 0.2), Complex(-0.01, 0.4), Complex(-0.45, 1e-3)}) {
+    const Complex ref = std::exp(w) * e1_by_quadrature(w) + std::log(w);
+    EXPECT_LT(std::abs(scaled_e1_plus_log(w) - ref), 1e-9) << w;
+  }
+}
+
+TEST(ScaledE1PlusLog, TableMatchesTheDirectEvaluationOverTheSecondQuadrant) {
+  // Dense sweep of |w| from 1e-5 to 100 (inside and beyond the table) and of
+  // θ ∈ [π/2, π] including both edges, off the nodes.
+  const auto& table = ScaledE1PlusLogTable::instance();
+  double worst = 0.0;
+  for (double s = std::log(1e-5); s < std::log(100.0); s += 0.0137) {
+    for (int k = 0; k <= 40; ++k) {
+      const double theta = 0.5 * 3.141592653589793 * (1.0 + k / 40.0);
+      const double r = std::exp(s);
+      const Complex w(r * std::cos(theta), k == 40 ? 0.0 : r * std::sin(theta));
+      const Complex direct = scaled_e1_plus_log(w);
+      const Complex tabulated = table.evaluate(s, table.argument(theta));
+      worst = std::max(worst, std::abs(tabulated - direct) / (1.0 + std::abs(direct)));
+    }
+  }
+  std::printf("  max |H_table − H| / (1 + |H|) = %.2e\n", worst);
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_NEAR(table.evaluate(-std::numeric_limits<double>::infinity(), table.argument(2.0)).real(),
+              -0.57721566490153286, 1e-15);
 }
 
 }  // namespace

@@ -1,9 +1,10 @@
 // Frank close-fit heave coefficients: the heaving semicircle against Ursell's
 // multipole solution (tests/data/ursell_semicircle.csv, source in its header),
-// the damping / far-field energy identity, and irregular-frequency flags.
+// the damping / far-field energy identity, irregular-frequency removal by the
+// interior lid and the detection flags of the plain formulation.
 #include <gtest/gtest.h>
 
-#include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -62,73 +63,147 @@ FrankCloseFitOptions options() {
   return o;
 }
 
-TEST(FrankCloseFit, HeavingSemicircleMatchesUrsellWithinTwoPercentBelowTheIrregularBand) {
+FrankCloseFitOptions plain_options() {
+  FrankCloseFitOptions o = options();
+  o.remove_irregular_frequencies = false;
+  return o;
+}
+
+double omega_at(double nu_r) { return std::sqrt(nu_r * kG / kR); }
+
+TEST(FrankCloseFit, HeavingSemicircleMatchesUrsellWithinTwoPercentFrom0_1To2_0) {
+  // With the interior lid the semicircle's irregular frequency (the plain
+  // 40-panel system is singular near νR ≈ 1.8) is gone: every row of the
+  // table is compared, none is skipped.
   const auto rows = load_ursell();
   ASSERT_EQ(rows.size(), 20u);
   const auto fit = FrankCloseFit::create(semicircle(40), options());
   ASSERT_TRUE(fit.is_ok()) << fit.status().message();
-  std::printf("  nuR   a_fit   a_ursell  b_fit   b_ursell  flag\n");
-  bool flagged_at_1_8 = false;
+  EXPECT_GT(fit->lid_panel_count(), 0);
+  std::printf("  nuR   a_fit   a_ursell  err%%    b_fit   b_ursell  err%%   rcond\n");
   for (const UrsellRow& r : rows) {
-    const double omega = std::sqrt(r.nu_r * kG / kR);
+    const double omega = omega_at(r.nu_r);
     const auto c = fit->heave(omega);
     ASSERT_TRUE(c.is_ok());
     const double a = c->added_mass_kgpm / (kRho * kPi * kR * kR / 2.0);
     const double b = c->damping_kgpms / (kRho * kPi * kR * kR * omega / 2.0);
-    std::printf("  %.1f  %.4f  %.4f   %.4f  %.4f   %d\n", r.nu_r, a, r.a, b, r.b,
-                c->irregular_frequency_suspected ? 1 : 0);
-    if (c->irregular_frequency_suspected) {
-      EXPECT_GE(r.nu_r, 1.2) << "flagged far below the irregular band";
-      flagged_at_1_8 = flagged_at_1_8 || std::fabs(r.nu_r - 1.8) < 1e-9;
-      continue;  // reported, not compared: the strip theory must not use it silently
-    }
-    // Known limitation (no irregular-frequency removal yet): the band around
-    // the semicircle's irregular frequency νR ≈ 1.8 is off by up to 2.5 % in
-    // b33 at νR = 1.5 before the rcond rule flags it. Compared up to 1.4 only.
-    if (r.nu_r > 1.45) continue;
+    std::printf("  %.1f  %.4f  %.4f  %+.2f   %.4f  %.4f  %+.2f  %.3f\n", r.nu_r, a, r.a, 100 * (a / r.a - 1), b, r.b,
+                100 * (b / r.b - 1), c->rcond);
+    EXPECT_TRUE(c->irregular_frequency_suppressed);
+    EXPECT_FALSE(c->irregular_frequency_suspected) << "nuR = " << r.nu_r;
     EXPECT_NEAR(a / r.a, 1.0, 0.02) << "nuR = " << r.nu_r;
     EXPECT_NEAR(b / r.b, 1.0, 0.02) << "nuR = " << r.nu_r;
     EXPECT_NEAR(c->amplitude_ratio / r.abar, 1.0, 0.02) << "nuR = " << r.nu_r;
   }
-  // The semicircle's first symmetric irregular frequency lies near νR ≈ 1.8
-  // (above the circumscribing rectangle's bound 1.71): it must be flagged.
-  EXPECT_TRUE(flagged_at_1_8);
+}
+
+TEST(FrankCloseFit, WithoutTheLidTheSemicircleIsFlaggedAtItsIrregularFrequency) {
+  // The plain formulation is kept as an option; its detection rule still
+  // flags the band and the damping there is visibly wrong (> 10 % at νR = 1.8
+  // against Ursell's 0.15007), which is what the lid removes.
+  const auto fit = FrankCloseFit::create(semicircle(40), plain_options());
+  ASSERT_TRUE(fit.is_ok());
+  EXPECT_EQ(fit->lid_panel_count(), 0);
+  const auto c = fit->heave(omega_at(1.8));
+  EXPECT_TRUE(c->irregular_frequency_suspected);
+  EXPECT_FALSE(c->irregular_frequency_suppressed);
+  EXPECT_TRUE(c->above_irregular_frequency_bound);
+  const double b = c->damping_kgpms / (kRho * kPi * kR * kR * omega_at(1.8) / 2.0);
+  EXPECT_GT(std::fabs(b / 0.15007 - 1.0), 0.10);
+  for (double nu_r = 0.05; nu_r < 1.2; nu_r += 0.05) {
+    EXPECT_FALSE(fit->heave(omega_at(nu_r))->irregular_frequency_suspected) << nu_r;
+  }
 }
 
 TEST(FrankCloseFit, DampingEqualsRadiatedWaveEnergyWithinOnePercent) {
   // Energy flux of the two outgoing waves ρg²|ζ|²/(2ω) per unit heave velocity
-  // equals the mean damping work b33/2: b33 = ρω|Φ_far|².
+  // equals the mean damping work b33/2: b33 = ρω|Φ_far|². The far field sums
+  // the lid sources too.
   const auto fit = FrankCloseFit::create(semicircle(40), options());
-  for (double nu_r : {0.1, 0.3, 0.6, 1.0, 1.4, 2.4}) {
-    const auto c = fit->heave(std::sqrt(nu_r * kG / kR));
+  for (double nu_r : {0.1, 0.3, 0.6, 1.0, 1.4, 1.8, 2.0, 2.4}) {
+    const auto c = fit->heave(omega_at(nu_r));
     ASSERT_FALSE(c->irregular_frequency_suspected) << nu_r;
     EXPECT_NEAR(c->damping_from_far_field_kgpms / c->damping_kgpms, 1.0, 0.01) << nu_r;
   }
 }
 
-TEST(FrankCloseFit, FlagsTheRectangleNearItsFirstIrregularFrequency) {
+TEST(FrankCloseFit, AutomaticLidAgreesWithALidAsFineAsTheBody) {
+  // Discretisation check of the lid itself (not an independent reference):
+  // 40 lid panels vs the automatic 7 on the 40-panel semicircle. b33 creeps
+  // up with lid refinement (−0.6 % at νR = 2.0, −1.1 % at 2.6 for the coarse
+  // lid), small beside the 2 % bar against Ursell.
+  FrankCloseFitOptions fine = options();
+  fine.lid_panel_count = 40;
+  const auto coarse_fit = FrankCloseFit::create(semicircle(40), options());
+  const auto fine_fit = FrankCloseFit::create(semicircle(40), fine);
+  EXPECT_EQ(fine_fit->lid_panel_count(), 40);
+  for (double nu_r : {0.2, 1.0, 1.8, 2.0}) {
+    const auto c = coarse_fit->heave(omega_at(nu_r));
+    const auto f = fine_fit->heave(omega_at(nu_r));
+    EXPECT_NEAR(c->added_mass_kgpm / f->added_mass_kgpm, 1.0, 0.002) << nu_r;
+    EXPECT_NEAR(c->damping_kgpms / f->damping_kgpms, 1.0, 0.007) << nu_r;
+  }
+}
+
+TEST(FrankCloseFit, TabulatedGreenFunctionMatchesTheDirectEvaluation) {
+  FrankCloseFitOptions direct = options();
+  direct.tabulated_green_function = false;
+  const auto fast_fit = FrankCloseFit::create(semicircle(30), options());
+  const auto direct_fit = FrankCloseFit::create(semicircle(30), direct);
+  for (double nu_r : {0.05, 0.7, 1.8, 4.0}) {
+    const auto fast = fast_fit->heave_solution(omega_at(nu_r));
+    const auto ref = direct_fit->heave_solution(omega_at(nu_r));
+    EXPECT_NEAR(fast->coefficients.added_mass_kgpm / ref->coefficients.added_mass_kgpm, 1.0, 1e-7) << nu_r;
+    EXPECT_NEAR(fast->coefficients.damping_kgpms / ref->coefficients.damping_kgpms, 1.0, 1e-7) << nu_r;
+    for (std::size_t j = 0; j < ref->panel_potential.size(); ++j) {
+      EXPECT_LT(std::abs(fast->panel_potential[j] - ref->panel_potential[j]), 1e-7 * std::abs(ref->panel_potential[j]));
+    }
+  }
+}
+
+TEST(FrankCloseFit, FlagsTheRectangleWithoutTheLidAndSuppressesItWithTheLid) {
   // Interior Dirichlet eigenfunction cos(πy/B) sinh(π(z+T)/B) (John 1950):
   // ν1 = (π/B) coth(πT/B); B/T = 2 → ν1·B/2 = (π/2) coth(π/2) = 1.7127.
   const double half_beam = 1.0, draught = 1.0;
-  const auto fit = FrankCloseFit::create(rectangle(half_beam, draught, 30), options());
-  ASSERT_TRUE(fit.is_ok());
-  const double nu1 = fit->irregular_wavenumber_lower_bound_radpm();
+  const auto plain = FrankCloseFit::create(rectangle(half_beam, draught, 30), plain_options());
+  const auto lid = FrankCloseFit::create(rectangle(half_beam, draught, 30), options());
+  ASSERT_TRUE(plain.is_ok());
+  ASSERT_TRUE(lid.is_ok());
+  const double nu1 = plain->irregular_wavenumber_lower_bound_radpm();
   EXPECT_NEAR(nu1 * half_beam, 0.5 * kPi / std::tanh(0.5 * kPi), 1e-12);
   bool flagged_near = false;
-  for (double f = 0.97; f <= 1.03; f += 0.01) {
-    const auto c = fit->heave(std::sqrt(f * nu1 * kG));
-    flagged_near = flagged_near || c->irregular_frequency_suspected;
+  double worst_jump = 0.0;
+  // Smoothness through ν1 with the lid: each b33 within 5 % of the geometric
+  // mean of its neighbours (b33 falls by ~4 % per step here); without the lid
+  // b33 turns negative at ν1.
+  std::vector<double> b_lid;
+  for (int k = 0; k <= 6; ++k) {
+    const double f = 0.97 + 0.01 * k;
+    const double omega = std::sqrt(f * nu1 * kG);
+    const auto p = plain->heave(omega);
+    const auto c = lid->heave(omega);
+    flagged_near = flagged_near || p->irregular_frequency_suspected;
+    EXPECT_FALSE(c->irregular_frequency_suspected) << f;
+    EXPECT_TRUE(c->irregular_frequency_suppressed);
+    EXPECT_TRUE(c->above_irregular_frequency_bound);
+    EXPECT_GT(c->rcond, 10.0 * FrankCloseFitOptions{}.irregular_rcond_threshold_with_lid) << f;
+    b_lid.push_back(c->damping_kgpms);
+  }
+  for (std::size_t k = 1; k + 1 < b_lid.size(); ++k) {
+    worst_jump = std::max(worst_jump, std::fabs(b_lid[k] / std::sqrt(b_lid[k - 1] * b_lid[k + 1]) - 1.0));
   }
   EXPECT_TRUE(flagged_near);
+  EXPECT_LT(worst_jump, 0.05);
   for (double nu_h : {0.2, 0.5, 1.0, 1.3}) {
-    EXPECT_FALSE(fit->heave(std::sqrt(nu_h * kG / half_beam))->irregular_frequency_suspected);
+    EXPECT_FALSE(plain->heave(std::sqrt(nu_h * kG / half_beam))->irregular_frequency_suspected);
+    EXPECT_FALSE(lid->heave(std::sqrt(nu_h * kG / half_beam))->irregular_frequency_suspected);
   }
 }
 
 TEST(FrankCloseFit, DoesNotFlagTheSemicircleAtLowFrequencies) {
   const auto fit = FrankCloseFit::create(semicircle(30), options());
   for (double nu_r = 0.05; nu_r < 1.2; nu_r += 0.05) {
-    EXPECT_FALSE(fit->heave(std::sqrt(nu_r * kG / kR))->irregular_frequency_suspected) << nu_r;
+    EXPECT_FALSE(fit->heave(omega_at(nu_r))->irregular_frequency_suspected) << nu_r;
   }
 }
 
@@ -167,18 +242,6 @@ TEST(FrankCloseFit, RejectsMalformedContoursAndFrequencies) {
   const auto fit = FrankCloseFit::create(semicircle(10), options());
   EXPECT_FALSE(fit->heave(0.0).is_ok());
   EXPECT_FALSE(fit->heave(-1.0).is_ok());
-}
-
-TEST(FrankCloseFit, PrintsTimePerSectionFrequencySolve) {
-  const auto fit = FrankCloseFit::create(semicircle(30), options());
-  const int n = 100;
-  const auto t0 = std::chrono::steady_clock::now();
-  double sink = 0.0;
-  for (int k = 0; k < n; ++k) sink += fit->heave(0.5 + 0.03 * k)->added_mass_kgpm;
-  const auto t1 = std::chrono::steady_clock::now();
-  const double ms = std::chrono::duration<double, std::milli>(t1 - t0).count() / n;
-  std::printf("  close-fit, 30 panels: %.3f ms per (section, frequency); 40 x 100 -> %.2f s\n", ms, ms * 4.0);
-  EXPECT_GT(sink, 0.0);
 }
 
 }  // namespace

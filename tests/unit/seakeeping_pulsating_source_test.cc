@@ -86,5 +86,28 @@ TEST(PulsatingSource, PrincipalValueMatchesDirectQuadrature) {
   EXPECT_NEAR(g_at(y, z).real() - logs, -2.0 * pv, 1e-6);
 }
 
+TEST(PulsatingSource, TabulatedRegularPartMatchesTheDirectEvaluation) {
+  // The close-fit assembly's path (pair geometry + table + factorised e^w)
+  // against pulsating_source_regular_part, including the waterline (Z = 0),
+  // the vertical through the source (Y = 0), the image point and ν|w| beyond
+  // the table.
+  const double points[][4] = {{1.2, -0.2, 0.4, -0.7}, {-0.5, -1.1, 0.4, -0.7}, {0.4, 0.0, 0.4, 0.0},
+                              {0.9, 0.0, 0.1, 0.0},   {0.3, -0.5, 0.3, -0.2}, {0.0, -0.01, 0.02, 0.0},
+                              {30.0, -0.1, -25.0, -3.0}};
+  for (double nu : {1e-3, 0.05, 1.3, 9.0}) {
+    for (const auto& p : points) {
+      const SourceInfluence direct = pulsating_source_regular_part(p[0], p[1], p[2], p[3], nu);
+      const SourcePairGeometry pair = source_pair_geometry(p[0], p[1], p[2], p[3]);
+      const double big_z = p[1] + p[3], abs_y = std::fabs(p[0] - p[2]);
+      const Complex e_w = std::exp(nu * big_z) * Complex(std::cos(nu * abs_y), std::sin(nu * abs_y));
+      const SourceInfluence fast = pulsating_source_regular_part(pair, nu, std::log(nu), e_w);
+      const double scale = 1.0 + std::abs(direct.potential);
+      EXPECT_LT(std::abs(fast.potential - direct.potential), 1e-9 * scale) << nu << " " << p[0] << " " << p[1];
+      EXPECT_LT(std::abs(fast.d_dy - direct.d_dy), 1e-9 * nu * scale) << nu << " " << p[0] << " " << p[1];
+      EXPECT_LT(std::abs(fast.d_dz - direct.d_dz), 1e-9 * nu * scale) << nu << " " << p[0] << " " << p[1];
+    }
+  }
+}
+
 }  // namespace
 }  // namespace seaprop
