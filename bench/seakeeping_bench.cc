@@ -92,8 +92,17 @@ int main() {
     if (!h.is_ok() || !ss.is_ok() || !topo.closed()) return std::printf("setup failed\n"), 1;
     strips = ss->sections.size();
     const double m = 672.6, kyy = 1.372;
-    StripTheoryInput sti{ss->sections, std::nullopt, in.placement.to_waterline(in.reference_point_m).x(), m,
-                         m * kyy * kyy, h->c33_npm, h->c35_n, h->c55_nm, 0.139 * std::sqrt(g * 5.577), 998.8, g,
+    StripTheoryInput sti{ss->sections,
+                         std::nullopt,
+                         in.placement.to_waterline(in.reference_point_m).x(),
+                         m,
+                         m * kyy * kyy,
+                         h->c33_npm,
+                         h->c35_n,
+                         h->c55_nm,
+                         0.139 * std::sqrt(g * 5.577),
+                         998.8,
+                         g,
                          std::nullopt};
     Result<StripTheory> st = StripTheory::create(sti);
     LiuPapanikolaouInput lp{5.577, 0.801, 0.228, 0.228, 0.661, kyy / 5.577, sti.speed_mps, 1.8, 998.8, g};
@@ -126,8 +135,10 @@ int main() {
     }
     whole.keep(t.lap());
   }
-  std::printf("DTC 1:63.65 frequency-domain analysis: %zu vertices, 40 stations → %zu close-fit strips (30 panels), "
-              "100 frequencies\n", vertices, strips);
+  std::printf(
+      "DTC 1:63.65 frequency-domain analysis: %zu vertices, 40 stations → %zu close-fit strips (30 panels), "
+      "100 frequencies\n",
+      vertices, strips);
   double total_wall = 0, total_cpu = 0;
   for (const Part& p : {read, place, hydro, cut, fits, solve}) {
     std::printf("  %-34s %8.1f ms wall %8.1f ms CPU\n", p.name, 1e3 * p.wall, 1e3 * p.cpu);

@@ -66,10 +66,14 @@ nlohmann::ordered_json row_json(const FrequencyDomainRow& r, double lpp_m) {
           {"pitch_phase_deg", deg(s.pitch_per_amplitude)},
           {"heave_rao_eq66", std::abs(s.heave_per_amplitude)},
           {"pitch_rao_eq67", std::abs(s.pitch_per_amplitude) / k},
-          {"A33_kg", s.added_mass(0, 0)},   {"A35_kgm", s.added_mass(0, 1)},
-          {"A53_kgm", s.added_mass(1, 0)},  {"A55_kgm2", s.added_mass(1, 1)},
-          {"B33_kgps", s.damping(0, 0)},    {"B35_kgmps", s.damping(0, 1)},
-          {"B53_kgmps", s.damping(1, 0)},   {"B55_kgm2ps", s.damping(1, 1)},
+          {"A33_kg", s.added_mass(0, 0)},
+          {"A35_kgm", s.added_mass(0, 1)},
+          {"A53_kgm", s.added_mass(1, 0)},
+          {"A55_kgm2", s.added_mass(1, 1)},
+          {"B33_kgps", s.damping(0, 0)},
+          {"B35_kgmps", s.damping(0, 1)},
+          {"B53_kgmps", s.damping(1, 0)},
+          {"B55_kgm2ps", s.damping(1, 1)},
           {"F3_amplitude_n_per_m", std::abs(s.heave_force_per_amplitude)},
           {"F3_phase_deg", deg(s.heave_force_per_amplitude)},
           {"F5_amplitude_n", std::abs(s.pitch_moment_per_amplitude)},
@@ -136,8 +140,9 @@ int rao(const RaoOptions& options) {
   doc["case"] = spec.name();
   doc["speed_mps"] = a.speed_mps();
   doc["centre_of_gravity_m"] = {a.centre_of_gravity_m().x(), a.centre_of_gravity_m().y(), a.centre_of_gravity_m().z()};
-  doc["conventions"] = "e^{+i omega_e t}; phases relative to the wave elevation at the CG; heave + up, pitch + bow down; "
-                       "heave_rao_eq66 = |eta3|/zeta_a, pitch_rao_eq67 = |eta5|/(k zeta_a)";
+  doc["conventions"] =
+      "e^{+i omega_e t}; phases relative to the wave elevation at the CG; heave + up, pitch + bow down; "
+      "heave_rao_eq66 = |eta3|/zeta_a, pitch_rao_eq67 = |eta5|/(k zeta_a)";
   Result<NaturalPeriods> tn = a.natural_periods();
   if (tn.is_ok()) doc["natural_periods_s"] = {{"heave", tn->heave_s}, {"pitch", tn->pitch_s}};
   std::vector<std::string> notes = a.notes();

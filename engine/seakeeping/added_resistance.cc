@@ -56,8 +56,8 @@ Result<AddedResistanceParts> liu_papanikolaou(const LiuPapanikolaouInput& in, do
                            (-1.377 * fn * fn + 1.157 * fn + 0.618);
   const bool below = omega_bar < 1.0;
   const double b1 = below ? 11.0 : -8.5;
-  const double d1 = below ? 566.0 * std::pow(L * cb / B, -2.66)
-                          : -566.0 * std::pow(L / B, -2.66) * (4.0 - 125.0 * trim_angle);
+  const double d1 =
+      below ? 566.0 * std::pow(L * cb / B, -2.66) : -566.0 * std::pow(L / B, -2.66) * (4.0 - 125.0 * trim_angle);
   AddedResistanceParts out;
   out.motion_n_per_m2 = 4.0 * rho * g * B * B / L * a1 * a2 * a3 * std::pow(omega_bar, b1) *
                         std::exp(b1 / d1 * (1.0 - std::pow(omega_bar, d1)));
@@ -77,8 +77,8 @@ double gerritsma_beukelman(const StripTheoryResponse& r, const std::vector<Strip
   for (std::size_t i = 0; i < n; ++i) {
     // da33/dx by differences between neighbouring stations (one-sided at the ends).
     const std::size_t lo = i == 0 ? 0 : i - 1, hi = i + 1 == n ? n - 1 : i + 1;
-    const double da_dx = (r.section_added_mass_kgpm[hi] - r.section_added_mass_kgpm[lo]) /
-                         (sections[hi].x_m - sections[lo].x_m);
+    const double da_dx =
+        (r.section_added_mass_kgpm[hi] - r.section_added_mass_kgpm[lo]) / (sections[hi].x_m - sections[lo].x_m);
     const double b_prime = r.section_damping_kgpms[i] - U * da_dx;
     sum += sections[i].width_m * b_prime * std::norm(r.section_relative_velocity[i]);
   }
@@ -110,8 +110,8 @@ double faltinsen_short_wave(double bow_integral_m, double omega, double U, doubl
   return 0.5 * rho * g * bow_integral_m * (1.0 + 2.0 * omega * U / g) * alpha_t;
 }
 
-double mean_in_spectrum(const WaveSpectrum& spectrum, const std::function<double(double)>& raw, double lo,
-                        double hi, int panels) {
+double mean_in_spectrum(const WaveSpectrum& spectrum, const std::function<double(double)>& raw, double lo, double hi,
+                        int panels) {
   return 2.0 * gauss_legendre_integral([&](double w) { return spectrum.density_m2s(w) * raw(w); }, lo, hi, panels);
 }
 

@@ -37,7 +37,7 @@ struct LiuPapanikolaouInput {
   double block_coefficient = 0;
   double pitch_gyradius_over_lpp = 0;  // kyy / L
   double speed_mps = 0;
-  double entrance_length_m = 0;        // LE: bow to the start of the parallel body
+  double entrance_length_m = 0;  // LE: bow to the start of the parallel body
   double density_kgpm3 = 1025;
   double gravity_mps2 = 9.80665;
 };
@@ -50,8 +50,7 @@ struct AddedResistanceParts {
 
 // At wave frequency ω (> 0) and wavelength λ (> 0) in head seas. The input
 // is checked (positive dimensions, 0 < CB < 1, B > T: ln(B/T) > 0).
-Result<AddedResistanceParts> liu_papanikolaou(const LiuPapanikolaouInput& in, double omega_radps,
-                                              double wavelength_m);
+Result<AddedResistanceParts> liu_papanikolaou(const LiuPapanikolaouInput& in, double omega_radps, double wavelength_m);
 
 // The draught factor αT = 1 − exp[−4π(T/λ − T/(2.5L))] for λ/L ≤ 2.5, else 0.
 double liu_papanikolaou_draught_factor(double draught_m, double wavelength_m, double lpp_m);
@@ -74,7 +73,7 @@ double mean_in_spectrum(const WaveSpectrum& spectrum, const std::function<double
 struct DriftComponent {
   double amplitude_m = 0;
   double encounter_frequency_radps = 0;
-  double phase_rad = 0;                   // of the elevation at the CG
+  double phase_rad = 0;                  // of the elevation at the CG
   double added_resistance_n_per_m2 = 0;  // T_j (negative values count as 0)
 };
 

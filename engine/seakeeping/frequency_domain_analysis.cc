@@ -18,9 +18,7 @@ std::string fmt(const char* format, double v) {
   return buf;
 }
 
-Status with_field(const std::string& field, const Status& s) {
-  return with_context(s, field);
-}
+Status with_field(const std::string& field, const Status& s) { return with_context(s, field); }
 
 }  // namespace
 
@@ -40,9 +38,12 @@ struct FrequencyDomainBuilder {
     if (f.has_water_depth_m()) out.water_depth_m_ = f.water_depth_m();
     const v1::Operation& op = spec.operation();
     out.lpp_m_ = spec.hull().lpp_m();
-    if (op.has_speed_kn()) out.speed_mps_ = op.speed_kn() * kKnot_mps;
-    else if (op.has_froude_number()) out.speed_mps_ = op.froude_number() * std::sqrt(out.gravity_mps2_ * out.lpp_m_);
-    else out.speed_mps_ = op.speed_mps();
+    if (op.has_speed_kn())
+      out.speed_mps_ = op.speed_kn() * kKnot_mps;
+    else if (op.has_froude_number())
+      out.speed_mps_ = op.froude_number() * std::sqrt(out.gravity_mps2_ * out.lpp_m_);
+    else
+      out.speed_mps_ = op.speed_mps();
   }
 
   Status stl_geometry(const v1::StlHull& stl) {
@@ -74,8 +75,8 @@ struct FrequencyDomainBuilder {
     out.notes_.push_back("geometry: STL " + source + ", " + std::to_string(read->triangle_count()) +
                          " triangles, scaled ×" + fmt("%.6g", factor) + " (1:" + fmt("%.6g", stl.scale_ratio()) +
                          " → 1:" + fmt("%.6g", spec.hull().scale_ratio()) + ")" + (half ? ", one side mirrored" : "") +
-                         ", AP at STL x = " + fmt("%.6g", ap_x) + (stl.has_keel_z_m() ? ", keel at the given z" :
-                                                                    ", keel at the mesh's lowest z"));
+                         ", AP at STL x = " + fmt("%.6g", ap_x) +
+                         (stl.has_keel_z_m() ? ", keel at the given z" : ", keel at the mesh's lowest z"));
     return Status::ok();
   }
 
@@ -87,8 +88,9 @@ struct FrequencyDomainBuilder {
     mp.draught_m = 0.5 * (h.draught_aft_m() + h.draught_fore_m());
     mp.block_coefficient = h.block_coefficient();
     mp.midship_coefficient = h.has_midship_coefficient() ? h.midship_coefficient() : 0.98;
-    mp.waterplane_coefficient = h.has_waterplane_coefficient() ? h.waterplane_coefficient()
-                                                               : 0.18 + 0.86 * mp.block_coefficient / mp.midship_coefficient;
+    mp.waterplane_coefficient = h.has_waterplane_coefficient()
+                                    ? h.waterplane_coefficient()
+                                    : 0.18 + 0.86 * mp.block_coefficient / mp.midship_coefficient;
     mp.lcb_m = 0.5 * h.lpp_m() + 0.01 * h.lcb_percent_lpp() * h.lpp_m();
     ParametricHullOptions po;
     po.stations = spec.motions().has_station_count() ? spec.motions().station_count() : 40;
@@ -117,7 +119,8 @@ struct FrequencyDomainBuilder {
     const double lcg = h.has_lcg_m() ? h.lcg_m() : first->centre_of_buoyancy_m.x();
     const double vcg = h.has_vcg_m() ? h.vcg_m() : t_mean;
     if (!h.has_lcg_m()) out.notes_.push_back("hull.lcg_m estimated at the computed LCB, " + fmt("%.4f m", lcg));
-    if (!h.has_vcg_m()) out.notes_.push_back("hull.vcg_m estimated at the waterline (mean draught), " + fmt("%.4f m", vcg));
+    if (!h.has_vcg_m())
+      out.notes_.push_back("hull.vcg_m estimated at the waterline (mean draught), " + fmt("%.4f m", vcg));
     in.reference_point_m = {lcg, 0, vcg};
     Result<Hydrostatics> hs = compute_hydrostatics(keel_mesh, in);
     if (!hs.is_ok()) return with_field("motions.geometry", hs.status());
@@ -130,13 +133,17 @@ struct FrequencyDomainBuilder {
     const v1::Hull& h = spec.hull();
     const double displaced = out.hydrostatics_.displacement_kg;
     double m = displaced;
-    if (h.has_mass_kg()) m = h.mass_kg();
-    else if (h.has_displacement_volume_m3()) m = out.density_kgpm3_ * h.displacement_volume_m3();
-    else out.notes_.push_back("mass: the displacement of the geometry at the given draughts, " + fmt("%.6g kg", m));
+    if (h.has_mass_kg())
+      m = h.mass_kg();
+    else if (h.has_displacement_volume_m3())
+      m = out.density_kgpm3_ * h.displacement_volume_m3();
+    else
+      out.notes_.push_back("mass: the displacement of the geometry at the given draughts, " + fmt("%.6g kg", m));
     const double imbalance = displaced / m - 1.0;
-    out.notes_.push_back("hydrostatics: displacement " + fmt("%.6g kg", displaced) + " (" + fmt("%+.2f", 100 * imbalance) +
-                         " % of the mass), LCB " + fmt("%.4f m", out.hydrostatics_.centre_of_buoyancy_m.x()) +
-                         ", GM_L " + fmt("%.4g m", out.hydrostatics_.gm_longitudinal_m));
+    out.notes_.push_back("hydrostatics: displacement " + fmt("%.6g kg", displaced) + " (" +
+                         fmt("%+.2f", 100 * imbalance) + " % of the mass), LCB " +
+                         fmt("%.4f m", out.hydrostatics_.centre_of_buoyancy_m.x()) + ", GM_L " +
+                         fmt("%.4g m", out.hydrostatics_.gm_longitudinal_m));
     return m;
   }
 
@@ -154,9 +161,10 @@ struct FrequencyDomainBuilder {
       sections = std::move(*cut);
     }
     StripSectionOptions so;
-    so.solver = mo.section_method() == v1::LEWIS_URSELL_TASAI || (mo.section_method() != v1::FRANK_CLOSE_FIT && parametric)
-                    ? SectionSolver::kLewisUrsellTasai
-                    : SectionSolver::kCloseFit;
+    so.solver =
+        mo.section_method() == v1::LEWIS_URSELL_TASAI || (mo.section_method() != v1::FRANK_CLOSE_FIT && parametric)
+            ? SectionSolver::kLewisUrsellTasai
+            : SectionSolver::kCloseFit;
     so.density_kgpm3 = out.density_kgpm3_;
     so.gravity_mps2 = out.gravity_mps2_;
     Result<StripSections> strips = build_strip_sections(sections, so);
@@ -177,7 +185,8 @@ struct FrequencyDomainBuilder {
     }
     const double m = mass_kg();
     const double kyy = h.has_radius_of_gyration_pitch_m() ? h.radius_of_gyration_pitch_m() : 0.25 * h.lpp_m();
-    if (!h.has_radius_of_gyration_pitch_m()) out.notes_.push_back("hull.radius_of_gyration_pitch_m estimated as 0.25 Lpp");
+    if (!h.has_radius_of_gyration_pitch_m())
+      out.notes_.push_back("hull.radius_of_gyration_pitch_m estimated as 0.25 Lpp");
     in.centre_of_gravity_x_m = out.cg_waterline_m_.x();
     in.mass_kg = m;
     in.pitch_inertia_kgm2 = m * kyy * kyy;
@@ -193,16 +202,19 @@ struct FrequencyDomainBuilder {
     if (!st.is_ok()) return with_field("motions", st.status());
     out.strip_ = std::make_unique<StripTheory>(std::move(*st));
     out.notes_.push_back(
-        std::string("strip theory: Salvesen-Tuck-Faltinsen 1970, head seas, ") + std::to_string(strips->sections.size()) +
-        " strips, sections by " + (so.solver == SectionSolver::kCloseFit ? "Frank close-fit (30 panels)" :
-                                                                           "Lewis forms + Ursell-Tasai") +
+        std::string("strip theory: Salvesen-Tuck-Faltinsen 1970, head seas, ") +
+        std::to_string(strips->sections.size()) + " strips, sections by " +
+        (so.solver == SectionSolver::kCloseFit ? "Frank close-fit (30 panels)" : "Lewis forms + Ursell-Tasai") +
         (transom ? ", transom terms from the immersed transom section" : ", no immersed transom (no transom terms)"));
     if (strips->submerged_sections_left_out > 0)
       out.notes_.push_back(std::to_string(strips->submerged_sections_left_out) +
                            " station(s) below the waterline (bulb) left out of the strips");
     if (strips->sigma_clamped > 0)
-      out.notes_.push_back(std::to_string(strips->sigma_clamped) + " Lewis section(s) with σ clamped to the admissible range");
-    if (out.water_depth_m_) out.notes_.push_back("finite depth: wavenumbers from the finite-depth dispersion; the 2-D sections are deep water");
+      out.notes_.push_back(std::to_string(strips->sigma_clamped) +
+                           " Lewis section(s) with σ clamped to the admissible range");
+    if (out.water_depth_m_)
+      out.notes_.push_back(
+          "finite depth: wavenumbers from the finite-depth dispersion; the 2-D sections are deep water");
 
     out.liu_.lpp_m = h.lpp_m();
     out.liu_.beam_m = h.beam_m();
@@ -211,8 +223,8 @@ struct FrequencyDomainBuilder {
     out.liu_.block_coefficient = h.block_coefficient();
     out.liu_.pitch_gyradius_over_lpp = kyy / h.lpp_m();
     out.liu_.speed_mps = out.speed_mps_;
-    out.liu_.entrance_length_m = parametric ? parametric->entrance_m
-                                            : entrance_length_m(sections, out.hydrostatics_.waterline_x_max_m);
+    out.liu_.entrance_length_m =
+        parametric ? parametric->entrance_m : entrance_length_m(sections, out.hydrostatics_.waterline_x_max_m);
     out.liu_.density_kgpm3 = out.density_kgpm3_;
     out.liu_.gravity_mps2 = out.gravity_mps2_;
     out.bow_integral_m_ = bow_reflection_integral_m(out.strip_->input().sections);
@@ -225,14 +237,18 @@ struct FrequencyDomainBuilder {
     const v1::Motions& mo = spec.motions();
     out.has_motions_ = mo.mode() == v1::MOTIONS_STRIP_THEORY;
     switch (mo.added_resistance()) {
-      case v1::ADDED_RESISTANCE_NONE: out.added_resistance_ = AddedResistanceModel::kNone; break;
+      case v1::ADDED_RESISTANCE_NONE:
+        out.added_resistance_ = AddedResistanceModel::kNone;
+        break;
       case v1::GERRITSMA_BEUKELMAN_FALTINSEN:
         if (!out.has_motions_) {
-          return Status::invalid_argument("motions.added_resistance: GERRITSMA_BEUKELMAN_FALTINSEN needs MOTIONS_STRIP_THEORY");
+          return Status::invalid_argument(
+              "motions.added_resistance: GERRITSMA_BEUKELMAN_FALTINSEN needs MOTIONS_STRIP_THEORY");
         }
         out.added_resistance_ = AddedResistanceModel::kGerritsmaBeukelmanFaltinsen;
         break;
-      default: out.added_resistance_ = AddedResistanceModel::kLiuPapanikolaou;
+      default:
+        out.added_resistance_ = AddedResistanceModel::kLiuPapanikolaou;
     }
     out.notes_.push_back(std::string("motions: ") + (out.has_motions_ ? "heave and pitch by strip theory" : "held"));
     const char* ar = out.added_resistance_ == AddedResistanceModel::kNone ? "none"
@@ -273,8 +289,11 @@ Result<FrequencyDomainRow> FrequencyDomainAnalysis::at(double omega) const {
   row.faltinsen_short_wave_n_per_m2 =
       faltinsen_short_wave(bow_integral_m_, omega, speed_mps_, alpha_t, density_kgpm3_, gravity_mps2_);
   switch (added_resistance_) {
-    case AddedResistanceModel::kNone: break;
-    case AddedResistanceModel::kLiuPapanikolaou: row.added_resistance_n_per_m2 = lp->total_n_per_m2(); break;
+    case AddedResistanceModel::kNone:
+      break;
+    case AddedResistanceModel::kLiuPapanikolaou:
+      row.added_resistance_n_per_m2 = lp->total_n_per_m2();
+      break;
     case AddedResistanceModel::kGerritsmaBeukelmanFaltinsen:
       row.added_resistance_n_per_m2 = row.gerritsma_beukelman_n_per_m2 + row.faltinsen_short_wave_n_per_m2;
   }

@@ -72,8 +72,8 @@ Result<StripSections> build_strip_sections(const HullSections& sections, const S
   return out;
 }
 
-Result<std::optional<HullSection>> transom_section(const TriangleMesh& mesh, const HullSections& sections,
-                                                   double x_min, double x_max) {
+Result<std::optional<HullSection>> transom_section(const TriangleMesh& mesh, const HullSections& sections, double x_min,
+                                                   double x_max) {
   if (sections.sections.empty()) return std::optional<HullSection>{};
   double largest = 0;
   for (const HullSection& s : sections.sections) largest = std::max(largest, s.area_m2);

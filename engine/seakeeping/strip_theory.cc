@@ -28,8 +28,8 @@ class CloseFitHydrodynamics final : public SectionHydrodynamics {
     // its own pressure integral (midpoint potential × panel length).
     const auto& panels = fit_.panels();
     for (std::size_t j = 0; j < panels.size(); ++j) {
-      out.diffraction_integral += 2.0 * std::conj(solution->panel_potential[j]) * std::exp(k * panels[j].zm) *
-                                  panels[j].nz * panels[j].length;
+      out.diffraction_integral +=
+          2.0 * std::conj(solution->panel_potential[j]) * std::exp(k * panels[j].zm) * panels[j].nz * panels[j].length;
     }
     out.froude_krylov_integral_m = fit_.froude_krylov_heave_integral_m(k);
     return out;
@@ -73,14 +73,22 @@ struct StripIntegrals {
 Status with_context(const Status& s, const std::string& prefix) {
   std::string m = prefix + ": " + s.message();
   switch (s.code()) {
-    case StatusCode::kOk: return s;
-    case StatusCode::kInvalidArgument: return Status::invalid_argument(std::move(m));
-    case StatusCode::kOutOfRange: return Status::out_of_range(std::move(m));
-    case StatusCode::kFailedPrecondition: return Status::failed_precondition(std::move(m));
-    case StatusCode::kNotFound: return Status::not_found(std::move(m));
-    case StatusCode::kDataLoss: return Status::data_loss(std::move(m));
-    case StatusCode::kResourceExhausted: return Status::resource_exhausted(std::move(m));
-    default: return Status::internal(std::move(m));
+    case StatusCode::kOk:
+      return s;
+    case StatusCode::kInvalidArgument:
+      return Status::invalid_argument(std::move(m));
+    case StatusCode::kOutOfRange:
+      return Status::out_of_range(std::move(m));
+    case StatusCode::kFailedPrecondition:
+      return Status::failed_precondition(std::move(m));
+    case StatusCode::kNotFound:
+      return Status::not_found(std::move(m));
+    case StatusCode::kDataLoss:
+      return Status::data_loss(std::move(m));
+    case StatusCode::kResourceExhausted:
+      return Status::resource_exhausted(std::move(m));
+    default:
+      return Status::internal(std::move(m));
   }
 }
 

@@ -96,16 +96,16 @@ struct StripSection {
 };
 
 struct StripTheoryInput {
-  std::vector<StripSection> sections;          // ordered by x, aft to fore
-  std::optional<StripSection> transom;         // present when the stern has an immersed transom
-  double centre_of_gravity_x_m = 0;            // waterline frame
+  std::vector<StripSection> sections;   // ordered by x, aft to fore
+  std::optional<StripSection> transom;  // present when the stern has an immersed transom
+  double centre_of_gravity_x_m = 0;     // waterline frame
   double mass_kg = 0;
-  double pitch_inertia_kgm2 = 0;               // I55 about the CG
-  double c33_npm = 0, c35_n = 0, c55_nm = 0;   // about the CG
+  double pitch_inertia_kgm2 = 0;              // I55 about the CG
+  double c33_npm = 0, c35_n = 0, c55_nm = 0;  // about the CG
   double speed_mps = 0;
   double density_kgpm3 = 1025;
   double gravity_mps2 = 9.80665;
-  std::optional<double> water_depth_m;         // wavenumber only; the sections are deep water
+  std::optional<double> water_depth_m;  // wavenumber only; the sections are deep water
 };
 
 // Everything strip theory gives at one wave frequency.

@@ -94,7 +94,8 @@ TEST(AddedResistanceSpectrum, MeanOfAConstantTransferFunctionIsTwiceM0TimesIt) {
   Result<WaveSpectrum> s = WaveSpectrum::jonswap(2.0, 8.0, 3.3);
   ASSERT_TRUE(s.is_ok());
   const double lo = 0.2, hi = 4.0, c = 1234.5;
-  const double mean = mean_in_spectrum(*s, [c](double) { return c; }, lo, hi, 80);
+  const double mean = mean_in_spectrum(
+      *s, [c](double) { return c; }, lo, hi, 80);
   EXPECT_NEAR(mean, 2 * c * s->band_moment(0, lo, hi), 1e-6 * mean);
   // Hs = 2 m: m0 = Hs²/16 = 0.25 m², nearly all of it in the band.
   EXPECT_NEAR(mean, 2 * c * 0.25, 0.01 * mean);
@@ -105,8 +106,8 @@ TEST(AddedResistanceSpectrum, MeanOfAConstantTransferFunctionIsTwiceM0TimesIt) {
 TEST(NewmanApproximation, TwoComponentsGiveTheBeatAtTheDifferenceFrequency) {
   const std::vector<DriftComponent> c = {{0.5, 1.1, 0.3, 400.0}, {0.3, 1.2, -0.7, 900.0}};
   for (double t : {0.0, 7.3, 31.4}) {
-    const double expected = 0.25 * 400 + 0.09 * 900 + 2 * 0.5 * 0.3 * std::sqrt(400.0 * 900.0) *
-                                                          std::cos((1.1 - 1.2) * t + 0.3 + 0.7);
+    const double expected =
+        0.25 * 400 + 0.09 * 900 + 2 * 0.5 * 0.3 * std::sqrt(400.0 * 900.0) * std::cos((1.1 - 1.2) * t + 0.3 + 0.7);
     EXPECT_NEAR(newman_slowly_varying_force(c, t), expected, 1e-9 * expected);
   }
   // Mean over the beat period 2π/0.1 = the sum of the regular-wave means.

@@ -119,10 +119,11 @@ TEST(SeakeepingDtcStl, ThesisWaveCasesTableAndLongWaveLimits) {
   EXPECT_NEAR(a->hydrostatics().displacement_kg, 672.6, 0.01 * 672.6);  // Table 9
   Result<NaturalPeriods> tn = a->natural_periods();
   ASSERT_TRUE(tn.is_ok());
-  std::printf("DTC 1:63.65, Fn 0.139 (U %.4f m/s), %d strips; natural periods (encounter): heave %.3f s, pitch %.3f s\n",
-              a->speed_mps(), a->section_count(), tn->heave_s, tn->pitch_s);
-  std::printf("  %-8s %8s %8s %9s %9s %9s %9s %12s %12s %5s\n", "λ/Lpp", "ω", "ωe", "η3/ζ", "ph3 °", "η5/(kζ)",
-              "ph5 °", "Raw/ζ² L&P", "GB+Faltinsen", "irr.");
+  std::printf(
+      "DTC 1:63.65, Fn 0.139 (U %.4f m/s), %d strips; natural periods (encounter): heave %.3f s, pitch %.3f s\n",
+      a->speed_mps(), a->section_count(), tn->heave_s, tn->pitch_s);
+  std::printf("  %-8s %8s %8s %9s %9s %9s %9s %12s %12s %5s\n", "λ/Lpp", "ω", "ωe", "η3/ζ", "ph3 °", "η5/(kζ)", "ph5 °",
+              "Raw/ζ² L&P", "GB+Faltinsen", "irr.");
   for (double ratio : {0.187, 0.303, 0.451, 1.0, 1.5, 2.0, 3.0, 20.0}) {
     Result<FrequencyDomainRow> r = a->at(omega_for(ratio * lpp, g));
     ASSERT_TRUE(r.is_ok()) << r.status().message();
