@@ -11,6 +11,9 @@
 //              ingested; the server's peak resident set (VmHWM).
 // Usage: worker_service_bench [ingest|latency|memory]... (default all)
 #include <algorithm>
+#include <atomic>
+#include <condition_variable>
+#include <mutex>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -53,19 +56,26 @@ void bench_ingest() {
   const std::int64_t case_id = service.create_case(source_path("examples/dtc_calm.yaml"));
   const long samples = 1'000'000;
   const std::int64_t run_id = service.submit(case_id, synthetic_overrides(samples));
-  service.start_worker("bench", {"--run-model-as", "ad=synthetic", "--batch-samples", "10000", "--batch-max-ms",
-                                 "500", "--max-in-flight-batches", "8", "--log-level", "warn"});
+  // The harness already sets --batch-max-ms 50; batches fill by count long before.
+  service.start_worker("bench", {"--run-model-as", "ad=synthetic", "--batch-samples", "10000",
+                                 "--max-in-flight-batches", "8", "--log-level", "warn"});
   const v1::Run run = service.wait_final(run_id, std::chrono::seconds(600));
   const double wall_s = seconds_between(run.started_at(), run.finished_at());
   std::printf("ingest: %lld samples x %d channels in %.2f s = %.0f samples/s (%s, state %s)\n",
               static_cast<long long>(run.stored_steps()), kChannels, wall_s, double(run.stored_steps()) / wall_s,
-              "seaprop-worker --run-model-as ad=synthetic --batch-samples 10000", v1::RunState_Name(run.state()).c_str());
+              "seaprop-worker --run-model-as ad=synthetic --batch-samples 10000 --max-in-flight-batches 8",
+              v1::RunState_Name(run.state()).c_str());
 }
 
 struct Lease {
   std::int64_t run_id = 0;
   std::string lease_id;
 };
+
+[[noreturn]] void fail(const std::string& what, const grpc::Status& status) {
+  std::fprintf(stderr, "worker_service_bench: %s failed: %s\n", what.c_str(), status.error_message().c_str());
+  std::exit(1);
+}
 
 Lease acquire(v1::WorkerService::Stub& stub, const std::string& token) {
   grpc::ClientContext context;
@@ -75,19 +85,59 @@ Lease acquire(v1::WorkerService::Stub& stub, const std::string& token) {
   request.add_models("ad");
   request.set_wait_ms(5000);
   v1::AcquireJobResponse job;
-  if (!stub.AcquireJob(&context, request, &job).ok() || !job.has_job()) return {};
+  const grpc::Status status = stub.AcquireJob(&context, request, &job);
+  if (!status.ok()) fail("AcquireJob", status);
+  if (!job.has_job()) fail("AcquireJob", grpc::Status(grpc::StatusCode::NOT_FOUND, "no job offered"));
   return {job.lease().run_id(), job.lease().lease_id()};
 }
 
-// Pushes `samples` rows in batches of `rows`, one batch per `period`; channel 0 holds the send time.
+// Renews the lease every `period` until stopped, as seaprop-worker does.
+class LeaseKeeper {
+ public:
+  LeaseKeeper(v1::WorkerService::Stub& stub, const std::string& token, const Lease& lease,
+              std::chrono::milliseconds period)
+      : thread_([&stub, token, lease, period, this] {
+          std::unique_lock lock(mutex_);
+          while (!stop_cv_.wait_for(lock, period, [this] { return stopped_; })) {
+            grpc::ClientContext context;
+            client::prepare_context(context, token, 5000);
+            v1::HeartbeatRequest request;
+            request.set_run_id(lease.run_id);
+            request.set_lease_id(lease.lease_id);
+            v1::HeartbeatResponse response;
+            const grpc::Status status = stub.Heartbeat(&context, request, &response);
+            if (!status.ok()) fail("Heartbeat", status);
+          }
+        }) {}
+  ~LeaseKeeper() {
+    {
+      std::lock_guard lock(mutex_);
+      stopped_ = true;
+    }
+    stop_cv_.notify_all();
+    thread_.join();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable stop_cv_;
+  bool stopped_ = false;
+  std::thread thread_;
+};
+
+// Pushes `samples` rows in batches of `rows`, one batch per `period`
+// (0 = as fast as the acks allow); channel 0 holds the send time. Completes
+// the run with final_steps so the server checks every step arrived.
 void push(v1::WorkerService::Stub& stub, const std::string& token, const Lease& lease, long samples, int rows,
           std::chrono::microseconds period) {
+  LeaseKeeper keeper(stub, token, lease, std::chrono::milliseconds(200));
   grpc::ClientContext context;
   client::prepare_context(context, token, 0);
   auto stream = stub.PushSamples(&context);
+  std::atomic<long> acked_rows{0};
   std::thread reader([&] {
     v1::PushSamplesResponse ack;
-    while (stream->Read(&ack)) {}
+    while (stream->Read(&ack)) acked_rows = ack.durable_steps();
   });
   auto due = std::chrono::steady_clock::now();
   for (long step = 0; step < samples; step += rows) {
@@ -107,19 +157,22 @@ void push(v1::WorkerService::Stub& stub, const std::string& token, const Lease& 
       batch->add_values(sent);
       for (int c = 1; c < kChannels; ++c) batch->add_values(std::sin(double(i + c)));
     }
-    stream->Write(request);
+    if (!stream->Write(request)) break;
   }
   stream->WritesDone();
   reader.join();
-  (void)stream->Finish();
+  const grpc::Status pushed = stream->Finish();
+  if (!pushed.ok()) fail("PushSamples", pushed);
   grpc::ClientContext done;
   client::prepare_context(done, token, 10000);
   v1::CompleteJobRequest complete;
   complete.set_run_id(lease.run_id);
   complete.set_lease_id(lease.lease_id);
   complete.set_summary_json("{}");
+  complete.set_final_steps(samples);
   v1::Run run;
-  (void)stub.CompleteJob(&done, complete, &run);
+  const grpc::Status completed = stub.CompleteJob(&done, complete, &run);
+  if (!completed.ok()) fail("CompleteJob (" + std::to_string(acked_rows.load()) + " rows acknowledged)", completed);
 }
 
 void bench_latency() {
@@ -147,6 +200,9 @@ void bench_latency() {
   for (auto& t : watchers) t.join();
   std::vector<double> all;
   for (auto& l : latencies) all.insert(all.end(), l.begin(), l.end());
+  if (std::getenv("SEAPROP_BENCH_TRACE"))
+    for (std::size_t i = 0; i < latencies[0].size(); ++i)
+      if (latencies[0][i] > 0.02) std::printf("  watcher 0 receipt %zu: %.1f ms\n", i, 1e3 * latencies[0][i]);
   std::sort(all.begin(), all.end());
   if (all.empty()) return void(std::printf("latency: no samples received\n"));
   auto pct = [&](double p) { return 1e3 * all[std::min(all.size() - 1, std::size_t(p * double(all.size())))]; };

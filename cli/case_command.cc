@@ -1,6 +1,9 @@
 // seaprop case create|update|show|list: case definitions on the server.
 #if defined(SEAPROP_WITH_CLIENT)
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "cli/command_registry.h"
 #include "cli/remote_common.h"
@@ -23,11 +26,40 @@ void print_case_line(const v1::Case& c) {
             << format_time(c.revised_at()) << "\n";
 }
 
+// A hull STL given by a local path (relative to the case file) is uploaded as
+// an artifact and the stored case refers to it by its sha256, so that any
+// worker can fetch it.
+bool upload_hull_geometry(client::SeapropClient& client, const std::string& case_file, v1::CaseSpec* spec) {
+  if (!spec->motions().geometry().has_stl()) return true;
+  v1::StlHull* stl = spec->mutable_motions()->mutable_geometry()->mutable_stl();
+  if (stl->file_case() != v1::StlHull::kPath) return true;
+  std::filesystem::path path(stl->path());
+  if (path.is_relative()) path = std::filesystem::path(case_file).parent_path() / path;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    std::cerr << case_file << ": motions.geometry.stl.path: cannot read " << path.string() << "\n";
+    set_exit_code(kExitInvalidCase);
+    return false;
+  }
+  std::ostringstream content;
+  content << in.rdbuf();
+  v1::UploadArtifactResponse uploaded;
+  if (auto status = client.upload_artifact(content.str(), "model/stl", &uploaded); !status.ok()) {
+    report_failure("artifact upload of " + path.string(), status);
+    return false;
+  }
+  std::cerr << "hull STL " << path.string() << ": artifact " << uploaded.sha256() << " (" << uploaded.size_bytes()
+            << " bytes" << (uploaded.already_existed() ? ", already stored" : "") << ")\n";
+  stl->set_artifact_sha256(uploaded.sha256());
+  return true;
+}
+
 void create_or_update(CaseArgs& args, bool update) {
   v1::CaseSpec spec;
   if (!load_and_validate_case(args.file, &spec)) return;
   auto client = connect(args.remote);
   if (!client) return;
+  if (!upload_hull_geometry(*client, args.file, &spec)) return;
   v1::Case stored;
   grpc::Status status;
   if (update) {

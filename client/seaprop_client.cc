@@ -45,6 +45,20 @@ grpc::Status SeapropClient::update_case(std::int64_t case_id, const v1::CaseSpec
   return call(SEAPROP_BIND(cases_, UpdateCase), request, out, false);
 }
 
+grpc::Status SeapropClient::upload_artifact(const std::string& content, const std::string& media_type,
+                                            v1::UploadArtifactResponse* out) {
+  v1::UploadArtifactRequest request;
+  request.set_content(content);
+  request.set_media_type(media_type);
+  return call(SEAPROP_BIND(cases_, UploadArtifact), request, out, true);
+}
+
+grpc::Status SeapropClient::get_artifact(const std::string& sha256, v1::GetArtifactResponse* out) {
+  v1::GetArtifactRequest request;
+  request.set_sha256(sha256);
+  return call(SEAPROP_BIND(cases_, GetArtifact), request, out, true);
+}
+
 grpc::Status SeapropClient::get_case(const v1::GetCaseRequest& request, v1::Case* out) {
   return call(SEAPROP_BIND(cases_, GetCase), request, out, true);
 }

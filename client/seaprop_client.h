@@ -52,6 +52,10 @@ class SeapropClient {
   grpc::Status update_case(std::int64_t case_id, const v1::CaseSpec& spec, v1::Case* out);
   grpc::Status get_case(const v1::GetCaseRequest& request, v1::Case* out);
   grpc::Status list_cases(const v1::ListCasesRequest& request, v1::ListCasesResponse* out);
+  // Content-addressed blobs (hull STL); uploading the same bytes again is a no-op.
+  grpc::Status upload_artifact(const std::string& content, const std::string& media_type,
+                               v1::UploadArtifactResponse* out);
+  grpc::Status get_artifact(const std::string& sha256, v1::GetArtifactResponse* out);
 
   grpc::Status submit_run(const v1::SubmitRunRequest& request, v1::Run* out);
   grpc::Status submit_study(const v1::SubmitStudyRequest& request, v1::SubmitStudyResponse* out);

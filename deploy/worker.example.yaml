@@ -23,3 +23,7 @@ backoff_initial_ms: 100             # reconnect delay while the server is down, 
 backoff_max_ms: 5000                # ... up to this
 
 log_level: info
+
+# Hull STLs fetched from the server, kept by sha256 (checked on every use);
+# default $TMPDIR/seaprop-worker-artifacts.
+artifact_cache_dir: /var/cache/seaprop-worker

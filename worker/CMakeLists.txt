@@ -2,6 +2,7 @@
 add_library(seaprop_worker_lib STATIC
   backend_registration.cc
   builtin_backend.cc
+  case_artifacts.cc
   engine_backend.cc
   engine_pump.cc
   job_runner.cc
@@ -10,8 +11,9 @@ add_library(seaprop_worker_lib STATIC
   worker.cc
   worker_config.cc)
 find_package(spdlog REQUIRED)
+find_package(OpenSSL REQUIRED)
 target_link_libraries(seaprop_worker_lib PUBLIC seaprop_client seaprop_api_proto seaprop_engine spdlog::spdlog
-  PRIVATE yaml-cpp)
+  PRIVATE yaml-cpp OpenSSL::Crypto)
 
 add_executable(seaprop-worker main.cc)
 target_link_libraries(seaprop-worker PRIVATE seaprop_worker_lib CLI11::CLI11)

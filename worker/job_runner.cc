@@ -6,6 +6,7 @@
 
 #include "client/backoff.h"
 #include "client/grpc_channel.h"
+#include "worker/case_artifacts.h"
 #include "worker/engine_backend.h"
 #include "worker/engine_pump.h"
 #include "worker/sample_uploader.h"
@@ -20,8 +21,8 @@ constexpr auto kFinalCallWindow = std::chrono::seconds(120);
 }  // namespace
 
 JobRunner::JobRunner(const WorkerConfig& config, const std::string& token, v1::WorkerService::Stub& stub,
-                     const std::atomic<bool>& shutdown)
-    : config_(config), token_(token), stub_(stub), shutdown_(shutdown) {}
+                     v1::CaseService::Stub& cases, const std::atomic<bool>& shutdown)
+    : config_(config), token_(token), stub_(stub), cases_(cases), shutdown_(shutdown) {}
 
 template <typename Call>
 grpc::Status JobRunner::call_with_retry(Call call) {
@@ -97,7 +98,20 @@ void JobRunner::finish(JobState& /*state*/, const v1::Lease& lease, const std::s
 JobOutcome JobRunner::run(const v1::AcquireJobResponse& job) {
   const v1::Lease& lease = job.lease();
   const std::string model = effective_model(config_, job.model());
-  auto created = EngineBackendRegistry::create_for_model(model, job.spec());
+  auto spec = localise_case_artifacts(job.spec(), config_.artifact_cache_dir, [&](const std::string& sha256) {
+    v1::GetArtifactRequest request;
+    request.set_sha256(sha256);
+    v1::GetArtifactResponse artifact;
+    const grpc::Status status =
+        call_with_retry([&](grpc::ClientContext& c) { return cases_.GetArtifact(&c, request, &artifact); });
+    if (!status.ok()) return Result<std::string>(Status::not_found("GetArtifact: " + client::describe(status)));
+    return Result<std::string>(std::move(*artifact.mutable_content()));
+  });
+  if (!spec.is_ok()) {
+    fail(lease, spec.status().message(), false);
+    return {StopReason::kEngineError, spec.status().message()};
+  }
+  auto created = EngineBackendRegistry::create_for_model(model, *spec);
   if (!created.is_ok()) {
     fail(lease, created.status().message(), false);
     return {StopReason::kEngineError, created.status().message()};
@@ -109,7 +123,7 @@ JobOutcome JobRunner::run(const v1::AcquireJobResponse& job) {
       // A checkpoint from another engine build: start over; the server drops
       // the rows it already has.
       spdlog::warn("event=checkpoint_rejected run={} error=\"{}\"", lease.run_id(), restored.message());
-      created = EngineBackendRegistry::create_for_model(model, job.spec());
+      created = EngineBackendRegistry::create_for_model(model, *spec);
       if (!created.is_ok()) return {StopReason::kEngineError, created.status().message()};
     } else {
       spdlog::info("event=resumed run={} attempt={} step={}", lease.run_id(), lease.attempt(), job.checkpoint().step());

@@ -15,6 +15,7 @@
 #include <atomic>
 #include <string>
 
+#include "seaprop/v1/case_service.grpc.pb.h"
 #include "seaprop/v1/worker_service.grpc.pb.h"
 #include "worker/job_state.h"
 #include "worker/worker_config.h"
@@ -29,7 +30,7 @@ struct JobOutcome {
 class JobRunner {
  public:
   JobRunner(const WorkerConfig& config, const std::string& token, v1::WorkerService::Stub& stub,
-            const std::atomic<bool>& shutdown);
+            v1::CaseService::Stub& cases, const std::atomic<bool>& shutdown);
 
   JobOutcome run(const v1::AcquireJobResponse& job);
 
@@ -43,6 +44,7 @@ class JobRunner {
   const WorkerConfig& config_;
   const std::string& token_;
   v1::WorkerService::Stub& stub_;
+  v1::CaseService::Stub& cases_;
   const std::atomic<bool>& shutdown_;
 };
 

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <thread>
@@ -43,6 +44,7 @@ void add_flags(CLI::App& app, seaprop::worker::WorkerConfig& c) {
   app.add_option("--max-in-flight-batches", c.max_in_flight_batches, "unacknowledged batches before the engine waits");
   app.add_option("--max-samples-per-s", c.max_samples_per_s, "throttle the engine (demos, tests); 0 = off");
   app.add_option("--log-level", c.log_level, "trace|debug|info|warn|error");
+  app.add_option("--artifact-cache-dir", c.artifact_cache_dir, "fetched hull STLs, by sha256 (default $TMPDIR/seaprop-worker-artifacts)");
   app.add_option("--run-model-as", c.run_model_as,
                  "served=runs_as, e.g. ad=synthetic: benchmarks/tests of the service only")->delimiter(',');
 }
@@ -78,6 +80,10 @@ int main(int argc, char** argv) {
   if (config.token.empty())
     if (const char* env = std::getenv("SEAPROP_WORKER_TOKEN")) config.token = env;
   if (config.name.empty()) config.name = default_name();
+  if (config.artifact_cache_dir.empty()) {
+    const char* tmp = std::getenv("TMPDIR");
+    config.artifact_cache_dir = std::string(tmp && *tmp ? tmp : "/tmp") + "/seaprop-worker-artifacts";
+  }
   if (const auto valid = seaprop::worker::validate_worker_config(config); !valid.is_ok()) {
     std::cerr << "seaprop-worker: " << valid.message() << "\n";
     return 2;

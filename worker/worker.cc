@@ -18,7 +18,9 @@ Worker::Worker(WorkerConfig config) : config_(std::move(config)) {
   channel_config.server = config_.server;
   channel_config.tls = config_.tls;
   channel_config.ca_file = config_.ca_file;
-  stub_ = v1::WorkerService::NewStub(client::make_channel(channel_config));
+  auto channel = client::make_channel(channel_config);
+  stub_ = v1::WorkerService::NewStub(channel);
+  cases_ = v1::CaseService::NewStub(channel);
 }
 
 void Worker::request_shutdown() {
@@ -67,7 +69,7 @@ bool Worker::acquire(v1::AcquireJobResponse* job) {
 }
 
 void Worker::slot_loop(int slot) {
-  JobRunner runner(config_, config_.token, *stub_, shutdown_);
+  JobRunner runner(config_, config_.token, *stub_, *cases_, shutdown_);
   while (!shutdown_) {
     v1::AcquireJobResponse job;
     if (!acquire(&job)) break;

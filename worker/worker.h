@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "seaprop/v1/case_service.grpc.pb.h"
 #include "seaprop/v1/worker_service.grpc.pb.h"
 #include "worker/worker_config.h"
 
@@ -41,6 +42,7 @@ class Worker {
   WorkerConfig config_;
   std::vector<std::string> models_;
   std::unique_ptr<v1::WorkerService::Stub> stub_;
+  std::unique_ptr<v1::CaseService::Stub> cases_;  // artifacts
   std::atomic<bool> shutdown_{false};
   std::mutex contexts_mutex_;
   std::set<grpc::ClientContext*> acquiring_;  // cancelled on shutdown

@@ -37,6 +37,7 @@ const std::map<std::string, Setter>& setters() {
       {"max_in_flight_batches", set(&WorkerConfig::max_in_flight_batches)},
       {"max_samples_per_s", set(&WorkerConfig::max_samples_per_s)},
       {"log_level", set(&WorkerConfig::log_level)},
+      {"artifact_cache_dir", set(&WorkerConfig::artifact_cache_dir)},
       {"run_model_as", set(&WorkerConfig::run_model_as)},
   };
   return table;

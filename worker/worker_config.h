@@ -33,6 +33,9 @@ struct WorkerConfig {
   // tests that must not depend on the engine's speed; never in production.
   std::vector<std::string> run_model_as;
   std::string log_level = "info";
+  // Where fetched artifacts (hull STL) are kept, by sha256; default
+  // $TMPDIR/seaprop-worker-artifacts (or /tmp/...).
+  std::string artifact_cache_dir;
 };
 
 // Reads `path` (YAML, keys as the struct's fields); unknown keys and wrong

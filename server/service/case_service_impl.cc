@@ -21,6 +21,25 @@ Status check_case_spec(const v1::CaseSpec& spec, const Limits& limits) {
   return Status::ok();
 }
 
+// The hull geometry a stored case refers to must be readable by any worker:
+// an uploaded artifact, never a path on the submitting machine.
+Status check_case_artifacts(Connection& c, const v1::CaseSpec& spec) {
+  if (!spec.motions().geometry().has_stl()) return Status::ok();
+  const v1::StlHull& stl = spec.motions().geometry().stl();
+  if (stl.file_case() == v1::StlHull::kPath) {
+    return Status::invalid_argument(
+        "motions.geometry.stl.path: a file on the client cannot be read by the workers; upload it and set "
+        "motions.geometry.stl.artifact_sha256 (seaprop case create|update does this for a local path)");
+  }
+  auto exists = artifact_exists(c, stl.artifact_sha256());
+  if (!exists.is_ok()) return exists.status();
+  if (!*exists) {
+    return Status::failed_precondition("motions.geometry.stl.artifact_sha256: no artifact " + stl.artifact_sha256() +
+                                       " is stored; upload it first (UploadArtifact)");
+  }
+  return Status::ok();
+}
+
 std::string spec_to_json(const v1::CaseSpec& spec) {
   std::string out;
   google::protobuf::util::JsonPrintOptions opts;
@@ -50,6 +69,7 @@ grpc::Status CaseServiceImpl::CreateCase(grpc::ServerContext* ctx, const v1::Cre
   if (!s.is_ok()) return to_grpc(s);
   const std::string bytes = req->spec().SerializeAsString(), json = spec_to_json(req->spec());
   s = state_.db->write([&](Connection& c) {
+    if (Status artifacts = check_case_artifacts(c, req->spec()); !artifacts.is_ok()) return artifacts;
     auto r = create_case(c, req->spec().name(), bytes, json, now_ms());
     if (!r.is_ok()) return r.status();
     to_proto(*r, resp);
@@ -64,6 +84,7 @@ grpc::Status CaseServiceImpl::UpdateCase(grpc::ServerContext* ctx, const v1::Upd
   if (!s.is_ok()) return to_grpc(s);
   const std::string bytes = req->spec().SerializeAsString(), json = spec_to_json(req->spec());
   s = state_.db->write([&](Connection& c) {
+    if (Status artifacts = check_case_artifacts(c, req->spec()); !artifacts.is_ok()) return artifacts;
     auto r = add_revision(c, req->case_id(), bytes, json, now_ms());
     if (!r.is_ok()) return r.status();
     to_proto(*r, resp);

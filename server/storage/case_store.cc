@@ -108,4 +108,12 @@ Result<ArtifactRecord> load_artifact(Connection& c, const std::string& sha256) {
   return ArtifactRecord{sha256, (*st)->column_text(0), (*st)->column_blob(1)};
 }
 
+Result<bool> artifact_exists(Connection& c, const std::string& sha256) {
+  auto st = c.prepare("SELECT 1 FROM artifacts WHERE sha256 = ?");
+  if (!st.is_ok()) return st.status();
+  auto row = (*st)->bind_text(1, sha256).step();
+  if (!row.is_ok()) return row.status();
+  return *row;
+}
+
 }  // namespace seaprop::server

@@ -30,5 +30,7 @@ struct ArtifactRecord {
 Result<bool> put_artifact(Connection& c, const std::string& sha256, const std::string& media_type,
                           const std::string& content, int64_t now);
 Result<ArtifactRecord> load_artifact(Connection& c, const std::string& sha256);
+// Whether an artifact is stored, without reading its content.
+Result<bool> artifact_exists(Connection& c, const std::string& sha256);
 
 }  // namespace seaprop::server

@@ -125,5 +125,31 @@ TEST_F(BadInput, OversizedBatchIsResourceExhaustedNamingTheLimitAndStoresNothing
   EXPECT_EQ(service_.get_run(run_id).stored_steps(), 0);
 }
 
+TEST_F(BadInput, HullGeometryMustBeAnUploadedArtifactAndNothingIsStoredOtherwise) {
+  spec_.set_name("with motions");
+  v1::StlHull* stl = spec_.mutable_motions()->mutable_geometry()->mutable_stl();
+  spec_.mutable_motions()->set_mode(v1::MOTIONS_STRIP_THEORY);
+  stl->set_scale_ratio(59.407);
+  stl->set_path("hull.stl.gz");
+  v1::Case stored;
+  grpc::Status status = service_.client().create_case(spec_, &stored);
+  EXPECT_EQ(status.error_code(), grpc::INVALID_ARGUMENT);
+  EXPECT_NE(status.error_message().find("motions.geometry.stl.path"), std::string::npos) << status.error_message();
+
+  stl->set_artifact_sha256(std::string(64, 'a'));
+  status = service_.client().create_case(spec_, &stored);
+  EXPECT_EQ(status.error_code(), grpc::FAILED_PRECONDITION);
+  EXPECT_NE(status.error_message().find("motions.geometry.stl.artifact_sha256"), std::string::npos)
+      << status.error_message();
+  status = service_.client().update_case(case_id_, spec_, &stored);
+  EXPECT_EQ(status.error_code(), grpc::FAILED_PRECONDITION);
+  EXPECT_EQ(case_count(), 1);
+  v1::GetCaseRequest request;
+  request.set_case_id(case_id_);
+  v1::Case found;
+  ASSERT_TRUE(service_.client().get_case(request, &found).ok());
+  EXPECT_EQ(found.latest_revision(), 1);
+}
+
 }  // namespace
 }  // namespace seaprop::testing
