@@ -59,7 +59,7 @@ class ScaledE1PlusLogTable {
   Argument argument(double theta) const;
 
   // H(e^(s + iθ)); s = −∞ (w = 0) gives −γ.
-  std::complex<double> evaluate(double log_modulus, const Argument& a) const {
+  [[gnu::always_inline]] std::complex<double> evaluate(double log_modulus, const Argument& a) const {
     const double x = (log_modulus - kLogModulusMin) * kInverseStep;
     if (!(x >= 0.0 && x <= kLogModulusNodes - 1.0)) return direct(log_modulus, a.theta);
     const int row = static_cast<int>(x + 0.5);

@@ -14,9 +14,9 @@ using Complex = std::complex<double>;
 using Panel = FrankCloseFit::Panel;
 using QuadraturePoint = FrankCloseFit::QuadraturePoint;
 
-constexpr int kDirect = 0;            // source at (η, ζ), Y = y − η ≥ 0
-constexpr int kDirectNegativeY = 1;   // source at (η, ζ), Y < 0
-constexpr int kMirrored = 2;          // port mirror at (−η, ζ), Y = y + η ≥ 0
+constexpr int kDirect = 0;           // source at (η, ζ), Y = y − η ≥ 0
+constexpr int kDirectNegativeY = 1;  // source at (η, ζ), Y < 0
+constexpr int kMirrored = 2;         // port mirror at (−η, ζ), Y = y + η ≥ 0
 // Automatic lid_panel_count: one lid panel per 4 body panel lengths, each
 // integrated by 2 Gauss points where the 1-point rule serves the body: the
 // lid only carries the smooth interior flow. On the 40-panel semicircle (7
@@ -192,7 +192,8 @@ void FrankCloseFit::build_panels(const SectionContour& contour) {
 }
 
 int FrankCloseFit::far_points(int j) const {
-  return j < static_cast<int>(panels_.size()) ? options_.gauss_points_far : std::max(options_.gauss_points_far, kLidGaussPointsFar);
+  return j < static_cast<int>(panels_.size()) ? options_.gauss_points_far
+                                              : std::max(options_.gauss_points_far, kLidGaussPointsFar);
 }
 
 const Panel& FrankCloseFit::source_panel(int j) const {
@@ -235,8 +236,8 @@ void FrankCloseFit::build_influences() {
       if (i != j && !near_ij && !near_ji && far_points(i) == 1 && far_points(j) == 1) {
         if (i < j) {
           const Panel& s = source_panel(j);
-          midpoint_pairs_.push_back({i, j, source_pair_geometry(f.ym, f.zm, s.ym, s.zm),
-                                     source_pair_geometry(f.ym, f.zm, -s.ym, s.zm)});
+          midpoint_pairs_.push_back(
+              {i, j, source_pair_geometry(f.ym, f.zm, s.ym, s.zm), source_pair_geometry(f.ym, f.zm, -s.ym, s.zm)});
         }
         continue;
       }
@@ -293,40 +294,40 @@ void FrankCloseFit::integrate_regular_part(double nu, Complex* potential, Comple
   // One loop body for both evaluations of the regular part, instantiated
   // for each so the tabulated one inlines.
   auto integrate = [&](auto regular) {
-  for (const PanelPair& pair : panel_pairs_) {
-    const Panel& f = source_panel(pair.row);
-    Complex pot = 0.0, dn = 0.0;
-    for (int t = pair.begin; t < pair.end; ++t) {
-      const PairTerm& term = pair_terms_[t];
-      const QuadraturePoint& sp = source_points_[term.source_point];
-      const Complex b = source[term.source_point];
-      Complex e_w = mul(field[pair.row], term.kind == kMirrored ? b : std::conj(b));
-      if (term.kind == kDirectNegativeY) e_w = std::conj(e_w);
-      const double eta = term.kind == kMirrored ? -sp.eta : sp.eta;
-      const SourceInfluence s = regular(term.geometry, e_w, f.ym, f.zm, eta, sp.zeta);
-      pot += term.weight * s.potential;
-      dn += term.weight * (f.ny * s.d_dy + f.nz * s.d_dz);
+    for (const PanelPair& pair : panel_pairs_) {
+      const Panel& f = source_panel(pair.row);
+      Complex pot = 0.0, dn = 0.0;
+      for (int t = pair.begin; t < pair.end; ++t) {
+        const PairTerm& term = pair_terms_[t];
+        const QuadraturePoint& sp = source_points_[term.source_point];
+        const Complex b = source[term.source_point];
+        Complex e_w = mul(field[pair.row], term.kind == kMirrored ? b : std::conj(b));
+        if (term.kind == kDirectNegativeY) e_w = std::conj(e_w);
+        const double eta = term.kind == kMirrored ? -sp.eta : sp.eta;
+        const SourceInfluence s = regular(term.geometry, e_w, f.ym, f.zm, eta, sp.zeta);
+        pot += term.weight * s.potential;
+        dn += term.weight * (f.ny * s.d_dy + f.nz * s.d_dz);
+      }
+      const std::size_t ij = static_cast<std::size_t>(pair.row) * sources + pair.column;
+      potential[ij] += pot;
+      if (pair.row < body) normal[ij] += dn;
     }
-    const std::size_t ij = static_cast<std::size_t>(pair.row) * sources + pair.column;
-    potential[ij] += pot;
-    if (pair.row < body) normal[ij] += dn;
-  }
-  for (const MidpointPair& pair : midpoint_pairs_) {
-    const Panel& pi = source_panel(pair.i);
-    const Panel& pj = source_panel(pair.j);
-    Complex e_direct = mul(field[pair.i], std::conj(field[pair.j]));
-    if (pair.direct.sign_y < 0.0) e_direct = std::conj(e_direct);
-    const SourceInfluence d = regular(pair.direct, e_direct, pi.ym, pi.zm, pj.ym, pj.zm);
-    const SourceInfluence m = regular(pair.mirrored, mul(field[pair.i], field[pair.j]), pi.ym, pi.zm, -pj.ym, pj.zm);
-    const Complex pot = d.potential + m.potential;
-    const std::size_t ij = static_cast<std::size_t>(pair.i) * sources + pair.j;
-    const std::size_t ji = static_cast<std::size_t>(pair.j) * sources + pair.i;
-    potential[ij] += pj.length * pot;
-    potential[ji] += pi.length * pot;
-    // Seen from m_j the direct pair has Y → −Y (∂/∂y odd), the mirror is unchanged.
-    if (pair.i < body) normal[ij] += pj.length * (pi.ny * (d.d_dy + m.d_dy) + pi.nz * (d.d_dz + m.d_dz));
-    if (pair.j < body) normal[ji] += pi.length * (pj.ny * (m.d_dy - d.d_dy) + pj.nz * (d.d_dz + m.d_dz));
-  }
+    for (const MidpointPair& pair : midpoint_pairs_) {
+      const Panel& pi = source_panel(pair.i);
+      const Panel& pj = source_panel(pair.j);
+      Complex e_direct = mul(field[pair.i], std::conj(field[pair.j]));
+      if (pair.direct.sign_y < 0.0) e_direct = std::conj(e_direct);
+      const SourceInfluence d = regular(pair.direct, e_direct, pi.ym, pi.zm, pj.ym, pj.zm);
+      const SourceInfluence m = regular(pair.mirrored, mul(field[pair.i], field[pair.j]), pi.ym, pi.zm, -pj.ym, pj.zm);
+      const Complex pot = d.potential + m.potential;
+      const std::size_t ij = static_cast<std::size_t>(pair.i) * sources + pair.j;
+      const std::size_t ji = static_cast<std::size_t>(pair.j) * sources + pair.i;
+      potential[ij] += pj.length * pot;
+      potential[ji] += pi.length * pot;
+      // Seen from m_j the direct pair has Y → −Y (∂/∂y odd), the mirror is unchanged.
+      if (pair.i < body) normal[ij] += pj.length * (pi.ny * (d.d_dy + m.d_dy) + pi.nz * (d.d_dz + m.d_dz));
+      if (pair.j < body) normal[ji] += pi.length * (pj.ny * (m.d_dy - d.d_dy) + pj.nz * (d.d_dz + m.d_dz));
+    }
   };
   if (options_.tabulated_green_function) {
     integrate([&](const SourcePairGeometry& geometry, Complex e_w, double, double, double, double) {

@@ -79,14 +79,14 @@ struct FrankCloseFitOptions {
 // Per unit length of section, for heave with velocity amplitude 1 m/s.
 struct SectionHeaveCoefficients {
   double omega_radps = 0.0;
-  double added_mass_kgpm = 0.0;               // a33
-  double damping_kgpms = 0.0;                 // b33
-  std::complex<double> far_field_potential;   // Φ_far (m²/s per m/s)
-  double amplitude_ratio = 0.0;               // Ā = wave amplitude / heave amplitude
-  double damping_from_far_field_kgpms = 0.0;  // ρω|Φ_far|²
-  double rcond = 0.0;                         // of the collocation matrix
-  bool irregular_frequency_suspected = false;  // rule (1) and (2): do not use silently
-  bool irregular_frequency_suppressed = false;  // solved with the interior lid
+  double added_mass_kgpm = 0.0;                  // a33
+  double damping_kgpms = 0.0;                    // b33
+  std::complex<double> far_field_potential;      // Φ_far (m²/s per m/s)
+  double amplitude_ratio = 0.0;                  // Ā = wave amplitude / heave amplitude
+  double damping_from_far_field_kgpms = 0.0;     // ρω|Φ_far|²
+  double rcond = 0.0;                            // of the collocation matrix
+  bool irregular_frequency_suspected = false;    // rule (1) and (2): do not use silently
+  bool irregular_frequency_suppressed = false;   // solved with the interior lid
   bool above_irregular_frequency_bound = false;  // rule (1) alone
 };
 
@@ -178,7 +178,7 @@ class FrankCloseFit {
   std::vector<PairTerm> pair_terms_;
   std::vector<PanelPair> panel_pairs_;
   std::vector<MidpointPair> midpoint_pairs_;
-  std::vector<double> log_potential_;  // rows × sources, ∫(ln r + ln r1)
+  std::vector<double> log_potential_;          // rows × sources, ∫(ln r + ln r1)
   std::vector<double> log_normal_derivative_;  // body rows × sources
 };
 

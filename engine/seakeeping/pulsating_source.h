@@ -57,9 +57,11 @@ SourcePairGeometry source_pair_geometry(double y_m, double z_m, double eta_m, do
 // into a field-point and a source-point factor, so the close-fit assembly
 // gets it by one complex product instead of exp, sin and cos per pair.
 // Agrees with the direct evaluation to ~1e-9 (seakeeping_pulsating_source_test).
-inline SourceInfluence pulsating_source_regular_part(const SourcePairGeometry& pair, double nu_radpm,
-                                                     double log_nu, std::complex<double> e_w,
-                                                     const ScaledE1PlusLogTable& table = ScaledE1PlusLogTable::instance()) {
+// (always_inline: it sits in the close-fit assembly's inner loop, where GCC at -O2
+// otherwise keeps it out of line and the call costs a fifth of a solve.)
+[[gnu::always_inline]] inline SourceInfluence pulsating_source_regular_part(
+    const SourcePairGeometry& pair, double nu_radpm, double log_nu, std::complex<double> e_w,
+    const ScaledE1PlusLogTable& table = ScaledE1PlusLogTable::instance()) {
   constexpr double kPiValue = 3.14159265358979323846;
   constexpr double kEulerGamma = 0.57721566490153286061;
   if (pair.log_r1 == -std::numeric_limits<double>::infinity()) {

@@ -91,8 +91,8 @@ TEST(PulsatingSource, TabulatedRegularPartMatchesTheDirectEvaluation) {
   // against pulsating_source_regular_part, including the waterline (Z = 0),
   // the vertical through the source (Y = 0), the image point and ν|w| beyond
   // the table.
-  const double points[][4] = {{1.2, -0.2, 0.4, -0.7}, {-0.5, -1.1, 0.4, -0.7}, {0.4, 0.0, 0.4, 0.0},
-                              {0.9, 0.0, 0.1, 0.0},   {0.3, -0.5, 0.3, -0.2}, {0.0, -0.01, 0.02, 0.0},
+  const double points[][4] = {{1.2, -0.2, 0.4, -0.7},   {-0.5, -1.1, 0.4, -0.7}, {0.4, 0.0, 0.4, 0.0},
+                              {0.9, 0.0, 0.1, 0.0},     {0.3, -0.5, 0.3, -0.2},  {0.0, -0.01, 0.02, 0.0},
                               {30.0, -0.1, -25.0, -3.0}};
   for (double nu : {1e-3, 0.05, 1.3, 9.0}) {
     for (const auto& p : points) {
