@@ -65,7 +65,10 @@ bool load_case(const RunOptions& options, v1::CaseSpec* spec) {
 int run(const RunOptions& options) {
   v1::CaseSpec spec;
   if (!load_case(options, &spec)) return kExitInvalidCase;
-  auto sim = Simulation::create(spec);
+  // Relative paths in the case (the motions' hull STL) are from the case file's directory.
+  SimulationOptions simulation_options;
+  simulation_options.ship_response_context.case_directory = std::filesystem::path(options.case_path).parent_path();
+  auto sim = Simulation::create(spec, simulation_options);
   if (!sim.is_ok()) {
     std::cerr << "seaprop run: " << sim.status().message() << "\n";
     return sim.status().code() == StatusCode::kInvalidArgument ? kExitInvalidCase : kExitFailure;

@@ -4,6 +4,13 @@
 # The case is defined by lambda/Lpp and H: Table 10's printed periods for
 # cases 2 and 3 do not satisfy the dispersion relation (THESIS_CASES.md).
 # Every other input is the calm-water case's (dtc_calm.yaml), with its rules.
+# Motions: heave and pitch by strip theory (close-fit sections, the default
+# for an STL) on the DTC benchmark hull, the shared STL at its own scale
+# 1:59.407 (x = 0 at the AP, z = 0 at the keel: the STL's origin and lowest
+# point), scaled to 1:63.65 and floated at the case's draughts; mass, LCG,
+# VCG and the pitch radius of gyration are Table 9's (hull section);
+# 40 stations (default); added resistance by Liu & Papanikolaou (ITTC 2021,
+# the default), which covers these short waves (lambda/Lpp 0.19-0.45).
 name: dtc-waves-case2
 description: DTC model 1:63.65 in regular head waves, lambda/Lpp 0.303, H 0.087 m (thesis Table 10 case 2)
 fluid:
@@ -72,6 +79,13 @@ environment:
   regular:
     height_m: 0.087
     wavelength_over_lpp: 0.303
+motions:
+  mode: MOTIONS_STRIP_THEORY
+  geometry:
+    stl:
+      path: ../../shared/data/geometry/DTC-scaled.stl.gz   # from this file's directory
+      scale_ratio: 59.407
+  added_resistance: LIU_PAPANIKOLAOU
 numerics:
   duration_s: 30
   calm_run_in_s: 4

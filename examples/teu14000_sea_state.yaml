@@ -14,8 +14,20 @@
 #   point), centre 0.6 D above the keel;
 # - propeller speed: self-propulsion search in the calm run-in, then held
 #   through the waves (compare n with the measured 83 rpm).
-# Heave and pitch are held in this engine version: the power fluctuation
-# comes from the wave orbital velocity at the propeller only.
+# Motions: heave and pitch by strip theory on a parametric hull (the lines are
+# proprietary: sectional-area curve and Lewis sections from Lpp, B, the
+# draughts, CB, CM, CWP and LCB above; Lewis/Ursell-Tasai coefficients, the
+# default for it), 40 stations (default); the pitch radius of gyration from
+# Table 1, kyy = sqrt(I55 / (rho V)) = sqrt(1.84e12 / (1025 x 173 893)) =
+# 101.6 m (0.291 Lpp), taken as unchanged at this loading (Table 6's I55 of
+# 6.133e10 kg m2 equals Table 1's I44 and would give kyy = 0.05 Lpp: a
+# misprint); VCG not known: the engine's default (KG at the waterline,
+# enters only C55, see the summary's notes). Added resistance by Liu &
+# Papanikolaou (ITTC 2021, default), its mean over the spectrum entering the
+# surge balance and the resistance channels; surge fixed and n held from the
+# calm-water search, as the thesis's CFD, so the towed-resistance increase
+# is reported but does not change the propeller load (try
+# --set operation.surge=SURGE_FREE for the speed loss at 83 rpm).
 name: teu14000-sea-state
 description: 14 000 TEU container ship in the representative sea state, PM H1/3 1.31 m Tz 5.5 s, 19.8 kn
 fluid:
@@ -39,6 +51,7 @@ hull:
   appendage_area_m2: 156.5            # 2 × 0.015 × 349.5 × 14.925
   appendage_form_factor: 1.5
   scale_ratio: 1
+  radius_of_gyration_pitch_m: 101.6   # Table 1: sqrt(1.84e12 / (1025 x 173 893))
   resistance:
     holtrop:
       variant: "1984"
@@ -75,6 +88,11 @@ environment:
     component_count: 200
     spacing: CONSTANT_DOMEGA
     seed: 20251
+motions:
+  mode: MOTIONS_STRIP_THEORY
+  geometry:
+    parametric: {}
+  added_resistance: LIU_PAPANIKOLAOU
 numerics:
   duration_s: 420
   calm_run_in_s: 60

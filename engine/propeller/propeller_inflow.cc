@@ -11,7 +11,32 @@ Status PropellerInflow::prepare_disk_mean(const std::vector<DiskPoint>& points, 
   if (!mean.is_ok()) return mean.status();
   disk_mean_ = std::move(*mean);
   disk_mean_points_ = points.size();
+  if (!waves_->depth_m()) {
+    auto moving = PitchingDiskOrbitalMean::create(*waves_, positions, weights);
+    if (!moving.is_ok()) return moving.status();
+    moving_disk_mean_ = std::move(*moving);
+  }
   return Status::ok();
+}
+
+bool PropellerInflow::moving_path_applies(const std::vector<DiskPoint>& points, const InflowConditions& c) const {
+  return moving_disk_mean_.has_value() && points.size() == disk_mean_points_ && moving_disk_mean_->applies(c.pose);
+}
+
+// As the exact path, −v_rel · a per point, with the orbital part replaced by
+// its mean over the moved disk.
+void PropellerInflow::moving_disk_axial_inflow(const std::vector<DiskPoint>& points, const Eigen::Vector3d& axis,
+                                               const InflowConditions& c, std::vector<double>& out) const {
+  const double orbital_axial =
+      c.wave_scale == 0.0 ? 0.0 : -c.wave_scale * moving_disk_mean_->mean_velocity_mps(c.pose, c.time_s).dot(axis);
+  const double hull_axial = c.pose.rotate(Eigen::Vector3d::UnitX()).dot(axis);
+  // v_rigid(p)·a = v·a + (ω × R(p − cg))·a = v·a + (p − cg)·Rᵀ(a × ω): one dot product per point.
+  const Eigen::Vector3d lever_weight = c.pose.orientation.conjugate() * axis.cross(c.pose.angular_velocity_radps);
+  const double rigid_at_cg = c.pose.linear_velocity_mps.dot(axis) - c.pose.centre_of_rotation_body_m.dot(lever_weight);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const double w = wake_.wake_fraction(points[i].radius_ratio, points[i].theta_rad);
+    out[i] = c.ship_speed_mps * (1.0 - w) * hull_axial + orbital_axial + rigid_at_cg + points[i].body_m.dot(lever_weight);
+  }
 }
 
 // The disk mean was built at the body positions, so it holds while the body
@@ -36,6 +61,7 @@ void PropellerInflow::axial_inflow_mps(const std::vector<DiskPoint>& points, con
   out.resize(points.size());
   const Eigen::Vector3d axis = c.pose.rotate(axis_body);
   if (!fast_path_applies(points, c)) {
+    if (moving_path_applies(points, c)) return moving_disk_axial_inflow(points, axis, c, out);
     for (std::size_t i = 0; i < points.size(); ++i) out[i] = -relative_velocity_mps(points[i], c).dot(axis);
     return;
   }

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "engine/common/pose.h"
+#include "engine/propeller/pitching_disk_orbital_mean.h"
 #include "engine/propeller/wake_field.h"
 #include "engine/waves/linear_wave_field.h"
 
@@ -41,12 +42,15 @@ class PropellerInflow {
   // `waves` may be null (calm water); it must outlive this object.
   PropellerInflow(NominalWakeField wake, const LinearWaveField* waves) : wake_(std::move(wake)), waves_(waves) {}
 
-  // Registers the model's fixed disk points so that, while the ship is held
-  // in heave and pitch, the orbital velocity over them is taken as its
-  // weighted disk mean at O(components) per step (WeightedMeanOrbitalVelocity)
-  // instead of O(points × components). The mean of the axial inflow is then
-  // exact; only the models' local induction sees the mean orbital velocity
-  // instead of the local one. Other poses use the exact per-point path.
+  // Registers the model's fixed disk points so that the orbital velocity
+  // over them is taken as its weighted disk mean at O(components) per step
+  // instead of O(points × components): while the ship is held in heave and
+  // pitch by WeightedMeanOrbitalVelocity, while it heaves and pitches (deep
+  // water) by PitchingDiskOrbitalMean at the moved points. The mean of the
+  // axial inflow is then exact (to the series' stated remainder); only the
+  // models' local induction sees the mean orbital velocity instead of the
+  // local one. The nominal wake and the rigid-body velocity stay per point.
+  // Other poses (or finite depth in motion) use the exact per-point path.
   Status prepare_disk_mean(const std::vector<DiskPoint>& points, const std::vector<double>& weights);
 
   // Axial inflow (positive from ahead) at each point, m/s.
@@ -61,10 +65,14 @@ class PropellerInflow {
 
  private:
   bool fast_path_applies(const std::vector<DiskPoint>& points, const InflowConditions& conditions) const;
+  bool moving_path_applies(const std::vector<DiskPoint>& points, const InflowConditions& conditions) const;
+  void moving_disk_axial_inflow(const std::vector<DiskPoint>& points, const Eigen::Vector3d& axis,
+                                const InflowConditions& conditions, std::vector<double>& out) const;
 
   NominalWakeField wake_;
   const LinearWaveField* waves_;
   std::optional<WeightedMeanOrbitalVelocity> disk_mean_;
+  std::optional<PitchingDiskOrbitalMean> moving_disk_mean_;  // deep water only
   std::size_t disk_mean_points_ = 0;
 };
 

@@ -29,17 +29,22 @@ std::vector<ChannelInfo> base_channels() {
       {"resistance_towed", "N", "calm-water towed resistance R(V)"},
       {"resistance_air", "N", "superstructure air resistance"},
       {"resistance_with_propeller", "N", "hull resistance with running propeller R_towed + t T (R_T,AP of Eq. 48)"},
-      {"resistance_total", "N", "total resistance in the surge balance: R_towed + t T + R_air"},
+      {"resistance_total", "N", "total resistance in the surge balance: R_towed + t T + R_air + R_aw"},
       {"wave_cg", "m", "wave elevation at the longitudinal centre of gravity, + up"},
       {"wave_fp", "m", "wave elevation at the forward perpendicular, + up"},
       {"wave_probe", "m", "wave elevation at an earth-fixed probe (at the CG at t = 0), + up: absolute frequencies"},
+      {"heave", "m", "heave of the centre of gravity, + up (zero when held)"},
+      {"pitch", "rad", "pitch about the centre of gravity, rotation about +y: + bow down (zero when held)"},
+      {"heave_rate", "mps", "heave velocity, + up"},
+      {"pitch_rate", "radps", "pitch rate, + bow going down"},
+      {"resistance_added", "N", "mean added resistance in waves R_aw = r^2 sum a^2 Raw/za^2 (r: wave ramp)"},
   };
 }
 
 }  // namespace
 
-Result<std::unique_ptr<Simulation>> Simulation::create(const v1::CaseSpec& spec) {
-  auto model = build_case_model(spec);
+Result<std::unique_ptr<Simulation>> Simulation::create(const v1::CaseSpec& spec, const SimulationOptions& options) {
+  auto model = build_case_model(spec, options);
   if (!model.is_ok()) return model.status();
   auto sim = BuiltinSimulation::create(std::move(*model));
   if (!sim.is_ok()) return sim.status();
@@ -52,6 +57,13 @@ Result<std::unique_ptr<BuiltinSimulation>> BuiltinSimulation::create(std::shared
   std::unique_ptr<BuiltinSimulation> sim(new BuiltinSimulation(model));
   if (model->sea != SeaKind::kCalm)
     sim->waves_ = std::make_unique<LinearWaveField>(model->components, model->speed_mps, model->fluid.water_depth_m);
+  if (model->ship_response && sim->waves_) {
+    std::vector<double> encounter;
+    for (std::size_t j = 0; j < model->components.size(); ++j) encounter.push_back(sim->waves_->encounter_frequency_radps(j));
+    sim->motions_ = std::make_unique<SuperposedMotions>(model->components, encounter, model->component_responses,
+                                                        model->ship_response->centre_of_gravity_m(),
+                                                        model->ship_response->has_motions());
+  }
   sim->inflow_ = std::make_unique<PropellerInflow>(model->wake_shape, sim->waves_.get());
   ensure_builtin_propeller_models();
   PropellerModelContext context{model->geometry, model->fluid, model->open_water.get(), sim->inflow_.get(),
@@ -82,6 +94,18 @@ double BuiltinSimulation::wave_scale(double t) const {
   return 0.5 * (1.0 - std::cos(kPi * (t - model_->calm_run_in_s) / model_->wave_ramp_s));  // half-cosine ramp
 }
 
+double BuiltinSimulation::wave_scale_rate_per_s(double t) const {
+  if (!waves_ || t < model_->calm_run_in_s || model_->wave_ramp_s <= 0 || t >= model_->calm_run_in_s + model_->wave_ramp_s)
+    return 0.0;
+  const double rate = kPi / model_->wave_ramp_s;
+  return 0.5 * rate * std::sin(rate * (t - model_->calm_run_in_s));  // d/dt of the half-cosine ramp
+}
+
+ShipMotionState BuiltinSimulation::motion_state(double t) const {
+  if (!motions_) return {};
+  return motions_->evaluate({t, wave_scale(t), wave_scale_rate_per_s(t), surge_offset_m_, speed_mps_ - model_->speed_mps});
+}
+
 void BuiltinSimulation::note_event(const char* kind, std::string detail, std::vector<RunEvent>& pending) {
   for (std::size_t bit = 0; bit < std::size(kEventKinds); ++bit) {
     if (std::string_view(kEventKinds[bit]) != kind) continue;
@@ -94,14 +118,14 @@ void BuiltinSimulation::note_event(const char* kind, std::string detail, std::ve
   }
 }
 
-// Self-propulsion: the thrust that balances towed and air resistance,
-// T (1 − t) = R_towed + R_air.
-Result<double> BuiltinSimulation::required_thrust_n(double speed) const {
+// Self-propulsion: the thrust that balances towed, air and added resistance,
+// T (1 − t) = R_towed + R_air + R_aw (R_aw is zero in the calm phase).
+Result<double> BuiltinSimulation::required_thrust_n(double speed, double added_resistance_n) const {
   auto towed = model_->resistance->towed_resistance_n(speed);
   if (!towed.is_ok()) return towed.status();
   auto air = air_resistance_n(model_->air, model_->fluid.air_density_kgpm3, speed, model_->head_wind_mps);
   if (!air.is_ok()) return air.status();
-  return (*towed + *air) / (1.0 - model_->thrust_deduction);
+  return (*towed + *air + added_resistance_n) / (1.0 - model_->thrust_deduction);
 }
 
 Status BuiltinSimulation::step_once(std::vector<double>* row) {
@@ -114,9 +138,10 @@ Status BuiltinSimulation::step_once(std::vector<double>* row) {
   if (waves_ && t >= m.calm_run_in_s + m.wave_ramp_s) note_event("wave_ramp_end", "", pending);
   if (t >= m.analysis_start_s) note_event("analysis_window_start", "", pending);
 
+  const ShipMotionState motion = motion_state(t);
   const bool searching = m.self_propulsion && !self_propulsion_done_;
   if (searching) {
-    auto target = required_thrust_n(speed_mps_);
+    auto target = required_thrust_n(speed_mps_, motion.added_resistance_n);
     if (!target.is_ok()) return target.status();
     governor_.set(SpeedGovernor::Mode::kThrustTarget, *target);
   }
@@ -124,7 +149,8 @@ Status BuiltinSimulation::step_once(std::vector<double>* row) {
   conditions.time_s = t;
   conditions.ship_speed_mps = speed_mps_;
   conditions.wave_scale = wave_scale(t);
-  conditions.pose.origin_m = Eigen::Vector3d(surge_offset_m_, 0, 0);
+  conditions.pose = motions_ ? motions_->pose(motion, surge_offset_m_) : RigidBodyState::identity();
+  if (!motions_) conditions.pose.origin_m = Eigen::Vector3d(surge_offset_m_, 0, 0);
   auto loads = propeller_->solve(conditions, governor_, active);
   if (!loads.is_ok()) return loads.status();
   if (searching && active) {
@@ -145,17 +171,20 @@ Status BuiltinSimulation::step_once(std::vector<double>* row) {
     const double scale = conditions.wave_scale;
     *row = {loads->thrust_n, loads->torque_nm, loads->rps, loads->advance_ratio, loads->kt, loads->kq,
             loads->va_mps, loads->vad_mps, kTwoPi * loads->rps * loads->torque_nm, speed_mps_, surge_offset_m_,
-            *towed, *air, with_propeller, with_propeller + *air,
+            *towed, *air, with_propeller, with_propeller + *air + motion.added_resistance_n,
             waves_ ? scale * waves_->elevation_m(m.lcg_m + wave_x, t) : 0.0,
             waves_ ? scale * waves_->elevation_m(m.lpp_m + wave_x, t) : 0.0,
-            waves_ ? scale * waves_->elevation_m(m.lcg_m - m.speed_mps * t, t) : 0.0};
+            waves_ ? scale * waves_->elevation_m(m.lcg_m - m.speed_mps * t, t) : 0.0,
+            motion.heave_m, motion.pitch_rad, motion.heave_rate_mps, motion.pitch_rate_radps,
+            motion.added_resistance_n};
     propeller_->append_extra_values(*row);
   }
 
   const bool surge_free = m.free_surge && active && !(m.self_propulsion && !self_propulsion_done_);
   if (surge_free) {
     note_event("surge_released", "", pending);
-    const double net = loads->thrust_n - with_propeller - *air;  // T(1 − t) − R_towed − R_air
+    // T(1 − t) − R_towed − R_air − R_aw
+    const double net = loads->thrust_n - with_propeller - *air - motion.added_resistance_n;
     speed_mps_ += m.time_step_s * net / (m.mass_kg + m.surge_added_mass_kg);
     surge_offset_m_ += m.time_step_s * (speed_mps_ - m.speed_mps);
   }

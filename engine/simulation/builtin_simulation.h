@@ -5,14 +5,18 @@
 // Per time step t_k = k·Δt (never accumulated):
 //   phases      propeller active from the activation time; waves ramped in
 //               with a half cosine from calm_run_in_s over wave_ramp_s;
-//   pose        identity in heave and pitch; the surge offset from the
-//               frame that advances at the case speed moves the disk through
-//               the waves;
+//   motions     heave and pitch by superposition of the ship-response
+//               model's transfer functions over the wave components, ramped
+//               with the waves (superposed_motions.h); held at zero without
+//               a motions section; the mean added resistance r² Σ a² Raw/ζa²;
+//   pose        heave at the CG and pitch about it, with their rates, plus
+//               the surge offset from the frame that advances at the case
+//               speed: the disk moves through the waves;
 //   propeller   the model's solve() under the speed governor (self-
 //               propulsion: thrust target (R_towed + R_air)/(1 − t) until
 //               converged, then n held);
 //   surge       fixed, or free once the propeller is active and the search
-//               done: (m + A11) dU/dt = T(1 − t) − R_towed(U) − R_air(U)
+//               done: (m + A11) dU/dt = T(1 − t) − R_towed(U) − R_air(U) − R_aw(t)
 //               (semi-implicit Euler).
 // Every output_every_steps-th step is a sample; all samples are also kept
 // for the summary (and for checkpoints).
@@ -23,6 +27,7 @@
 #include "engine/propeller/propeller_model.h"
 #include "engine/simulation/case_model.h"
 #include "engine/simulation/simulation.h"
+#include "engine/simulation/superposed_motions.h"
 #include "engine/summary/series.h"
 #include "engine/waves/linear_wave_field.h"
 
@@ -52,13 +57,16 @@ class BuiltinSimulation final : public Simulation {
   explicit BuiltinSimulation(std::shared_ptr<const CaseModel> model);
   Status step_once(std::vector<double>* row);
   double wave_scale(double t_s) const;
+  double wave_scale_rate_per_s(double t_s) const;
   void note_event(const char* kind, std::string detail, std::vector<RunEvent>& pending);
-  Result<double> required_thrust_n(double speed_mps) const;
+  Result<double> required_thrust_n(double speed_mps, double added_resistance_n) const;
+  ShipMotionState motion_state(double t_s) const;
 
   std::shared_ptr<const CaseModel> model_;
   std::unique_ptr<LinearWaveField> waves_;
   std::unique_ptr<PropellerInflow> inflow_;
   std::unique_ptr<PropellerModel> propeller_;
+  std::unique_ptr<SuperposedMotions> motions_;  // null without a ship-response model
   Series series_;
 
   // State (all of it goes into checkpoints).

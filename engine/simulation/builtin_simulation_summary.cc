@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include "engine/simulation/builtin_simulation.h"
 #include "engine/io/series_csv.h"
 #include "engine/summary/run_summary.h"
@@ -11,8 +13,10 @@ Result<std::string> BuiltinSimulation::summary_json() const {
 }
 
 std::string BuiltinSimulation::force_field_csv() const {
-  RigidBodyState pose;
-  pose.origin_m = Eigen::Vector3d(surge_offset_m_, 0, 0);
+  // The pose of the last solved step (the surge offset is already the next one's).
+  const double t_last = std::max<std::int64_t>(step_ - 1, 0) * model_->time_step_s;
+  RigidBodyState pose = motions_ ? motions_->pose(motion_state(t_last), surge_offset_m_) : RigidBodyState::identity();
+  if (!motions_) pose.origin_m = Eigen::Vector3d(surge_offset_m_, 0, 0);
   std::string text = "x_m,y_m,z_m,volume_m3,axial_x_N,axial_y_N,axial_z_N,tangential_x_N,tangential_y_N,tangential_z_N\n";
   for (const auto& cell : propeller_->force_field(pose)) {
     const double values[] = {cell.centre_m.x(), cell.centre_m.y(), cell.centre_m.z(), cell.volume_m3,

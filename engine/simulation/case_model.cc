@@ -163,7 +163,7 @@ Status build_numerics(const v1::CaseSpec& spec, CaseModel& model) {
 
 }  // namespace case_model_internal
 
-Result<std::shared_ptr<const CaseModel>> build_case_model(const v1::CaseSpec& spec) {
+Result<std::shared_ptr<const CaseModel>> build_case_model(const v1::CaseSpec& spec, const SimulationOptions& options) {
   using namespace case_model_internal;
   const auto errors = validate_case(spec);
   if (!errors.empty()) {
@@ -189,6 +189,7 @@ Result<std::shared_ptr<const CaseModel>> build_case_model(const v1::CaseSpec& sp
     if (Status s = step(spec, *model); !s.is_ok()) return s;
   }
   if (Status s = build_numerics(spec, *model); !s.is_ok()) return s;
+  if (Status s = build_motions(spec, options, *model); !s.is_ok()) return s;
   return std::shared_ptr<const CaseModel>(std::move(model));
 }
 

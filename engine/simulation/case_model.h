@@ -17,6 +17,8 @@
 #include "engine/propeller/wake_field.h"
 #include "engine/resistance/air_resistance.h"
 #include "engine/resistance/resistance_model.h"
+#include "engine/seakeeping/ship_response.h"
+#include "engine/simulation/simulation_options.h"
 #include "engine/waves/regular_wave.h"
 #include "engine/waves/wave_field.h"
 #include "engine/waves/wave_spectrum.h"
@@ -71,6 +73,12 @@ struct CaseModel {
   double encounter_frequency_radps = 0;  // regular: ωe; irregular: at the spectral peak
   std::optional<double> repetition_period_s;
 
+  // Motions (spec.motions, ENGINE.md §3, §6): the frequency-domain model and
+  // its response at each wave component's frequency, in component order.
+  // Null in calm water and when the case has no motions section.
+  std::shared_ptr<const ShipResponseModel> ship_response;
+  std::vector<ShipResponseAtFrequency> component_responses;
+
   // Numerics
   double time_step_s = 0;
   std::int64_t step_count = 0;       // internal steps; the run covers t = 0 .. step_count·Δt
@@ -87,7 +95,8 @@ struct CaseModel {
 };
 
 // Validates `spec` (every error, with field paths, in the message) and builds
-// the model.
-Result<std::shared_ptr<const CaseModel>> build_case_model(const v1::CaseSpec& spec);
+// the model; `options` says where the motions' hull geometry comes from.
+Result<std::shared_ptr<const CaseModel>> build_case_model(const v1::CaseSpec& spec,
+                                                          const SimulationOptions& options = {});
 
 }  // namespace seaprop

@@ -14,5 +14,7 @@ void build_air(const v1::CaseSpec& spec, CaseModel& model);
 Status build_propeller(const v1::CaseSpec& spec, CaseModel& model);    // needs speed and wake
 Status build_environment(const v1::CaseSpec& spec, CaseModel& model);  // needs speed
 Status build_numerics(const v1::CaseSpec& spec, CaseModel& model);     // needs environment
+Status build_motions(const v1::CaseSpec& spec, const SimulationOptions& options,
+                     CaseModel& model);                                // needs environment
 
 }  // namespace seaprop::case_model_internal

@@ -1,7 +1,7 @@
 // A Simulation runs one case with the built-in engine (ENGINE.md §6).
 //
 // Usage:
-//   auto sim = Simulation::create(spec);          // validates and builds the model
+//   auto sim = Simulation::create(spec, {.ship_response_context = {case_dir, {}}});
 //   if (!sim.is_ok()) { ... sim.status() names the fields ... }
 //   while (!(*sim)->finished()) (*sim)->advance(1000, sink);
 //   std::string summary = (*sim)->summary_json().value();
@@ -20,6 +20,7 @@
 
 #include "engine/common/status.h"
 #include "engine/simulation/sample_sink.h"
+#include "engine/simulation/simulation_options.h"
 #include "seaprop/v1/case.pb.h"
 
 namespace seaprop {
@@ -28,8 +29,9 @@ class Simulation {
  public:
   virtual ~Simulation() = default;
 
-  // Validates `spec` (all errors, each with its field path) and builds the run.
-  static Result<std::unique_ptr<Simulation>> create(const v1::CaseSpec& spec);
+  // Validates `spec` (all errors, each with its field path) and builds the
+  // run; `options` resolves the files the case refers to (motions geometry).
+  static Result<std::unique_ptr<Simulation>> create(const v1::CaseSpec& spec, const SimulationOptions& options = {});
 
   virtual const std::vector<ChannelInfo>& channels() const = 0;
   virtual double duration_s() const = 0;

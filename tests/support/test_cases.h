@@ -57,8 +57,16 @@ inline void run_to_end(Simulation& sim, SampleSink& sink, std::size_t batch = 10
   }
 }
 
-inline std::unique_ptr<Simulation> make_simulation(const v1::CaseSpec& spec) {
-  auto sim = Simulation::create(spec);
+// The examples' relative paths (the motions' hull STL) are from examples/.
+inline SimulationOptions example_options() {
+  SimulationOptions options;
+  options.ship_response_context.case_directory = std::string(SEAPROP_SOURCE_DIR) + "/examples";
+  return options;
+}
+
+inline std::unique_ptr<Simulation> make_simulation(const v1::CaseSpec& spec,
+                                                   const SimulationOptions& options = example_options()) {
+  auto sim = Simulation::create(spec, options);
   EXPECT_TRUE(sim.is_ok()) << sim.status().message();
   return sim.is_ok() ? std::move(*sim) : nullptr;
 }
