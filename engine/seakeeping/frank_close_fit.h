@@ -25,7 +25,9 @@
 // rows read νφ_i − σ_i = 0. Uniqueness at every ν: with n_z = 0 the exterior
 // potential vanishes, the single layer is continuous, so the interior
 // potential is 0 on the contour with ∂φ/∂z = 0 on the lid, hence 0; both
-// source jumps then vanish.
+// source jumps then vanish. (The semicircle's first symmetric irregular
+// frequency, where the plain system is singular, is νR = 1.82: 1.824, 1.820,
+// 1.820, 1.818 with 20, 40, 80, 160 panels.)
 // Detection and report (documented rule, per frequency, never silently
 // smoothed): a frequency is flagged when
 //   (1) ν ≥ 0.9·ν_rect, ν_rect = (π/B) coth(πT/B) the first symmetric eigenvalue of the
@@ -34,12 +36,16 @@
 //   (2) the reciprocal condition number of the collocation matrix (LAPACK-
 //       style 1-norm estimate) is below `irregular_rcond_threshold`, or
 //       below `irregular_rcond_threshold_with_lid` for the lid system, whose
-//       rcond is lower but smooth in ν (0.015–0.1 on the semicircle and the
+//       rcond is lower but smooth in ν (0.015–0.3 on the semicircle and the
 //       B/T = 2 rectangle up to 1.5 ν_rect, no dip at their irregular
 //       frequencies; seakeeping_frank_close_fit_test): a value below 1e-3
 //       there means the lid did not remove a near-singularity.
 // The coefficients also say whether the lid was used and whether ν was above
 // the bound (1), i.e. where the plain formulation could have been spoilt.
+// Cost: the regular part from a table (ScaledE1PlusLogTable), one evaluation
+// per pair of mutually far midpoints, a plain-arithmetic LU
+// (frank_close_fit_linear_system.h): ~0.06–0.08 ms CPU per (section,
+// frequency) at 30 panels + lid (bench/seakeeping_section_bench).
 // Usage:
 //   auto fit = FrankCloseFit::create(contour, {});
 //   auto c = fit->heave(omega_radps);   // c->added_mass_kgpm, c->damping_kgpms
