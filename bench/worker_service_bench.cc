@@ -18,7 +18,11 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <iterator>
+#include <sstream>
 #include <thread>
+
+#include <unistd.h>
 
 #include "client/grpc_channel.h"
 #include "seaprop/v1/worker_service.grpc.pb.h"
@@ -45,6 +49,18 @@ long server_peak_rss_kb(pid_t pid) {
   return -1;
 }
 
+// User + system CPU seconds a process has used so far.
+double process_cpu_s(pid_t pid) {
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  std::istringstream fields(text.substr(text.rfind(')') + 2));  // after "pid (comm) "
+  std::string field;
+  double ticks = 0;
+  for (int i = 3; i <= 15 && fields >> field; ++i)
+    if (i == 14 || i == 15) ticks += std::stod(field);  // utime, stime
+  return ticks / double(sysconf(_SC_CLK_TCK));
+}
+
 // A synthetic run of `samples` rows: the DTC calm case at a 1 kHz output.
 std::vector<std::string> synthetic_overrides(long samples) {
   return {"numerics.time_step_s=0.001", "numerics.output_rate_hz=1000",
@@ -61,6 +77,9 @@ void bench_ingest() {
                                  "--max-in-flight-batches", "8", "--log-level", "warn"});
   const v1::Run run = service.wait_final(run_id, std::chrono::seconds(600));
   const double wall_s = seconds_between(run.started_at(), run.finished_at());
+  // CPU used, so that a figure from a busy machine can be judged.
+  std::printf("ingest: server CPU %.2f s, worker CPU %.2f s (processes' totals)\n",
+              process_cpu_s(service.server_pid()), process_cpu_s(service.worker(0).pid()));
   std::printf("ingest: %lld samples x %d channels in %.2f s = %.0f samples/s (%s, state %s)\n",
               static_cast<long long>(run.stored_steps()), kChannels, wall_s, double(run.stored_steps()) / wall_s,
               "seaprop-worker --run-model-as ad=synthetic --batch-samples 10000 --max-in-flight-batches 8",
@@ -175,8 +194,12 @@ void push(v1::WorkerService::Stub& stub, const std::string& token, const Lease& 
   if (!completed.ok()) fail("CompleteJob (" + std::to_string(acked_rows.load()) + " rows acknowledged)", completed);
 }
 
+// Leases long enough that a loaded machine's delayed heartbeat does not
+// re-queue the run mid-measurement (lease expiry is not what is measured).
+const ServerFlags kPatientLeases{10000, 1000, 500, {}};
+
 void bench_latency() {
-  ServiceHarness service;
+  ServiceHarness service(kPatientLeases);
   const std::int64_t case_id = service.create_case(source_path("examples/dtc_calm.yaml"));
   const std::int64_t run_id = service.submit(case_id);
   auto stub = v1::WorkerService::NewStub(client::make_channel(service.client_config("")));
@@ -211,7 +234,7 @@ void bench_latency() {
 }
 
 void bench_memory() {
-  ServiceHarness service;
+  ServiceHarness service(kPatientLeases);
   const std::int64_t case_id = service.create_case(source_path("examples/dtc_calm.yaml"));
   const std::int64_t run_id = service.submit(case_id);
   auto stub = v1::WorkerService::NewStub(client::make_channel(service.client_config("")));

@@ -149,7 +149,34 @@ Result<std::unique_ptr<Database>> Database::open(const DatabaseOptions& options)
     if (!s.is_ok()) return s;
     db->readers_.push_back(std::move(reader).value());
   }
+  if (options.checkpoint_interval_ms > 0) {
+    s = db->writer_->exec("PRAGMA wal_autocheckpoint=0;");
+    if (!s.is_ok()) return s;
+    auto checkpointer = Connection::open(options.path, false);
+    if (!checkpointer.is_ok()) return checkpointer.status();
+    db->checkpointer_ = std::move(checkpointer).value();
+    db->checkpoint_thread_ = std::thread([raw = db.get()] { raw->checkpoint_loop(); });
+  }
   return db;
+}
+
+Database::~Database() {
+  {
+    std::lock_guard lock(checkpoint_mu_);
+    stopping_ = true;
+  }
+  checkpoint_cv_.notify_all();
+  if (checkpoint_thread_.joinable()) checkpoint_thread_.join();
+}
+
+void Database::checkpoint_loop() {
+  std::unique_lock lock(checkpoint_mu_);
+  const auto period = std::chrono::milliseconds(options_.checkpoint_interval_ms);
+  while (!checkpoint_cv_.wait_for(lock, period, [this] { return stopping_; })) {
+    // PASSIVE copies what no reader still needs and waits for nobody; a busy
+    // result just means the next round continues.
+    (void)sqlite3_wal_checkpoint_v2(checkpointer_->raw(), nullptr, SQLITE_CHECKPOINT_PASSIVE, nullptr, nullptr);
+  }
 }
 
 Status Database::write(const Work& work) {

@@ -10,6 +10,13 @@
 // Durability: synchronous=FULL (default) makes every COMMIT survive power
 // loss; NORMAL in WAL mode survives a process crash (kill -9) but may lose
 // the last commits on power loss. The choice is config storage.synchronous.
+//
+// Checkpoints: SQLite's automatic WAL checkpoint runs inside the COMMIT that
+// crosses the threshold, copying the WAL into the file and syncing it there;
+// with 64 KiB pages that is a 64 MB copy which stalls ingestion and live
+// fan-out for ~100 ms. Instead the writer's autocheckpoint is off and a
+// background thread with its own connection runs PASSIVE checkpoints (they
+// never block the writer or readers) every checkpoint_interval_ms.
 #pragma once
 
 #include <sqlite3.h>
@@ -22,6 +29,7 @@
 #include <mutex>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <vector>
 
 #include "engine/common/status.h"
@@ -92,6 +100,7 @@ struct DatabaseOptions {
   int busy_timeout_ms = 5000;
   int page_size = 65536;  // bytes; applies when the file is created (bench/server_series_bench.cc)
   int64_t reader_mmap_bytes = 0;  // PRAGMA mmap_size of reader connections (0 = pread)
+  int checkpoint_interval_ms = 250;  // background PASSIVE checkpoints; 0 = SQLite's automatic ones
 };
 
 class Database {
@@ -111,14 +120,22 @@ class Database {
 
   const DatabaseOptions& options() const { return options_; }
 
+  ~Database();
+
  private:
   explicit Database(DatabaseOptions options) : options_(std::move(options)) {}
+  void checkpoint_loop();
   DatabaseOptions options_;
   std::mutex write_mu_;
   std::unique_ptr<Connection> writer_;
   std::mutex pool_mu_;
   std::condition_variable pool_cv_;
   std::vector<std::unique_ptr<Connection>> readers_;
+  std::unique_ptr<Connection> checkpointer_;
+  std::mutex checkpoint_mu_;
+  std::condition_variable checkpoint_cv_;
+  bool stopping_ = false;
+  std::thread checkpoint_thread_;
 };
 
 // Unix time in milliseconds (UTC).
