@@ -5,6 +5,7 @@
 
 #include "engine/analysis/harmonics.h"
 #include "engine/analysis/record_statistics.h"
+#include "engine/summary/motion_summary.h"
 #include "engine/common/constants.h"
 #include "engine/summary/propulsive_factors.h"
 
@@ -16,7 +17,7 @@ using nlohmann::ordered_json;
 constexpr const char* kLimits =
     "built-in engine: potential-flow and quasi-steady propeller models; it does not solve the viscous flow, so the "
     "wake fraction and thrust deduction are inputs or empirical estimates (not predicted in waves), the wake field "
-    "behind the hull and vortex structures are not resolved; heave and pitch are held in this version";
+    "behind the hull and vortex structures are not resolved";
 
 ordered_json channel_json(const Series& series, std::size_t channel, std::size_t first, const CaseModel& model) {
   const auto values = series.column(channel, first);
@@ -137,6 +138,7 @@ Result<std::string> run_summary_json(const SummaryInputs& in) {
     if (calm.is_ok()) j["propulsive_factors_calm"] = factors_json(*calm, model);
   }
   j["environment"] = environment_json(model, series, first);
+  j["motions"] = motion_summary_json(model, series, first);
   ordered_json events = ordered_json::array();
   for (const auto& e : *in.events) events.push_back({{"kind", e.kind}, {"time_s", e.time_s}, {"step", e.step}, {"detail", e.detail}});
   j["events"] = events;
@@ -145,7 +147,11 @@ Result<std::string> run_summary_json(const SummaryInputs& in) {
   j["inputs_estimated"] = estimates;
   j["sources"] = {{"resistance", model.resistance->source()}, {"open_water", model.open_water->source()}};
   ordered_json notes = in.model_notes;
-  notes.push_back(kLimits);
+  if (model.ship_response)
+    for (const auto& note : model.ship_response->notes()) notes.push_back("motions: " + note);
+  notes.push_back(std::string(kLimits) + (model.ship_response && model.ship_response->has_motions()
+                                              ? "; heave and pitch are linear (strip theory, superposed per component)"
+                                              : "; heave and pitch are held in this run"));
   j["notes"] = notes;
   j["warnings"] = model.warnings;
   return j.dump(2);
