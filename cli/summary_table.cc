@@ -47,6 +47,36 @@ void render_factors(const nlohmann::ordered_json& summary, std::ostringstream& o
   }
 }
 
+void render_motions(const nlohmann::ordered_json& summary, std::ostringstream& out) {
+  if (!summary.contains("motions") || !summary["motions"].contains("table7")) return;
+  const auto& m = summary["motions"];
+  out << "\nmotions (" << m["mode"].get<std::string>() << "; Table 7 layout)\n";
+  out << pad("", 22) << pad("mean", 14) << pad("std", 14) << "p2p\n";
+  for (const char* key : {"pitch_deg", "heave_m"})
+    out << pad(key, 22) << pad(number(m["table7"][key]["mean"]), 14) << pad(number(m["table7"][key]["std"]), 14)
+        << number(m["table7"][key]["p2p"]) << "\n";
+  const auto& added = m["added_resistance"];
+  out << pad("added resistance", 22) << number(added["mean_N"]) << " N";
+  if (added.contains("over_towed_resistance")) out << " (" << number(100 * double(added["over_towed_resistance"])) << " % of towed)";
+  out << "\n";
+  if (m.contains("rao")) {
+    out << "RAO at omega_e " << number(m["rao"]["omega_e_radps"]) << " rad/s   from series (amp, phase deg)   frequency domain\n";
+    for (const char* key : {"heave_over_zeta", "pitch_over_k_zeta"}) {
+      const auto& r = m["rao"][key];
+      out << "  " << pad(key, 20) << pad(number(r["from_series"]["amplitude"]) + ", " + number(r["from_series"]["phase_deg"]), 32)
+          << number(r["frequency_domain"]["amplitude"]) << ", " << number(r["frequency_domain"]["phase_deg"]) << "\n";
+    }
+  }
+  if (m.contains("spectra")) {
+    out << "Welch PSD            peak omega rad/s   m0\n";
+    for (auto it = m["spectra"].begin(); it != m["spectra"].end(); ++it) {
+      if (!it->is_object() || !it->contains("m0")) continue;
+      out << "  " << pad(it.key(), 20) << pad(it->contains("peak_omega_radps") ? number((*it)["peak_omega_radps"]) : "-", 19)
+          << number((*it)["m0"]) << "\n";
+    }
+  }
+}
+
 }  // namespace
 
 std::string render_summary_table(const std::string& summary_json) {
@@ -59,6 +89,7 @@ std::string render_summary_table(const std::string& summary_json) {
       << number(numerics["analysis_start_s"]) << " - " << number(numerics["analysis_end_s"]) << " s\n\n";
   render_channels(summary["channels"], out);
   render_factors(summary, out);
+  render_motions(summary, out);
   if (!summary["events"].empty()) {
     out << "\nevents\n";
     for (const auto& e : summary["events"])
