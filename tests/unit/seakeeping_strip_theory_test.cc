@@ -209,6 +209,53 @@ TEST(StripTheory, CloseFitAndLewisAgreeOnTheWigley) {
   }
 }
 
+// A box barge ends in a transom: the aft cut finds it (area B·T), and with
+// speed the heave damping gains STF's transom term U·a33ᴬ (at the same ωe),
+// a33ᴬ computed here by close-fit on the transom's own contour.
+TEST(StripTheory, BoxBargeTransomIsDetectedAndAddsItsDampingTerm) {
+  const double L = 50, B = 10, T = 4, D = 8;
+  const TriangleMesh keel = box_mesh(L, B, D);
+  const WaterlinePlacement placement{L, {T, T}};
+  const TriangleMesh mesh = to_waterline_frame(keel, placement);
+  Result<HullSections> cut = cut_sections(mesh, {.stations = 24});
+  ASSERT_TRUE(cut.is_ok());
+  Result<std::optional<HullSection>> transom = transom_section(mesh, *cut, 0.0, L);
+  ASSERT_TRUE(transom.is_ok() && transom->has_value()) << "no transom found";
+  EXPECT_NEAR((*transom)->area_m2, B * T, 1e-6 * B * T);
+  StripSectionOptions so;
+  Result<StripSections> strips = build_strip_sections(*cut, so);
+  HullSections one;
+  one.sections.push_back(**transom);
+  Result<StripSections> aft = build_strip_sections(one, so);
+  ASSERT_TRUE(strips.is_ok() && aft.is_ok());
+  const double m = 1025 * L * B * T, U = 5.0, we = 1.0;
+  StripTheoryInput in;
+  in.sections = strips->sections;
+  in.transom = aft->sections.front();
+  in.centre_of_gravity_x_m = 0.5 * L;
+  in.mass_kg = m;
+  in.pitch_inertia_kgm2 = m * 0.0625 * L * L;
+  in.c33_npm = 1025 * kG * L * B;
+  in.c55_nm = 1025 * kG * B * L * L * L / 12;
+  in.speed_mps = U;
+  StripTheoryInput still = in;
+  still.speed_mps = 0;
+  Result<StripTheory> moving = StripTheory::create(in), fixed = StripTheory::create(still);
+  ASSERT_TRUE(moving.is_ok() && fixed.is_ok());
+  // ω with ω + ω²U/g = ωe (deep water, head seas).
+  const double w = (-1 + std::sqrt(1 + 4 * U * we / kG)) * kG / (2 * U);
+  Result<StripTheoryResponse> a = moving->solve(w), b = fixed->solve(we);
+  ASSERT_TRUE(a.is_ok() && b.is_ok());
+  EXPECT_NEAR(a->encounter_frequency_radps, we, 1e-9);
+  Result<FrankCloseFit> fit = FrankCloseFit::create(resampled_contour(**transom, so.panels), {});
+  ASSERT_TRUE(fit.is_ok());
+  Result<SectionHeaveCoefficients> c = fit->heave(we);
+  ASSERT_TRUE(c.is_ok());
+  EXPECT_NEAR(a->damping(0, 0) - b->damping(0, 0), U * c->added_mass_kgpm, 1e-6 * U * c->added_mass_kgpm);
+  EXPECT_NEAR(a->added_mass(0, 0) - b->added_mass(0, 0), -U / (we * we) * c->damping_kgpms,
+              1e-6 * std::abs(b->added_mass(0, 0)));
+}
+
 TEST(StripTheory, FroudeKrylovIntegralOfAPolygonIsExact) {
   // Rectangle B × T: ∮e^{kz}n_z ds = −B e^{−kT} (bottom only; the sides have n_z = 0).
   SectionContour box{{{0, -2}, {3, -2}, {3, 0}}};
