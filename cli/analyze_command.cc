@@ -5,13 +5,22 @@
 //   seaprop analyze out/case3 --channels thrust,torque --harmonics 3 --psd
 //   seaprop analyze out/case3 --savgol-te --channels thrust      # Te/20 window
 //   seaprop analyze --gci 0.1708,0.1743,0.18257 --ratio 1.41421356
+//   seaprop analyze 42 --channels thrust --psd --out psd/     # stored run 42 on the server
+//
+// A numeric argument that is not a directory names a stored run: its series
+// and summary come from the server (as `seaprop series` and `seaprop show`
+// fetch them) and the output is the same as for a run directory.
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli/command_registry.h"
+#if defined(SEAPROP_WITH_CLIENT)
+#include "cli/remote_common.h"
+#endif
 #include "engine/analysis/harmonic_series.h"
 #include "engine/analysis/harmonics.h"
 #include "engine/analysis/savitzky_golay.h"
@@ -38,6 +47,17 @@ struct AnalyzeOptions {
   bool savgol_te = false;
   std::vector<double> gci;
   double ratio = 0;
+  std::string out_dir;  // where PSD and smoothed CSVs go; default the run directory (or "." for a stored run)
+#if defined(SEAPROP_WITH_CLIENT)
+  RemoteOptions remote;
+#endif
+};
+
+// A run's samples and summary, from a directory or from the server.
+struct LoadedRun {
+  Series series;
+  ordered_json summary;  // discarded (is_discarded()) when there is none
+  std::string files_dir;
 };
 
 std::string read_file(const std::string& path) {
@@ -124,15 +144,7 @@ ordered_json analyze_channel(const Series& s, std::size_t c, std::size_t first, 
   return j;
 }
 
-int analyze(const AnalyzeOptions& o) {
-  if (!o.gci.empty()) {
-    if (o.gci.size() != 3 || !(o.ratio > 1)) {
-      std::cerr << "seaprop analyze: --gci takes fine,medium,coarse and --ratio r > 1\n";
-      return kExitUsage;
-    }
-    std::cout << analyze_gci(o).dump(2) << "\n";
-    return kExitOk;
-  }
+int load_run_directory(const AnalyzeOptions& o, LoadedRun* run) {
   const std::string csv = read_file(o.run_dir + "/series.csv");
   if (csv.empty()) {
     std::cerr << "seaprop analyze: cannot read " << o.run_dir << "/series.csv\n";
@@ -143,23 +155,83 @@ int analyze(const AnalyzeOptions& o) {
     std::cerr << "seaprop analyze: " << series.status().message() << "\n";
     return kExitFailure;
   }
-  const auto summary = ordered_json::parse(read_file(o.run_dir + "/summary.json"), nullptr, false);
+  run->series = std::move(*series);
+  run->summary = ordered_json::parse(read_file(o.run_dir + "/summary.json"), nullptr, false);
+  run->files_dir = o.out_dir.empty() ? o.run_dir : o.out_dir;
+  return kExitOk;
+}
+
+bool names_stored_run(const std::string& arg) {
+  return !arg.empty() && arg.find_first_not_of("0123456789") == std::string::npos && !std::filesystem::is_directory(arg);
+}
+
+#if defined(SEAPROP_WITH_CLIENT)
+// Every stored sample (no decimation) and the summary of run `id`.
+int load_stored_run(const AnalyzeOptions& o, LoadedRun* run) {
+  auto client = connect(o.remote);
+  if (!client) return exit_code();
+  v1::GetSeriesRequest request;
+  request.set_run_id(std::stoll(o.run_dir));
+  v1::GetSeriesResponse response;
+  if (auto status = client->get_series_all(request, &response); !status.ok()) {
+    report_failure("analyze", status);
+    return exit_code();
+  }
+  for (const auto& c : response.channels()) run->series.channels.push_back({c.name(), c.unit(), c.description()});
+  run->series.times_s.assign(response.times_s().begin(), response.times_s().end());
+  run->series.values.assign(response.values().begin(), response.values().end());
+  v1::GetSummaryResponse summary;
+  if (auto status = client->get_summary(request.run_id(), &summary); !status.ok()) {
+    report_failure("analyze", status);
+    return exit_code();
+  }
+  run->summary = ordered_json::parse(summary.summary_json(), nullptr, false);
+  run->files_dir = o.out_dir.empty() ? "." : o.out_dir;
+  return kExitOk;
+}
+#endif
+
+int analyze(const AnalyzeOptions& o) {
+  if (!o.gci.empty()) {
+    if (o.gci.size() != 3 || !(o.ratio > 1)) {
+      std::cerr << "seaprop analyze: --gci takes fine,medium,coarse and --ratio r > 1\n";
+      return kExitUsage;
+    }
+    std::cout << analyze_gci(o).dump(2) << "\n";
+    return kExitOk;
+  }
+  LoadedRun run;
+  int loaded = kExitOk;
+  if (names_stored_run(o.run_dir)) {
+#if defined(SEAPROP_WITH_CLIENT)
+    loaded = load_stored_run(o, &run);
+#else
+    std::cerr << "seaprop analyze: " << o.run_dir << " is not a directory (this build has no server client)\n";
+    loaded = kExitUsage;
+#endif
+  } else {
+    loaded = load_run_directory(o, &run);
+  }
+  if (loaded != kExitOk) return loaded;
+  if (!run.files_dir.empty()) std::filesystem::create_directories(run.files_dir);
+  const Series& series = run.series;
+  const auto& summary = run.summary;
   double omega = o.omega_radps, from = o.from_s;
-  if (!summary.is_discarded()) {
+  if (!summary.is_discarded() && summary.is_object()) {
     if (omega <= 0 && summary["environment"].contains("omega_e_radps")) omega = summary["environment"]["omega_e_radps"];
     if (from < 0) from = summary["numerics"]["analysis_start_s"];
   }
-  const std::size_t first = series->first_row_at(std::max(from, 0.0) - 1e-9);
-  ordered_json out = {{"run_dir", o.run_dir}, {"window_start_s", first < series->rows() ? series->times_s[first] : 0.0}};
+  const std::size_t first = series.first_row_at(std::max(from, 0.0) - 1e-9);
+  ordered_json out = {{"run_dir", o.run_dir}, {"window_start_s", first < series.rows() ? series.times_s[first] : 0.0}};
   std::vector<std::string> names = o.channels;
   if (names.empty()) names = {"thrust", "torque", "power"};
   for (const auto& name : names) {
-    auto c = series->channel_index(name);
+    auto c = series.channel_index(name);
     if (!c) {
-      std::cerr << "seaprop analyze: no channel '" << name << "' in series.csv\n";
+      std::cerr << "seaprop analyze: no channel '" << name << "' in the series\n";
       return kExitUsage;
     }
-    out["channels"][name] = analyze_channel(*series, *c, first, omega, o, o.run_dir);
+    out["channels"][name] = analyze_channel(series, *c, first, omega, o, run.files_dir);
   }
   std::cout << out.dump(2) << "\n";
   return kExitOk;
@@ -169,7 +241,11 @@ const bool registered = CommandRegistry::add("analyze", [](CLI::App& app) {
   auto o = std::make_shared<AnalyzeOptions>();
   auto* cmd = app.add_subcommand("analyze", "Statistics, harmonics, Welch PSD, Savitzky-Golay and zero crossings of a run "
                                             "directory; or GCI of three solutions");
-  cmd->add_option("dir", o->run_dir, "run directory holding series.csv (and summary.json)");
+  cmd->add_option("dir", o->run_dir, "run directory holding series.csv (and summary.json), or a stored run's id");
+  cmd->add_option("--out", o->out_dir, "directory for the PSD and smoothed CSVs (default: the run directory; . for a stored run)");
+#if defined(SEAPROP_WITH_CLIENT)
+  add_remote_options(*cmd, o->remote, false);
+#endif
   cmd->add_option("--channels", o->channels, "channels to analyse (default thrust,torque,power)")->delimiter(',');
   cmd->add_option("--omega", o->omega_radps, "fundamental for the harmonics, rad/s (default: encounter frequency)");
   cmd->add_option("--harmonics", o->harmonics, "number of harmonics")->capture_default_str();

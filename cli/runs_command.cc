@@ -104,6 +104,30 @@ void print_metric_table(const v1::MetricTable& table) {
 
 namespace {
 
+std::string cell(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return text;
+}
+
+// The verification block of a study over a discretisation parameter
+// (server/service/study_verification.h): one line per key output.
+void print_study_verification(const v1::GetStudyResponse& study) {
+  if (study.verification().empty()) return;
+  std::cout << "\nverification (thesis Eqs. 51-56; three finest runs, fine/medium/coarse)\n"
+            << "metric\tfine\tmedium\tcoarse\tr\tR\ttype\tp\textrapolated\tGCI_fine\tU_range(Eq.56)\n";
+  for (const auto& v : study.verification()) {
+    std::cout << v.metric() << "\t" << cell(v.fine()) << "\t" << cell(v.medium()) << "\t" << cell(v.coarse()) << "\t"
+              << cell(v.refinement_ratio()) << "\t" << cell(v.convergence_ratio()) << "\t"
+              << (v.convergence_type().empty() ? "-" : v.convergence_type()) << "\t"
+              << (v.has_observed_order() ? cell(v.observed_order()) : "-") << "\t"
+              << (v.has_extrapolated() ? cell(v.extrapolated()) : "-") << "\t"
+              << (v.has_gci_fine() ? cell(100 * v.gci_fine()) + " %" : "-") << "\t" << cell(v.range_uncertainty());
+    if (!v.note().empty()) std::cout << "\t(" << v.note() << ")";
+    std::cout << "\n";
+  }
+}
+
 void add_runs_commands(CLI::App& app) {
   auto args = std::make_shared<RunsArgs>();
   auto* runs = app.add_subcommand("runs", "list runs, newest first, with filters");
@@ -135,7 +159,8 @@ void add_runs_commands(CLI::App& app) {
       if (auto s = client->get_study(compare_args->study_id, &study); !s.ok()) return report_failure("compare", s);
       if (compare_args->remote.json) return void(std::cout << to_json(study) << "\n");
       std::cerr << "study " << study.study().id() << " " << study.study().field_path() << "\n";
-      return print_metric_table(study.table());
+      print_metric_table(study.table());
+      return print_study_verification(study);
     }
     if (compare_args->run_ids.empty()) {
       std::cerr << "seaprop compare: give run ids or --study\n";

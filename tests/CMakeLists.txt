@@ -19,6 +19,8 @@ endfunction()
 
 seaprop_add_tests(unit unit seaprop_engine)
 seaprop_add_tests(validation validation seaprop_engine)
+# The report test writes the report's files as `seaprop report` does.
+target_sources(validation_report_test PRIVATE ${CMAKE_SOURCE_DIR}/cli/report_files.cc ${CMAKE_SOURCE_DIR}/cli/plot_svg.cc)
 if(SEAPROP_BUILD_SERVICE)
   seaprop_add_tests(unit/server unit seaprop_server_lib)
 endif()

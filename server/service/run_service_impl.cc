@@ -3,6 +3,7 @@
 #include "server/service/case_service_impl.h"
 #include "server/service/proto_convert.h"
 #include "server/service/run_submission.h"
+#include "server/service/study_verification.h"
 #include "server/storage/case_store.h"
 #include "server/storage/run_store.h"
 
@@ -244,10 +245,12 @@ grpc::Status RunServiceImpl::GetStudy(grpc::ServerContext* ctx, const v1::GetStu
                                       v1::GetStudyResponse* resp) {
   if (auto a = check_role(ctx, *state_.db, {Role::kUser}); !a.ok()) return a;
   std::vector<TableInput> rows;
+  std::string field_path;
   Status s = state_.db->read([&](Connection& c) {
     auto study = load_study(c, req->study_id());
     if (!study.is_ok()) return study.status();
     to_proto(*study, resp->mutable_study());
+    field_path = study->field_path;
     for (size_t i = 0; i < study->run_ids.size(); ++i) {
       auto run = load_run(c, study->run_ids[i]);
       if (!run.is_ok()) return run.status();
@@ -260,6 +263,9 @@ grpc::Status RunServiceImpl::GetStudy(grpc::ServerContext* ctx, const v1::GetStu
   });
   if (!s.is_ok()) return to_grpc(s);
   build_metric_table(rows, state_.config.limits.table_metrics, resp->mutable_table());
+  std::vector<StudyRunOutcome> outcomes;
+  for (const auto& r : rows) outcomes.push_back({r.run_id, r.label, r.state == RunState::kSucceeded, r.summary_json});
+  for (auto& v : study_verification(field_path, outcomes)) *resp->add_verification() = std::move(v);
   return grpc::Status::OK;
 }
 

@@ -3,6 +3,10 @@
 // row per swept value.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "engine/analysis/verification.h"
 #include "tests/integration/service_harness.h"
 
 namespace seaprop::testing {
@@ -45,6 +49,92 @@ TEST(Study, WaveSweepGivesThreeRunsAndATableRowPerValue) {
   ASSERT_EQ(service.run_cli({"plot", "--study", std::to_string(study_id), "--metric",
                              study.table().metric_names(0), "-o", svg}, &out, &err), 0) << err;
   EXPECT_EQ(read_file(svg).rfind("<?xml", 0), 0u);
+}
+
+// A study over a discretisation parameter (issue 5 item 3): three blade
+// angle increments (4°, 2°, 1°, refinement ratio 2) give the verification
+// quantities of the key outputs, equal to engine/analysis/verification.h
+// applied to the three runs' summaries.
+TEST(Study, AngleIncrementStudyReportsTheVerificationOfItsKeyOutputs) {
+  ServiceHarness service;
+  const std::int64_t case_id = service.create_case(source_path("examples/dtc_calm.yaml"));
+  service.start_worker("w");
+  std::string out, err;
+  ASSERT_EQ(service.run_cli({"study", std::to_string(case_id), "--model", "blade", "--sweep",
+                             "numerics.angle_increment_deg=4,2,1", "--set", "numerics.duration_s=3", "--set",
+                             "numerics.analysis_start_s=1"},
+                            &out, &err),
+            0)
+      << err;
+  v1::ListRunsRequest list;
+  list.set_case_id(case_id);
+  v1::ListRunsResponse runs;
+  ASSERT_TRUE(service.client().list_runs(list, &runs).ok());
+  ASSERT_EQ(runs.runs_size(), 3);
+  const std::int64_t study_id = runs.runs(0).study_id();
+  for (const auto& run : runs.runs())
+    ASSERT_EQ(service.wait_final(run.id(), std::chrono::seconds(120)).state(), v1::SUCCEEDED);
+
+  v1::GetStudyResponse study;
+  ASSERT_TRUE(service.client().get_study(study_id, &study).ok());
+  ASSERT_EQ(study.verification_size(), 4);  // mean thrust, torque, KT, KQ
+  // The summaries of the runs at 1° (fine), 2° (medium) and 4° (coarse).
+  std::map<std::string, nlohmann::json> by_value;
+  for (int i = 0; i < study.study().values_size(); ++i) {
+    v1::GetSummaryResponse summary;
+    ASSERT_TRUE(service.client().get_summary(study.study().run_ids(i), &summary).ok());
+    by_value[study.study().values(i)] = nlohmann::json::parse(summary.summary_json());
+  }
+  for (const auto& v : study.verification()) {
+    SCOPED_TRACE(v.metric());
+    const std::string channel = v.metric().substr(9, v.metric().size() - 9 - 5);  // channels.<name>.mean
+    const double s1 = by_value["1"]["channels"][channel]["mean"], s2 = by_value["2"]["channels"][channel]["mean"],
+                 s3 = by_value["4"]["channels"][channel]["mean"];
+    ASSERT_EQ(v.values_size(), 3);
+    EXPECT_EQ(v.values(0), "1");
+    EXPECT_EQ(v.values(2), "4");
+    EXPECT_EQ(v.fine(), s1);
+    EXPECT_EQ(v.medium(), s2);
+    EXPECT_EQ(v.coarse(), s3);
+    EXPECT_DOUBLE_EQ(v.refinement_ratio(), 2.0);
+    auto expected = grid_convergence({s1, s2, s3, 2.0});
+    ASSERT_TRUE(expected.is_ok()) << expected.status().message();
+    EXPECT_EQ(v.convergence_type(), convergence_type_name(expected->type));
+    EXPECT_DOUBLE_EQ(v.range_uncertainty(), range_uncertainty({s1, s2, s3}));
+    EXPECT_EQ(v.has_observed_order(), expected->richardson.has_value());
+    if (expected->richardson) {
+      EXPECT_DOUBLE_EQ(v.observed_order(), expected->richardson->observed_order);
+      EXPECT_DOUBLE_EQ(v.extrapolated(), expected->richardson->extrapolated);
+      EXPECT_DOUBLE_EQ(v.gci_fine(), expected->richardson->gci21);
+    }
+  }
+  // The CLI's study view prints the block.
+  ASSERT_EQ(service.run_cli({"compare", "--study", std::to_string(study_id)}, &out, &err), 0) << err;
+  EXPECT_NE(out.find("verification"), std::string::npos) << out;
+  EXPECT_NE(out.find("channels.KT.mean"), std::string::npos) << out;
+}
+
+// A study over a physical parameter (λ/Lpp) has no verification block.
+TEST(Study, NonDiscretisationSweepHasNoVerification) {
+  ServiceHarness service;
+  const std::int64_t case_id = service.create_case(source_path("examples/dtc_calm.yaml"));
+  service.start_worker("w");
+  std::string out, err;
+  ASSERT_EQ(service.run_cli({"study", std::to_string(case_id), "--sweep", "operation.froude_number=0.13,0.139,0.15",
+                             "--set", "numerics.duration_s=3", "--set", "numerics.analysis_start_s=1"},
+                            &out, &err),
+            0)
+      << err;
+  v1::ListRunsRequest list;
+  list.set_case_id(case_id);
+  v1::ListRunsResponse runs;
+  ASSERT_TRUE(service.client().list_runs(list, &runs).ok());
+  ASSERT_EQ(runs.runs_size(), 3);
+  for (const auto& run : runs.runs())
+    ASSERT_EQ(service.wait_final(run.id(), std::chrono::seconds(120)).state(), v1::SUCCEEDED);
+  v1::GetStudyResponse study;
+  ASSERT_TRUE(service.client().get_study(runs.runs(0).study_id(), &study).ok());
+  EXPECT_EQ(study.verification_size(), 0);
 }
 
 }  // namespace

@@ -1,0 +1,92 @@
+// `seaprop report`: the validation report of issue 5 (docs/validation/) from
+// fresh in-process runs of every case in THESIS_CASES.md with both
+// propeller models.
+//
+//   seaprop report                      # writes docs/validation/README.md + SVGs
+//   seaprop report --out /tmp/v --check # exit 1 if a stated tolerance is exceeded
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "cli/command_registry.h"
+#include "cli/report_files.h"
+#include "engine/report/validation_report.h"
+
+namespace seaprop::cli {
+namespace {
+
+struct ReportArgs {
+  std::string out_dir = "docs/validation";
+  std::string examples_dir = "examples";
+  int threads = 0;
+  bool check = false;
+};
+
+// First line of a shell command's output ("" when it fails).
+std::string first_line_of(const std::string& command) {
+  std::unique_ptr<FILE, int (*)(FILE*)> pipe(popen(command.c_str(), "r"), pclose);
+  if (!pipe) return "";
+  char buffer[256];
+  std::string line = fgets(buffer, sizeof buffer, pipe.get()) ? buffer : "";
+  while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
+  return line;
+}
+
+// The commit of the repository holding the examples, and whether the
+// tracked sources that make the runs (engine, examples, proto) differ from it.
+std::string describe_commit(const std::string& examples_dir) {
+  const std::string git = "git -C '" + examples_dir + "' ";
+  const std::string commit = first_line_of(git + "rev-parse --short=12 HEAD 2>/dev/null");
+  if (commit.empty()) return "unknown (not a git checkout)";
+  const bool modified =
+      !first_line_of(git + "status --porcelain --untracked-files=no -- :/engine :/examples :/proto 2>/dev/null").empty();
+  return commit + (modified ? " + uncommitted changes in engine/, examples/ or proto/" : "");
+}
+
+int run_report(const ReportArgs& args) {
+  report::ReportOptions options;
+  options.examples_dir = args.examples_dir;
+  options.threads = args.threads;
+  options.command = "seaprop report";
+  if (args.out_dir != "docs/validation") options.command += " --out " + args.out_dir;
+  if (args.examples_dir != "examples") options.command += " --examples " + args.examples_dir;
+  if (args.check) options.command += " --check";
+  options.commit = describe_commit(args.examples_dir);
+  std::cerr << "seaprop report: running the validation cases...\n";
+  auto r = report::build_validation_report(options);
+  if (!r.is_ok()) {
+    std::cerr << "seaprop report: " << r.status().message() << "\n";
+    return r.status().code() == StatusCode::kInvalidArgument ? kExitInvalidCase : kExitFailure;
+  }
+  if (Status s = write_report_files(*r, args.out_dir); !s.is_ok()) {
+    std::cerr << "seaprop report: " << s.message() << "\n";
+    return kExitFailure;
+  }
+  for (const auto& [label, seconds] : r->run_times) std::fprintf(stderr, "  %-36s %7.2f s\n", label.c_str(), seconds);
+  int failed = 0, total = 0;
+  for (const auto& c : r->tolerance_checks()) {
+    ++total;
+    if (c.passed) continue;
+    ++failed;
+    std::cerr << "FAIL " << c.section << ": " << c.quantity << " (" << report::model_label(c.model) << ") = " << c.value
+              << ", reference " << c.reference << "\n";
+  }
+  std::cerr << "wrote " << args.out_dir << "/README.md and " << r->figures.size() << " SVG figures; " << r->runs
+            << " runs in " << r->run_seconds << " s; " << (total - failed) << " of " << total
+            << " toleranced checks pass\n";
+  return args.check && failed > 0 ? kExitFailure : kExitOk;
+}
+
+const bool registered = CommandRegistry::add("report", [](CLI::App& app) {
+  auto args = std::make_shared<ReportArgs>();
+  auto* cmd = app.add_subcommand("report", "Validation report: run every thesis case with both propeller models and "
+                                           "write Markdown + SVG (docs/validation/)");
+  cmd->add_option("--out", args->out_dir, "output directory")->capture_default_str();
+  cmd->add_option("--examples", args->examples_dir, "directory of the example case files")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "parallel runs (default: the number of cores)");
+  cmd->add_flag("--check", args->check, "exit 1 when a tolerance stated in the report is exceeded");
+  cmd->callback([args] { set_exit_code(run_report(*args)); });
+});
+
+}  // namespace
+}  // namespace seaprop::cli
