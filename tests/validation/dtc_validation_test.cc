@@ -65,7 +65,7 @@ TEST(DtcValidation, WakeScalingAlternativeIsReported) {
 // its Figures 41-42 (THESIS_CASES.md B2-B4): printed here, compared in the
 // blade-resolved validation report; asserted only for physical sense.
 TEST(DtcValidation, RegularWaveCasesArePrintedWithTheirFirstHarmonics) {
-  std::printf("\nDTC regular head waves, AD model, surge fixed\n");
+  std::printf("\nDTC regular head waves, AD model, surge fixed, heave and pitch by strip theory (close-fit, STL)\n");
   std::printf("  %-6s %-8s %-8s %-10s %-10s %-12s %-12s\n", "case", "lam/Lpp", "H, m", "mean KT", "mean KQ", "KT 1st harm", "KQ 1st harm");
   double previous_harmonic = 0;
   for (int c = 1; c <= 3; ++c) {
@@ -75,6 +75,20 @@ TEST(DtcValidation, RegularWaveCasesArePrintedWithTheirFirstHarmonics) {
     std::printf("  %-6d %-8.3f %-8.3f %-10.4f %-10.5f %-12.4f %-12.5f\n", c, double(s["environment"]["wavelength_over_lpp"]),
                 double(s["environment"]["height_m"]), double(kt["mean"]), double(kq["mean"]),
                 double(kt["first_harmonic"]["amplitude"]), double(kq["first_harmonic"]["amplitude"]));
+    const auto& rao = s["motions"]["rao"];
+    std::printf("         heave/zeta %.4f (%.1f deg; frequency domain %.4f, %.1f deg), pitch/(k zeta) %.4f (%.1f deg; "
+                "%.4f, %.1f deg), R_aw %.3f N\n",
+                double(rao["heave_over_zeta"]["from_series"]["amplitude"]), double(rao["heave_over_zeta"]["from_series"]["phase_deg"]),
+                double(rao["heave_over_zeta"]["frequency_domain"]["amplitude"]),
+                double(rao["heave_over_zeta"]["frequency_domain"]["phase_deg"]),
+                double(rao["pitch_over_k_zeta"]["from_series"]["amplitude"]),
+                double(rao["pitch_over_k_zeta"]["from_series"]["phase_deg"]),
+                double(rao["pitch_over_k_zeta"]["frequency_domain"]["amplitude"]),
+                double(rao["pitch_over_k_zeta"]["frequency_domain"]["phase_deg"]),
+                double(s["motions"]["added_resistance"]["mean_N"]));
+    // The superposed motions reproduce the model's RAO in the time series.
+    EXPECT_NEAR(double(rao["heave_over_zeta"]["from_series"]["amplitude"]),
+                double(rao["heave_over_zeta"]["frequency_domain"]["amplitude"]), 1e-6);
     // Linear inflow fluctuation around a quasi-steady propeller: the mean
     // stays near the calm value and the harmonic grows with wave height.
     EXPECT_NEAR(double(kt["mean"]) / 0.2903, 1.0, 0.02);
@@ -83,7 +97,7 @@ TEST(DtcValidation, RegularWaveCasesArePrintedWithTheirFirstHarmonics) {
   }
   std::printf(
       "  thesis (Figures 41-42): mean KT CSM 0.30-0.32, AD 0.29-0.30, experiment 0.27 -> 0.35; KT first harmonic\n"
-      "  0.004-0.042. The engine holds heave and pitch and has no hull shielding of the orbital velocity, so its\n"
+      "  0.004-0.042. The engine's strip-theory motions are small in these short waves and it has no hull shielding of the orbital velocity, so its\n"
       "  short-wave harmonics are larger than the CFD's; its mean stays at the calm value (no speed loss, surge fixed).\n");
 }
 
