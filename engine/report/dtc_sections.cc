@@ -17,26 +17,18 @@ const double kNaN = kNoValue;
 constexpr double kExperimentMeanKt[kWaveCases] = {0.27, kNoValue, 0.35};
 constexpr double kExperimentMeanKq[kWaveCases] = {0.044, kNoValue, 0.055};
 
-void add_motion_rows(const DtcRuns& runs, const ModelPair& pair, ReportTable& table, bool calm) {
+// Wave-frequency motions only: the engine's motions are linear about the
+// calm-water position, so there is no mean sinkage or trim to compare (the
+// calm section says so instead of printing a row of zeros).
+void add_motion_rows(const ModelPair& pair, ReportTable& table) {
   const json& s = pair.ad->summary;
-  if (auto heave = present_channel(s, {"heave", "heave_m"})) {
-    if (calm)
-      table.rows.push_back(make_row("sinkage (mean heave), m", Reference::value(-0.0029, "experiment, thesis Table 11"),
-                                    pair, stat_of(*heave, "mean")));
-    else
-      table.rows.push_back(make_row("heave first harmonic, m", {}, pair, harmonic_of(*heave)));
-  }
+  if (auto heave = present_channel(s, {"heave", "heave_m"}))
+    table.rows.push_back(make_row("heave first harmonic, m", {}, pair, harmonic_of(*heave)));
   if (auto pitch = present_channel(s, {"pitch", "pitch_rad"})) {
     const double deg = to_degrees(s, *pitch);
-    if (calm)
-      table.rows.push_back(make_row("trim (mean pitch), deg (sign as the engine's channel)",
-                                    Reference::value(-0.019, "experiment, thesis Table 11 (+ bow up)"), pair,
-                                    stat_of(*pitch, "mean", deg)));
-    else
-      table.rows.push_back(make_row("pitch first harmonic, deg", {}, pair,
-                                    [=](const CaseRunResult& r) { return deg * first_harmonic(r.summary, *pitch); }));
+    table.rows.push_back(make_row("pitch first harmonic, deg", {}, pair,
+                                  [=](const CaseRunResult& r) { return deg * first_harmonic(r.summary, *pitch); }));
   }
-  (void)runs;
 }
 
 double blade_rate_radps(const DtcRuns& runs) { return kTwoPi * runs.blades * runs.rps; }
@@ -84,7 +76,7 @@ ReportTable wave_table(const DtcRuns& runs, int c, Surge surge) {
                             relative_amplitude("thrust", blade_rate_radps(runs))));
   t.rows.push_back(make_row("torque amplitude at shaft rate n / mean torque", {}, p,
                             relative_amplitude("torque", kTwoPi * runs.rps)));
-  add_motion_rows(runs, p, t, false);
+  add_motion_rows(p, t);
   return t;
 }
 
@@ -194,8 +186,10 @@ ReportSection dtc_calm_section(const DtcRuns& runs) {
   t.rows.push_back(make_row("resistance with propeller, N", Reference::value(14.043, "thesis AD fine, Table 11"), p,
                             factor("resistance_with_propeller_N")));
   t.rows.push_back(make_row("ηR (thrust identity)", {}, p, factor("etaR")));
-  add_motion_rows(runs, p, t, true);
   s.tables.push_back(std::move(t));
+  s.notes.push_back(
+      "Sinkage −0.0029 m and trim −0.019° (+ bow up) measured (Table 11) are not compared: the engine has no "
+      "steady squat model; its heave and pitch are linear wave responses about the calm-water position.");
   s.notes.push_back(
       "KQ from Table 11's torque is 0.0455; THESIS_CASES.md notes the thesis's quoted calm KQ of 0.032 does not match "
       "its own Table 11.");

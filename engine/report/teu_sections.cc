@@ -9,17 +9,6 @@ RunValue factor(const char* block, const char* key, double scale = 1.0) {
 
 RunValue rpm() { return stat_of("n", "mean", 60.0); }
 
-void add_motion_means(const ModelPair& p, ReportTable& t) {
-  const json& s = p.ad->summary;
-  if (auto heave = present_channel(s, {"heave", "heave_m"}))
-    t.rows.push_back(make_row("sinkage (mean heave), m", Reference::value(-0.251, "thesis AD CFD, Table 4"), p,
-                              stat_of(*heave, "mean")));
-  if (auto pitch = present_channel(s, {"pitch", "pitch_rad"}))
-    t.rows.push_back(make_row("mean pitch, deg (sign as the engine's channel)",
-                              Reference::value(0.391, "thesis AD CFD, Table 4"), p,
-                              stat_of(*pitch, "mean", to_degrees(s, *pitch))));
-}
-
 ReportSection trial_section(const TeuRuns& runs) {
   ReportSection s{"teu-trial", "14 000 TEU sea trial, 21.908 kn, calm water (thesis Tables 3-4)",
                   "Inputs: examples/teu14000_sea_trial.yaml (parametric particulars, Holtrop & Mennen, Wageningen B5-43 "
@@ -39,7 +28,6 @@ ReportSection trial_section(const TeuRuns& runs) {
                             }));
   a.rows.push_back(make_row("air resistance, kN", Reference::value(165.5, "thesis, Section 5.3"), sp,
                             stat_of("resistance_air", "mean", 1e-3)));
-  add_motion_means(sp, a);
   const ModelPair& fixed = runs.trial_87_rpm;
   ReportTable b{"at the measured 87 rpm (the thesis's way)", {}};
   b.rows.push_back(make_row("delivered power PD, kW", Reference::value(38200, "measured shaft power, Table 4"), fixed,
@@ -49,6 +37,9 @@ ReportSection trial_section(const TeuRuns& runs) {
   b.rows.push_back(make_row("thrust T, kN", Reference::value(2979.09, "thesis AD CFD, Table 4"), fixed,
                             stat_of("thrust", "mean", 1e-3)));
   s.tables = {std::move(a), std::move(b)};
+  s.notes.push_back(
+      "The thesis's CFD sinkage −0.251 m and pitch +0.391° (Table 4) are not compared: the engine has no steady squat "
+      "model; its heave and pitch are linear wave responses about the calm-water position.");
   s.notes.push_back("THESIS_CASES.md C: the full-scale open-water data are not mutually consistent; the B5-43 through "
                     "the Table 2 point is overloaded at the measured 87 rpm, so PD at 87 rpm is far above the trial.");
   return s;

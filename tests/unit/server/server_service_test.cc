@@ -3,6 +3,9 @@
 #include <grpcpp/grpcpp.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include <thread>
 
 #include "engine/case/case_loader.h"
@@ -49,9 +52,24 @@ class Services : public ::testing::Test {
     EXPECT_TRUE(s.is_ok()) << s.message();
     return spec;
   }
+  // As `seaprop case create` does: a hull STL given by a local path is
+  // uploaded and the case refers to the artifact (the server refuses paths).
+  void upload_hull(v1::CaseSpec* spec) {
+    if (!spec->motions().geometry().has_stl() || spec->motions().geometry().stl().path().empty()) return;
+    v1::StlHull* stl = spec->mutable_motions()->mutable_geometry()->mutable_stl();
+    std::ifstream in(std::string(SEAPROP_SOURCE_DIR) + "/examples/" + stl->path(), std::ios::binary);
+    ASSERT_TRUE(in) << stl->path();
+    v1::UploadArtifactRequest upload;
+    upload.set_content(std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()));
+    v1::UploadArtifactResponse uploaded;
+    grpc::Status s = case_stub_->UploadArtifact(as(user_).get(), upload, &uploaded);
+    ASSERT_TRUE(s.ok()) << s.error_message();
+    stl->set_artifact_sha256(uploaded.sha256());
+  }
   int64_t create(const std::string& file) {
     v1::CreateCaseRequest req;
     *req.mutable_spec() = example(file);
+    upload_hull(req.mutable_spec());
     v1::Case out;
     grpc::Status s = case_stub_->CreateCase(as(user_).get(), req, &out);
     EXPECT_TRUE(s.ok()) << s.error_message();
