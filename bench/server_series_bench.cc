@@ -54,6 +54,11 @@ int main(int argc, char** argv) {
     }
     (void)db->write([&](Connection& c) { return append_samples(c, run, b).status(); });
   }
+  // A stored run as a user queries it after the fact: the WAL copied into the
+  // file (the server's background checkpointer does this within moments of
+  // the last commit; timing the query while it still copies 1 GB measures
+  // the disk, not GetSeries).
+  if (Status s = db->checkpoint_now(); !s.is_ok()) std::fprintf(stderr, "checkpoint: %s\n", s.message().c_str());
   std::printf("command: %s %lld %d %d %lld  (samples, max_points, page_size, reader mmap bytes)\n", argv[0],
               static_cast<long long>(total), points, o.page_size, static_cast<long long>(o.reader_mmap_bytes));
   for (const bool all_channels : {false, true}) {

@@ -169,6 +169,14 @@ Database::~Database() {
   if (checkpoint_thread_.joinable()) checkpoint_thread_.join();
 }
 
+Status Database::checkpoint_now() {
+  std::lock_guard checkpointing(checkpoint_mu_);  // not concurrently with checkpoint_loop
+  std::lock_guard writing(write_mu_);
+  const int rc = sqlite3_wal_checkpoint_v2(writer_->raw(), nullptr, SQLITE_CHECKPOINT_TRUNCATE, nullptr, nullptr);
+  if (rc != SQLITE_OK) return Status::internal(std::string("wal_checkpoint(TRUNCATE): ") + sqlite3_errstr(rc));
+  return Status::ok();
+}
+
 void Database::checkpoint_loop() {
   std::unique_lock lock(checkpoint_mu_);
   const auto period = std::chrono::milliseconds(options_.checkpoint_interval_ms);

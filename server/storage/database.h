@@ -120,6 +120,10 @@ class Database {
 
   const DatabaseOptions& options() const { return options_; }
 
+  // Copies the whole WAL into the file and truncates it, waiting for a
+  // background checkpoint in progress (benchmarks, maintenance).
+  Status checkpoint_now();
+
   ~Database();
 
  private:
