@@ -2,7 +2,7 @@
 // 100 frequencies, the budget being well under 2 s on one core in total.
 //
 // Sections are cut from data/geometry/DTC-scaled.stl.gz
-// (1:59.407, T = 0.244 m; as tests/unit/hull_data_geometry_test.cc) at 40
+// (1:59.407, T = 0.244 m; as tests/engine/hull/data_geometry_test.cc) at 40
 // cosine stations, each resampled to 30 panels equally spaced in arc length;
 // 100 frequencies ω = 1…10 rad/s (ω²B/2g up to ≈ 4.4, through the sections'
 // irregular frequencies). Prints the wall and CPU time of the best of three

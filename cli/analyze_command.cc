@@ -28,6 +28,7 @@
 #include "engine/analysis/welch_psd.h"
 #include "engine/analysis/zero_crossing.h"
 #include "engine/common/constants.h"
+#include "engine/common/file_reader.h"
 #include "engine/io/series_csv.h"
 
 namespace seaprop::cli {
@@ -59,13 +60,6 @@ struct LoadedRun {
   ordered_json summary;  // discarded (is_discarded()) when there is none
   std::string files_dir;
 };
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return in ? text.str() : std::string();
-}
 
 ordered_json analyze_gci(const AnalyzeOptions& o) {
   auto g = grid_convergence({o.gci[0], o.gci[1], o.gci[2], o.ratio});
@@ -145,18 +139,20 @@ ordered_json analyze_channel(const Series& s, std::size_t c, std::size_t first, 
 }
 
 int load_run_directory(const AnalyzeOptions& o, LoadedRun* run) {
-  const std::string csv = read_file(o.run_dir + "/series.csv");
-  if (csv.empty()) {
-    std::cerr << "seaprop analyze: cannot read " << o.run_dir << "/series.csv\n";
+  const Result<std::string> csv = read_file(o.run_dir + "/series.csv");
+  if (!csv.is_ok()) {
+    std::cerr << "seaprop analyze: " << csv.status().message() << "\n";
     return kExitNotFound;
   }
-  auto series = read_series_csv(csv);
+  auto series = read_series_csv(*csv);
   if (!series.is_ok()) {
     std::cerr << "seaprop analyze: " << series.status().message() << "\n";
     return kExitFailure;
   }
   run->series = std::move(*series);
-  run->summary = ordered_json::parse(read_file(o.run_dir + "/summary.json"), nullptr, false);
+  // A directory without summary.json is analysed from its series alone.
+  const Result<std::string> summary = read_file(o.run_dir + "/summary.json");
+  run->summary = ordered_json::parse(summary.is_ok() ? *summary : std::string(), nullptr, false);
   run->files_dir = o.out_dir.empty() ? o.run_dir : o.out_dir;
   return kExitOk;
 }

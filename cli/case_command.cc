@@ -8,6 +8,7 @@
 #include "cli/command_registry.h"
 #include "cli/remote_common.h"
 #include "engine/case/case_loader.h"
+#include "engine/common/file_reader.h"
 
 namespace seaprop::cli {
 namespace {
@@ -35,16 +36,14 @@ bool upload_hull_geometry(client::SeapropClient& client, const std::string& case
   if (stl->file_case() != v1::StlHull::kPath) return true;
   std::filesystem::path path(stl->path());
   if (path.is_relative()) path = std::filesystem::path(case_file).parent_path() / path;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    std::cerr << case_file << ": motions.geometry.stl.path: cannot read " << path.string() << "\n";
+  const Result<std::string> content = read_file(path.string());
+  if (!content.is_ok()) {
+    std::cerr << case_file << ": motions.geometry.stl.path: " << content.status().message() << "\n";
     set_exit_code(kExitInvalidCase);
     return false;
   }
-  std::ostringstream content;
-  content << in.rdbuf();
   v1::UploadArtifactResponse uploaded;
-  if (auto status = client.upload_artifact(content.str(), "model/stl", &uploaded); !status.ok()) {
+  if (auto status = client.upload_artifact(*content, "model/stl", &uploaded); !status.ok()) {
     report_failure("artifact upload of " + path.string(), status);
     return false;
   }

@@ -35,7 +35,7 @@ Status write_report_files(const report::ValidationReport& report, const std::str
   std::filesystem::create_directories(dir, ec);
   if (ec) return Status::internal(dir + ": cannot create: " + ec.message());
   for (const auto& figure : report.figures)
-    if (Status s = write_text(dir + "/" + figure.file, render_figure(figure)); !s.is_ok()) return s;
+    RETURN_IF_ERROR(write_text(dir + "/" + figure.file, render_figure(figure)));
   return write_text(dir + "/README.md", report::render_markdown(report));
 }
 

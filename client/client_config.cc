@@ -4,8 +4,8 @@
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "engine/common/file_reader.h"
 
 namespace seaprop::client {
 namespace {
@@ -32,11 +32,8 @@ struct FileSettings {
 };
 
 Result<std::string> read_token_file(const std::string& path, const std::string& config_path) {
-  std::ifstream in(path);
-  if (!in) return Status::not_found(config_path + ": token_file: cannot read \"" + path + "\"");
-  std::string token;
-  std::getline(in, token);
-  while (!token.empty() && (token.back() == '\r' || token.back() == ' ')) token.pop_back();
+  Result<std::string> token = read_first_line(path);
+  if (!token.is_ok()) return Status::not_found(config_path + ": token_file: " + token.status().message());
   return token;
 }
 
@@ -110,7 +107,17 @@ Result<ClientConfig> resolve_client_config(const ClientConfigFlags& flags, const
   config.tls = file.tls;
   config.ca_file = file.ca_file;
   if (config.server.empty()) return Status::invalid_argument("server: must be host:port, got an empty string");
+  RETURN_IF_ERROR(load_ca_pem(config, file_source + ": ca_file"));
   return config;
+}
+
+Status load_ca_pem(ClientConfig& config, const std::string& field) {
+  if (config.ca_file.empty()) return Status::ok();
+  Result<std::string> pem = read_file(config.ca_file, 1 << 20);
+  if (!pem.is_ok()) return Status::invalid_argument(field + ": " + pem.status().message());
+  if (pem->empty()) return Status::invalid_argument(field + ": " + config.ca_file + " is empty");
+  config.ca_pem = std::move(*pem);
+  return Status::ok();
 }
 
 }  // namespace seaprop::client

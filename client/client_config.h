@@ -27,6 +27,7 @@ struct ClientConfig {
   std::string token;          // empty: no Authorization metadata
   bool tls = false;
   std::string ca_file;        // PEM roots for TLS; empty = system roots
+  std::string ca_pem;         // ca_file's content (read by resolve_client_config)
   std::string server_source;  // "flag", "env", "config file <path>", "default"
   std::string token_source;
 };
@@ -43,7 +44,11 @@ EnvLookup process_env();
 
 // Resolves the settings. A missing default config file is fine; a config file
 // named explicitly but missing, or one that does not parse, is an error
-// naming the file and the key.
+// naming the file and the key; so is a ca_file that cannot be read.
 Result<ClientConfig> resolve_client_config(const ClientConfigFlags& flags, const EnvLookup& env);
+
+// Reads config.ca_file into config.ca_pem (nothing to do when it is empty);
+// the error names `field` (e.g. "ca_file") and the path.
+Status load_ca_pem(ClientConfig& config, const std::string& field);
 
 }  // namespace seaprop::client

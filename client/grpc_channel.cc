@@ -1,8 +1,6 @@
 #include "client/grpc_channel.h"
 
 #include <chrono>
-#include <fstream>
-#include <sstream>
 
 namespace seaprop::client {
 namespace {
@@ -41,12 +39,7 @@ std::shared_ptr<grpc::Channel> make_channel(const ClientConfig& config) {
   std::shared_ptr<grpc::ChannelCredentials> credentials;
   if (config.tls) {
     grpc::SslCredentialsOptions ssl;
-    if (!config.ca_file.empty()) {
-      std::ifstream in(config.ca_file);
-      std::stringstream pem;
-      pem << in.rdbuf();
-      ssl.pem_root_certs = pem.str();
-    }
+    ssl.pem_root_certs = config.ca_pem;  // empty: the system's roots
     credentials = grpc::SslCredentials(ssl);
   } else {
     credentials = grpc::InsecureChannelCredentials();

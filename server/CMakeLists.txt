@@ -15,14 +15,31 @@ add_custom_command(
   DEPENDS ${migration_files} ${CMAKE_CURRENT_SOURCE_DIR}/storage/embed_migrations.cmake
   COMMENT "embed migrations/*.sql")
 
-file(GLOB_RECURSE server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-list(REMOVE_ITEM server_sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
-add_library(seaprop_server_lib STATIC ${server_sources} ${embedded_migrations})
+add_library(seaprop_server_lib STATIC
+  auth/token_store.cc
+  config/server_config.cc
+  fanout/sample_fanout.cc
+  queue/job_queue.cc
+  queue/lease_reaper.cc
+  series/min_max_decimator.cc
+  series/series_query.cc
+  service/case_service_impl.cc
+  service/proto_convert.cc
+  service/run_service_impl.cc
+  service/run_streaming.cc
+  service/run_submission.cc
+  service/server_state.cc
+  service/study_verification.cc
+  service/worker_service_impl.cc
+  storage/case_store.cc
+  storage/database.cc
+  storage/migrations.cc
+  storage/run_store.cc
+  storage/sample_store.cc
+  ${embedded_migrations})
 target_link_libraries(seaprop_server_lib PUBLIC
   seaprop_engine seaprop_api_proto SQLite::SQLite3 OpenSSL::Crypto spdlog::spdlog
   nlohmann_json::nlohmann_json gRPC::grpc++ gRPC::grpc++_reflection yaml-cpp CLI11::CLI11)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
-  add_executable(seaprop-server main.cc)
-  target_link_libraries(seaprop-server PRIVATE seaprop_server_lib)
-endif()
+add_executable(seaprop-server main.cc)
+target_link_libraries(seaprop-server PRIVATE seaprop_server_lib)

@@ -14,13 +14,10 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
-#include <cerrno>
 #include <csignal>
-#include <cstring>
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
+#include "engine/common/file_reader.h"
 #include "server/auth/token_store.h"
 #include "server/config/server_config.h"
 #include "server/fanout/sample_fanout.h"
@@ -51,12 +48,10 @@ Result<std::unique_ptr<Database>> open_database(const ServerConfig& cfg) {
 // A PEM file named by config key `field`; an unreadable or empty file is an
 // error naming the key and the path (gRPC would only fail to listen).
 Result<std::string> read_pem(const std::string& field, const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::invalid_argument(field + ": cannot read " + path + " (" + std::strerror(errno) + ")");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  if (ss.str().empty()) return Status::invalid_argument(field + ": " + path + " is empty");
-  return ss.str();
+  Result<std::string> pem = read_file(path, 1 << 20);
+  if (!pem.is_ok()) return Status::invalid_argument(field + ": " + pem.status().message());
+  if (pem->empty()) return Status::invalid_argument(field + ": " + path + " is empty");
+  return pem;
 }
 
 Result<std::shared_ptr<grpc::ServerCredentials>> credentials(const ServerConfig& cfg) {

@@ -17,18 +17,27 @@ function(seaprop_add_tests dir label)
   endforeach()
 endfunction()
 
-seaprop_add_tests(unit unit seaprop_engine)
+# The folders mirror the source tree: tests/engine/<module>/ tests engine/<module>/.
+foreach(module analysis case common hull propeller resistance seakeeping simulation waves)
+  seaprop_add_tests(engine/${module} unit seaprop_engine)
+endforeach()
 seaprop_add_tests(validation validation seaprop_engine)
-# Tests that run build/cli/seaprop (tests/support/cli_process.h) need it
-# current: a stale binary could pass them.
-add_dependencies(cli_run_test seaprop)
-add_dependencies(cli_hydrostatics_test seaprop)
 # The report test writes the report's files as `seaprop report` does.
-target_sources(validation_report_test PRIVATE ${CMAKE_SOURCE_DIR}/cli/report_files.cc ${CMAKE_SOURCE_DIR}/cli/plot_svg.cc)
+target_link_libraries(validation_report_test PRIVATE seaprop_cli)
+# Tests of the CLI's helpers, and tests that run build/cli/seaprop
+# (tests/support/cli_process.h): those need it current, a stale binary could
+# pass them.
+seaprop_add_tests(cli unit seaprop_cli)
+add_dependencies(run_command_test seaprop)
+add_dependencies(hydrostatics_command_test seaprop)
 if(SEAPROP_BUILD_SERVICE)
-  seaprop_add_tests(unit/server unit seaprop_server_lib)
+  foreach(folder auth fanout queue series service storage)
+    seaprop_add_tests(server/${folder} unit seaprop_server_lib)
+  endforeach()
   # The worker's JobRunner against the in-process services.
-  target_link_libraries(server_service_test PRIVATE seaprop_worker_lib)
+  target_link_libraries(services_test PRIVATE seaprop_worker_lib)
+  seaprop_add_tests(worker unit seaprop_worker_lib)
+  seaprop_add_tests(client unit seaprop_client)
 endif()
 if(SEAPROP_BUILD_SERVICE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/integration/CMakeLists.txt)
   add_subdirectory(integration)
@@ -38,3 +47,12 @@ endif()
 # document and docs/engine.md section exists (tests/repo/self_contained_test.sh).
 add_test(NAME repo_self_contained COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repo/self_contained_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(repo_self_contained PROPERTIES LABELS unit TIMEOUT 60)
+
+# Files <= 500 lines, functions <= 80 lines, with listed exceptions
+# (tests/repo/size_limits_test.sh; needs universal-ctags, skipped without it).
+add_test(NAME repo_size_limits COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repo/size_limits_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(repo_size_limits PROPERTIES LABELS unit TIMEOUT 60 SKIP_RETURN_CODE 77)
+# The engine's layering check refuses an undeclared module's include
+# (tests/repo/layering_check_test.sh).
+add_test(NAME repo_layering_check COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repo/layering_check_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(repo_layering_check PROPERTIES LABELS unit TIMEOUT 60)

@@ -5,24 +5,17 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+
+#include "engine/common/file_reader.h"
 
 namespace seaprop::worker {
 namespace {
-
-Result<std::string> read_whole_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status::not_found("cannot read " + path.string());
-  std::ostringstream content;
-  content << in.rdbuf();
-  return content.str();
-}
 
 // The cached copy of `sha256`, fetched when absent or not matching its name.
 Result<std::filesystem::path> cached_artifact(const std::string& sha256, const std::filesystem::path& directory,
                                               const ArtifactFetcher& fetch) {
   const std::filesystem::path target = directory / sha256;
-  if (auto existing = read_whole_file(target); existing.is_ok() && sha256_hex(*existing) == sha256) return target;
+  if (auto existing = read_file(target.string()); existing.is_ok() && sha256_hex(*existing) == sha256) return target;
   auto content = fetch(sha256);
   if (!content.is_ok()) return content.status();
   if (sha256_hex(*content) != sha256) {

@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "engine/common/status.h"
-#include "engine/simulation/sample_sink.h"
+#include "engine/common/sample_sink.h"
 #include "seaprop/v1/case.pb.h"
 
 namespace seaprop::worker {

@@ -95,43 +95,41 @@ void JobRunner::finish(JobState& /*state*/, const v1::Lease& lease, const std::s
     spdlog::error("event=complete_failed run={} error=\"{}\"", lease.run_id(), client::describe(status));
 }
 
-JobOutcome JobRunner::run(const v1::AcquireJobResponse& job) {
+Result<std::unique_ptr<EngineBackend>> JobRunner::create_backend(const v1::AcquireJobResponse& job) {
   const v1::Lease& lease = job.lease();
   const std::string model = effective_model(config_, job.model());
-  auto spec = localise_case_artifacts(job.spec(), config_.artifact_cache_dir, [&](const std::string& sha256) {
-    v1::GetArtifactRequest request;
-    request.set_sha256(sha256);
-    v1::GetArtifactResponse artifact;
-    const grpc::Status status =
-        call_with_retry([&](grpc::ClientContext& c) { return cases_.GetArtifact(&c, request, &artifact); });
-    if (!status.ok()) return Result<std::string>(Status::not_found("GetArtifact: " + client::describe(status)));
-    return Result<std::string>(std::move(*artifact.mutable_content()));
-  });
-  if (!spec.is_ok()) {
-    fail(lease, spec.status().message(), false);
-    return {StopReason::kEngineError, spec.status().message()};
+  ASSIGN_OR_RETURN(const v1::CaseSpec spec,
+                   localise_case_artifacts(job.spec(), config_.artifact_cache_dir, [&](const std::string& sha256) {
+                     v1::GetArtifactRequest request;
+                     request.set_sha256(sha256);
+                     v1::GetArtifactResponse artifact;
+                     const grpc::Status status = call_with_retry(
+                         [&](grpc::ClientContext& c) { return cases_.GetArtifact(&c, request, &artifact); });
+                     if (!status.ok())
+                       return Result<std::string>(Status::not_found("GetArtifact: " + client::describe(status)));
+                     return Result<std::string>(std::move(*artifact.mutable_content()));
+                   }));
+  ASSIGN_OR_RETURN(std::unique_ptr<EngineBackend> backend, EngineBackendRegistry::create_for_model(model, spec));
+  if (!job.has_checkpoint()) return backend;
+  const Status restored = backend->restore(job.checkpoint().blob());
+  if (restored.is_ok() && backend->next_output_step() == job.checkpoint().step()) {
+    spdlog::info("event=resumed run={} attempt={} step={}", lease.run_id(), lease.attempt(), job.checkpoint().step());
+    return backend;
   }
-  auto created = EngineBackendRegistry::create_for_model(model, *spec);
-  if (!created.is_ok()) {
+  // An unreadable checkpoint (another format, another case): start over.
+  // The server has already dropped output of another physics version
+  // (JobQueue::restart_if_other_physics), so what it still stores is this
+  // physics version's and the recomputed steps arrive as duplicates of it.
+  spdlog::warn("event=checkpoint_rejected run={} error=\"{}\"", lease.run_id(), restored.message());
+  return EngineBackendRegistry::create_for_model(model, spec);
+}
+
+JobOutcome JobRunner::run(const v1::AcquireJobResponse& job) {
+  const v1::Lease& lease = job.lease();
+  auto created = create_backend(job);
+  if (!created.is_ok()) {  // end the attempt now rather than when the lease expires
     fail(lease, created.status().message(), false);
     return {StopReason::kEngineError, created.status().message()};
-  }
-  if (job.has_checkpoint()) {
-    const Status restored = (*created)->restore(job.checkpoint().blob());
-    if (!restored.is_ok() || (*created)->next_output_step() != job.checkpoint().step()) {
-      // An unreadable checkpoint (another format, another case): start over.
-      // The server has already dropped output of another physics version
-      // (JobQueue::restart_if_other_physics), so what it still stores is this
-      // physics version's and the recomputed steps arrive as duplicates of it.
-      spdlog::warn("event=checkpoint_rejected run={} error=\"{}\"", lease.run_id(), restored.message());
-      created = EngineBackendRegistry::create_for_model(model, *spec);
-      if (!created.is_ok()) {  // end the attempt now rather than when the lease expires
-        fail(lease, created.status().message(), false);
-        return {StopReason::kEngineError, created.status().message()};
-      }
-    } else {
-      spdlog::info("event=resumed run={} attempt={} step={}", lease.run_id(), lease.attempt(), job.checkpoint().step());
-    }
   }
   EngineBackend& engine = **created;
   std::vector<v1::Channel> channels;
@@ -171,7 +169,10 @@ JobOutcome JobRunner::run(const v1::AcquireJobResponse& job) {
   }
   heartbeat.join();
   watch_shutdown.join();
+  return end_attempt(state, lease, engine);
+}
 
+JobOutcome JobRunner::end_attempt(JobState& state, const v1::Lease& lease, EngineBackend& engine) {
   JobOutcome outcome{state.stop, state.error.message()};
   const bool all_durable = state.outbox.empty() && state.unacked.empty();
   if (state.lease_lost) outcome.reason = StopReason::kLeaseLost;

@@ -13,10 +13,12 @@
 #pragma once
 
 #include <atomic>
+#include <memory>
 #include <string>
 
 #include "seaprop/v1/case_service.grpc.pb.h"
 #include "seaprop/v1/worker_service.grpc.pb.h"
+#include "worker/engine_backend.h"
 #include "worker/job_state.h"
 #include "worker/worker_config.h"
 
@@ -35,6 +37,11 @@ class JobRunner {
   JobOutcome run(const v1::AcquireJobResponse& job);
 
  private:
+  // The job's backend: artifacts fetched, created, restored from the
+  // checkpoint (or created afresh when the checkpoint is rejected).
+  Result<std::unique_ptr<EngineBackend>> create_backend(const v1::AcquireJobResponse& job);
+  // Reports how the attempt ended (complete or fail) and logs it.
+  JobOutcome end_attempt(JobState& state, const v1::Lease& lease, EngineBackend& engine);
   void heartbeat_loop(JobState& state, const v1::Lease& lease, const std::atomic<bool>& done);
   void finish(JobState& state, const v1::Lease& lease, const std::string& summary_json, std::int64_t final_steps);
   void fail(const v1::Lease& lease, const std::string& reason, bool retryable);

@@ -5,7 +5,6 @@
 
 #include <csignal>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -74,12 +73,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;
   }
-  if (config.token.empty() && !config.token_file.empty()) {
-    std::ifstream in(config.token_file);
-    std::getline(in, config.token);
-  }
-  if (config.token.empty())
+  if (config.token.empty() && config.token_file.empty())
     if (const char* env = std::getenv("SEAPROP_WORKER_TOKEN")) config.token = env;
+  if (const auto files = seaprop::worker::load_worker_files(config); !files.is_ok()) {
+    std::cerr << "seaprop-worker: " << files.message() << "\n";
+    return 2;
+  }
   if (config.name.empty()) config.name = default_name();
   if (config.artifact_cache_dir.empty()) {
     const char* tmp = std::getenv("TMPDIR");

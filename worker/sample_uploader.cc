@@ -69,20 +69,7 @@ SampleUploader::StreamEnd SampleUploader::run_stream() {
   bool broken = false;
   std::thread reader([&] {
     v1::PushSamplesResponse ack;
-    while (stream->Read(&ack)) {
-      std::lock_guard lock(state_.mutex);
-      state_.durable_steps = std::max(state_.durable_steps, ack.durable_steps());
-      while (!state_.unacked.empty()) {
-        const auto& b = state_.unacked.front()->batch();
-        if (b.first_step() + b.times_s_size() > state_.durable_steps) break;
-        state_.unacked.pop_front();
-      }
-      if (ack.cancel_requested() && !state_.cancel_requested) {
-        state_.cancel_requested = true;
-        state_.request_stop(StopReason::kCancelled);
-      }
-      state_.cv.notify_all();
-    }
+    while (stream->Read(&ack)) apply_ack(ack);
     std::lock_guard lock(state_.mutex);
     broken = true;
     state_.cv.notify_all();
@@ -141,6 +128,25 @@ SampleUploader::StreamEnd SampleUploader::run_stream() {
   const grpc::Status status = stream->Finish();
   save_checkpoint_if_ready();
   if (all_sent) return StreamEnd::kAllSent;
+  return classify_broken_stream(status);
+}
+
+void SampleUploader::apply_ack(const v1::PushSamplesResponse& ack) {
+  std::lock_guard lock(state_.mutex);
+  state_.durable_steps = std::max(state_.durable_steps, ack.durable_steps());
+  while (!state_.unacked.empty()) {
+    const auto& b = state_.unacked.front()->batch();
+    if (b.first_step() + b.times_s_size() > state_.durable_steps) break;
+    state_.unacked.pop_front();
+  }
+  if (ack.cancel_requested() && !state_.cancel_requested) {
+    state_.cancel_requested = true;
+    state_.request_stop(StopReason::kCancelled);
+  }
+  state_.cv.notify_all();
+}
+
+SampleUploader::StreamEnd SampleUploader::classify_broken_stream(const grpc::Status& status) {
   std::lock_guard lock(state_.mutex);
   if (state_.lease_lost || past_deadline()) return StreamEnd::kFatal;
   if (lease_gone(status)) {

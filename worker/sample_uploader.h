@@ -34,6 +34,13 @@ class SampleUploader {
  private:
   enum class StreamEnd { kAllSent, kBroken, kFatal };
   StreamEnd run_stream();
+  // An acknowledgement: durable steps, the acknowledged batches dropped, the
+  // run's cancel flag.
+  void apply_ack(const v1::PushSamplesResponse& ack);
+  // Why a stream that did not send everything ended: kFatal when the lease
+  // is gone, the deadline passed or the server refused the samples (stop
+  // requested), else kBroken (reconnect and re-send).
+  StreamEnd classify_broken_stream(const grpc::Status& status);
   void save_checkpoint_if_ready();
   bool past_deadline() const;
 

@@ -19,6 +19,7 @@ Worker::Worker(WorkerConfig config) : config_(std::move(config)) {
   channel_config.server = config_.server;
   channel_config.tls = config_.tls;
   channel_config.ca_file = config_.ca_file;
+  channel_config.ca_pem = config_.ca_pem;
   auto channel = client::make_channel(channel_config);
   stub_ = v1::WorkerService::NewStub(channel);
   cases_ = v1::CaseService::NewStub(channel);

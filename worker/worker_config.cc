@@ -6,6 +6,8 @@
 #include <functional>
 #include <map>
 
+#include "client/client_config.h"
+#include "engine/common/file_reader.h"
 #include "engine/common/version.h"
 
 namespace seaprop::worker {
@@ -70,6 +72,20 @@ Status load_worker_config_file(const std::string& path, WorkerConfig* config) {
       return Status::invalid_argument(path + ": " + key + ": wrong type: " + e.what());
     }
   }
+  return Status::ok();
+}
+
+Status load_worker_files(WorkerConfig& config) {
+  if (config.token.empty() && !config.token_file.empty()) {
+    Result<std::string> token = read_first_line(config.token_file);
+    if (!token.is_ok()) return Status::invalid_argument("token_file: " + token.status().message());
+    if (token->empty()) return Status::invalid_argument("token_file: " + config.token_file + " holds no token");
+    config.token = std::move(*token);
+  }
+  client::ClientConfig channel;
+  channel.ca_file = config.ca_file;
+  RETURN_IF_ERROR(client::load_ca_pem(channel, "ca_file"));
+  config.ca_pem = std::move(channel.ca_pem);
   return Status::ok();
 }
 

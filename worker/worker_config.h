@@ -15,6 +15,7 @@ struct WorkerConfig {
   std::string token_file;            // read when token is empty
   bool tls = false;
   std::string ca_file;
+  std::string ca_pem;                // ca_file's content (load_worker_files)
   std::string name;                  // worker id; default hostname-pid
   int concurrency = 1;               // runs executed at the same time
   std::vector<std::string> models;   // empty = every model a backend runs
@@ -41,6 +42,12 @@ struct WorkerConfig {
 // Reads `path` (YAML, keys as the struct's fields); unknown keys and wrong
 // types are errors naming the key.
 Status load_worker_config_file(const std::string& path, WorkerConfig* config);
+
+// Reads the files the settings name: token_file (when token is empty) into
+// token, ca_file into ca_pem. An unreadable or empty file is an error naming
+// the option and the path (a worker must not fall back to no token or to the
+// system's roots because a file was mistyped).
+Status load_worker_files(WorkerConfig& config);
 
 // Checks ranges; the message names the option, the value and the rule.
 Status validate_worker_config(const WorkerConfig& config);

@@ -53,9 +53,9 @@ Status check_frequency(double omega, int count, double dt) {
 
 Result<HarmonicSeries> harmonic_series(const std::vector<double>& t, const std::vector<double>& x, double omega,
                                        int harmonic_count) {
-  if (Status s = check_samples(t, x); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check_samples(t, x));
   const double dt = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
-  if (Status s = check_frequency(omega, harmonic_count, dt); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check_frequency(omega, harmonic_count, dt));
   // Samples cover [t0, t_last + Δt) periodically: the window ends one
   // interval past the last sample, so that N samples span N Δt.
   const double end = t.back() + dt;

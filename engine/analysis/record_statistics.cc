@@ -58,7 +58,7 @@ std::vector<double> time_derivative(const std::vector<double>& x, double dt_s) {
 }  // namespace
 
 Result<RecordStatistics> record_statistics(const std::vector<double>& x, double dt_s) {
-  if (Status s = check_record(x, dt_s); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check_record(x, dt_s));
   RecordStatistics r;
   r.sample_count = x.size();
   r.duration_s = static_cast<double>(x.size() - 1) * dt_s;
@@ -70,7 +70,7 @@ Result<RecordStatistics> record_statistics(const std::vector<double>& x, double 
 }
 
 Result<Periodogram> periodogram(const std::vector<double>& x, double dt_s) {
-  if (Status s = check_record(x, dt_s); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check_record(x, dt_s));
   const double mean = mean_and_variance(x).first;
   std::vector<double> centred(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) centred[i] = x[i] - mean;

@@ -28,7 +28,7 @@ bool positive_finite(double v) { return std::isfinite(v) && v > 0.0; }
 }  // namespace
 
 Result<Eigen::MatrixXd> savitzky_golay_projection(std::size_t window, std::size_t order) {
-  if (Status s = check_filter(window, order); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check_filter(window, order));
   const auto w = static_cast<Eigen::Index>(window);
   const auto columns = static_cast<Eigen::Index>(order + 1);
   const double half = static_cast<double>(window / 2);
@@ -58,8 +58,8 @@ Result<std::vector<double>> savitzky_golay_coefficients(std::size_t window, std:
 Result<std::vector<double>> savitzky_golay_smooth(const std::vector<double>& x, std::size_t window, std::size_t order) {
   auto h = savitzky_golay_projection(window, order);
   if (!h.is_ok()) return h.status();
-  if (Status s = check_min_samples("Savitzky-Golay", x.size(), window); !s.is_ok()) return s;
-  if (Status s = check_finite_samples("Savitzky-Golay", x); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check_min_samples("Savitzky-Golay", x.size(), window));
+  RETURN_IF_ERROR(check_finite_samples("Savitzky-Golay", x));
   const std::size_t half = window / 2, n = x.size();
   std::vector<double> y(n);
   // Row `row` of H applied to the window starting at `first`.

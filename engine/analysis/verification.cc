@@ -106,7 +106,7 @@ double range_uncertainty(const std::vector<double>& solutions, double safety_fac
 }
 
 Result<GridConvergence> grid_convergence(const RefinementTriple& s) {
-  if (Status st = check_triple(s); !st.is_ok()) return st;
+  RETURN_IF_ERROR(check_triple(s));
   GridConvergence g;
   g.solutions = s;
   const double scale = std::max({std::abs(s.fine), std::abs(s.medium), std::abs(s.coarse)});

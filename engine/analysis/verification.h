@@ -19,7 +19,7 @@
 // standard form). The thesis prints Eqs. 52–53 with the coarser value (and
 // 2^p for r^p) in the denominator; only the standard form reproduces the
 // ratios the thesis reports for its Table 2 (0.979 KT, 0.964 KQ), see
-// tests/unit/analysis_verification_test.cc.
+// tests/engine/analysis/verification_test.cc.
 //
 // Usage:
 //   auto v = grid_convergence({.fine = 0.1708, .medium = 0.1743,

@@ -13,8 +13,8 @@ namespace {
 
 Status check_input(const std::vector<double>& x, double dt_s, const WelchOptions& o) {
   constexpr const char* kWhat = "Welch PSD";
-  if (Status s = check_min_samples(kWhat, x.size(), 4); !s.is_ok()) return s;
-  if (Status s = check_sample_interval(kWhat, dt_s); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check_min_samples(kWhat, x.size(), 4));
+  RETURN_IF_ERROR(check_sample_interval(kWhat, dt_s));
   char buf[200];
   if (o.segment_samples < 4) {
     std::snprintf(buf, sizeof buf, "Welch PSD: segment_samples = %zu; must be at least 4", o.segment_samples);
@@ -59,7 +59,7 @@ void accumulate_segment(const double* x, const std::vector<double>& w, bool remo
 }  // namespace
 
 Result<PowerSpectralDensity> welch_psd(const std::vector<double>& x, double dt_s, const WelchOptions& options) {
-  if (Status s = check_input(x, dt_s, options); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check_input(x, dt_s, options));
   const std::size_t length = std::min(options.segment_samples, x.size());
   const auto step = std::max<std::size_t>(
       1, static_cast<std::size_t>(std::lround(static_cast<double>(length) * (1.0 - options.overlap_fraction))));

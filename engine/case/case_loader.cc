@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "engine/case/field_value.h"
+#include "engine/common/file_reader.h"
 
 namespace seaprop {
 namespace {
@@ -311,24 +312,17 @@ Status load_case_text(std::string_view text, v1::CaseSpec* out, std::vector<Fiel
 
 Status load_case_file(const std::string& path, v1::CaseSpec* out, std::vector<FieldError>* errors,
                       const CaseLoadLimits& limits) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const FieldError e{"", path, "case file cannot be opened"};
+  Result<std::string> text = read_file(path, limits.max_text_bytes);
+  if (!text.is_ok()) {
+    const bool oversized = text.status().code() == StatusCode::kResourceExhausted;
+    const FieldError e = oversized ? FieldError{"", "more than " + std::to_string(limits.max_text_bytes) + " bytes",
+                                                "case file must be at most " + std::to_string(limits.max_text_bytes) +
+                                                    " bytes"}
+                                   : FieldError{"", path, "case file cannot be opened"};
     if (errors != nullptr) errors->push_back(e);
-    return Status::not_found(e.to_string());
+    return oversized ? Status::invalid_argument(e.to_string()) : Status::not_found(e.to_string());
   }
-  // Read one byte past the limit so that an oversize file is reported as such
-  // without reading all of it.
-  std::string text(limits.max_text_bytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<size_t>(in.gcount()));
-  if (text.size() > limits.max_text_bytes) {
-    const FieldError e{"", "more than " + std::to_string(limits.max_text_bytes) + " bytes",
-                       "case file must be at most " + std::to_string(limits.max_text_bytes) + " bytes"};
-    if (errors != nullptr) errors->push_back(e);
-    return Status::invalid_argument(e.to_string());
-  }
-  return load_case_text(text, out, errors, limits);
+  return load_case_text(*text, out, errors, limits);
 }
 
 std::string case_to_yaml(const v1::CaseSpec& spec) {

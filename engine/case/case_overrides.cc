@@ -66,8 +66,7 @@ Status apply_override(v1::CaseSpec* spec, std::string_view assignment) {
     }
     path = child_path(path, f->name());
     if (dot == key.size()) {
-      Status s = assign(msg, f, path, value);
-      if (!s.is_ok()) return s;
+      RETURN_IF_ERROR(assign(msg, f, path, value));
       break;
     }
     if (f->cpp_type() != FieldDescriptor::CPPTYPE_MESSAGE || f->is_repeated()) {

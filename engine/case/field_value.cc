@@ -88,9 +88,9 @@ struct EnumAlias {
   std::string_view value_name;
 };
 constexpr std::array<EnumAlias, 9> kEnumAliases{{
-    {"seaprop.v1.ModelKind", "ad", "ACTUATOR_DISK"},
-    {"seaprop.v1.ModelKind", "blade", "BLADE_RESOLVED"},
-    {"seaprop.v1.ModelKind", "csm", "BLADE_RESOLVED"},
+    {"seaprop.v1.ModelKind", "ad", "MODEL_KIND_ACTUATOR_DISK"},
+    {"seaprop.v1.ModelKind", "blade", "MODEL_KIND_BLADE_RESOLVED"},
+    {"seaprop.v1.ModelKind", "csm", "MODEL_KIND_BLADE_RESOLVED"},
     {"seaprop.v1.SurgeMode", "fixed", "SURGE_FIXED"},
     {"seaprop.v1.SurgeMode", "free", "SURGE_FREE"},
     {"seaprop.v1.RotationDirection", "right", "RIGHT_HANDED"},
@@ -98,6 +98,26 @@ constexpr std::array<EnumAlias, 9> kEnumAliases{{
     {"seaprop.v1.OutOfRangePolicy", "error", "OUT_OF_RANGE_ERROR"},
     {"seaprop.v1.OutOfRangePolicy", "linear", "OUT_OF_RANGE_LINEAR"},
 }};
+
+// The prefix proto style puts on an enum's value names: ModelKind → "MODEL_KIND_".
+std::string value_prefix(const EnumDescriptor& type) {
+  std::string prefix;
+  for (const char ch : type.name()) {
+    if (std::isupper(static_cast<unsigned char>(ch)) && !prefix.empty()) prefix += '_';
+    prefix += static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  }
+  return prefix + "_";
+}
+
+// True when the enum's values carry its prefix, which case files may leave
+// out (kind: ACTUATOR_DISK for MODEL_KIND_ACTUATOR_DISK, as written before
+// the values had it).
+bool values_prefixed(const EnumDescriptor& type) {
+  const std::string prefix = value_prefix(type);
+  for (int i = 0; i < type.value_count(); ++i)
+    if (!type.value(i)->name().starts_with(prefix)) return false;
+  return true;
+}
 
 std::string enum_choices(const EnumDescriptor& type) {
   // The *_UNSPECIFIED values are accepted but not advertised.
@@ -115,6 +135,7 @@ std::string enum_choices(const EnumDescriptor& type) {
     if (!aliases.empty()) aliases += ", ";
     aliases += a.alias;
   }
+  if (values_prefixed(type)) aliases += (aliases.empty() ? "" : "; ") + ("the " + value_prefix(type) + " prefix may be left out");
   if (!aliases.empty()) out += " (or " + aliases + ")";
   return out;
 }
@@ -122,8 +143,10 @@ std::string enum_choices(const EnumDescriptor& type) {
 const EnumValueDescriptor* find_enum_value(const EnumDescriptor& type, std::string_view text) {
   text = trim_whitespace(text);
   const std::string wanted = lower(text);
+  const std::string prefix = values_prefixed(type) ? lower(value_prefix(type)) : "";
   for (int i = 0; i < type.value_count(); ++i) {
-    if (lower(type.value(i)->name()) == wanted) return type.value(i);
+    const std::string name = lower(type.value(i)->name());
+    if (name == wanted || (!prefix.empty() && name == prefix + wanted)) return type.value(i);
   }
   for (const EnumAlias& a : kEnumAliases) {
     if (a.enum_type == type.full_name() && a.alias == wanted) {

@@ -9,9 +9,12 @@
 //   floating notation ("5.0", "1e3") is accepted, a fractional one ("2.5") is
 //   an error, as is anything outside the type's range (no silent truncation).
 // - bool: true / false, case-insensitive.
-// - enum: the value name, case-insensitive ("blade_resolved"), its number, or
-//   one of the documented short aliases:
-//     ModelKind:          ad → ACTUATOR_DISK, blade | csm → BLADE_RESOLVED
+// - enum: the value name, case-insensitive ("model_kind_blade_resolved"),
+//   without the enum's prefix when every value carries it ("blade_resolved",
+//   "ACTUATOR_DISK": ModelKind's values gained the MODEL_KIND_ prefix after
+//   case files had been written without it), its number, or one of the
+//   documented short aliases:
+//     ModelKind:          ad → MODEL_KIND_ACTUATOR_DISK, blade | csm → MODEL_KIND_BLADE_RESOLVED
 //     SurgeMode:          fixed → SURGE_FIXED, free → SURGE_FREE
 //     RotationDirection:  right → RIGHT_HANDED, left → LEFT_HANDED
 //     OutOfRangePolicy:   error → OUT_OF_RANGE_ERROR, linear → OUT_OF_RANGE_LINEAR

@@ -79,4 +79,35 @@ class [[nodiscard]] Result {
   std::variant<T, Status> data_;
 };
 
+// The Status of a Status or of a Result (for RETURN_IF_ERROR).
+inline const Status& to_status(const Status& status) { return status; }
+template <typename T>
+const Status& to_status(const Result<T>& result) {
+  return result.status();
+}
+
 }  // namespace seaprop
+
+// Error propagation for functions returning Status or Result<T>:
+//
+//   RETURN_IF_ERROR(check_range(x));             // returns the Status when not OK
+//   ASSIGN_OR_RETURN(auto model, build(spec));   // model is the value of the Result
+//   ASSIGN_OR_RETURN(out->rows, read(c, id));    // or assigns to an existing lvalue
+//
+// The expression is evaluated once. (Macros, because a function cannot
+// return from its caller.)
+#define SEAPROP_STATUS_CONCAT_INNER(a, b) a##b
+#define SEAPROP_STATUS_CONCAT(a, b) SEAPROP_STATUS_CONCAT_INNER(a, b)
+
+#define RETURN_IF_ERROR(expr)                                                  \
+  do {                                                                         \
+    ::seaprop::Status seaprop_status_ = ::seaprop::to_status(expr);            \
+    if (!seaprop_status_.is_ok()) return seaprop_status_;                      \
+  } while (false)
+
+#define ASSIGN_OR_RETURN(lhs, expr) \
+  SEAPROP_ASSIGN_OR_RETURN_IMPL(SEAPROP_STATUS_CONCAT(seaprop_result_, __LINE__), lhs, expr)
+#define SEAPROP_ASSIGN_OR_RETURN_IMPL(result, lhs, expr) \
+  auto result = (expr);                                  \
+  if (!result.is_ok()) return result.status();           \
+  lhs = std::move(result).value()

@@ -116,14 +116,14 @@ Status check_closed_below_water(const WetSums& s) {
 }  // namespace
 
 Result<Hydrostatics> compute_hydrostatics(const TriangleMesh& mesh, const HydrostaticsInput& input) {
-  if (Status st = validate_placement(input.placement); !st.is_ok()) return st;
+  RETURN_IF_ERROR(validate_placement(input.placement));
   if (!(input.density_kgpm3 > 0) || !(input.gravity_mps2 > 0)) {
     return Status::invalid_argument("density_kgpm3 = " + std::to_string(input.density_kgpm3) +
                                     ", gravity_mps2 = " + std::to_string(input.gravity_mps2) + ": must be > 0");
   }
   const WetSums s = integrate_wetted(mesh, input.placement);
   if (s.area > 0) {
-    if (Status st = check_closed_below_water(s); !st.is_ok()) return st;
+    RETURN_IF_ERROR(check_closed_below_water(s));
   }
   if (!(s.v > 0) || !(s.a > 0)) {
     return Status::failed_precondition(
@@ -190,7 +190,7 @@ Result<Draughts> solve_equilibrium_draughts(const TriangleMesh& mesh, const Hydr
     return Status::ok();
   };
   Eigen::Vector2d u(input.placement.draughts.aft_m, input.placement.draughts.fore_m), r;
-  if (Status st = residual(u, r); !st.is_ok()) return st;
+  RETURN_IF_ERROR(residual(u, r));
   const double step = 1e-5 * std::max(u.mean(), 1e-3 * lpp);
   for (int it = 0; it < options.max_iterations; ++it) {
     if (r.cwiseAbs().maxCoeff() < options.tolerance_fraction) return Draughts{u[0], u[1]};
@@ -198,7 +198,7 @@ Result<Draughts> solve_equilibrium_draughts(const TriangleMesh& mesh, const Hydr
     for (int k = 0; k < 2; ++k) {
       Eigen::Vector2d up = u, rp;
       up[k] += step;
-      if (Status st = residual(up, rp); !st.is_ok()) return st;
+      RETURN_IF_ERROR(residual(up, rp));
       jac.col(k) = (rp - r) / step;
     }
     Eigen::Vector2d du = -jac.fullPivLu().solve(r);
@@ -207,7 +207,7 @@ Result<Draughts> solve_equilibrium_draughts(const TriangleMesh& mesh, const Hydr
     const double limit = 0.25 * std::max(u.mean(), 1e-3 * lpp);
     if (du.cwiseAbs().maxCoeff() > limit) du *= limit / du.cwiseAbs().maxCoeff();
     u += du;
-    if (Status st = residual(u, r); !st.is_ok()) return st;
+    RETURN_IF_ERROR(residual(u, r));
   }
   return Status::failed_precondition("equilibrium draughts did not converge in " +
                                      std::to_string(options.max_iterations) + " iterations (residuals " +

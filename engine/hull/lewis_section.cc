@@ -21,6 +21,10 @@ Result<LewisSection> lewis_section(double beam_m, double draught_m, double sigma
   if (!(sigma > 0) || !(sigma <= 1)) {
     return Status::invalid_argument("Lewis section: sigma = " + std::to_string(sigma) + ": must be in (0, 1]");
   }
+  return fit_lewis_section(beam_m, draught_m, sigma);
+}
+
+LewisSection fit_lewis_section(double beam_m, double draught_m, double sigma) {
   LewisSection s;
   s.beam_m = beam_m;
   s.draught_m = draught_m;
@@ -37,14 +41,15 @@ Result<LewisSection> lewis_section(double beam_m, double draught_m, double sigma
   return s;
 }
 
+Eigen::Vector2d LewisSection::point(double theta_rad) const {
+  return {scale_m * ((1 + a1) * std::sin(theta_rad) - a3 * std::sin(3 * theta_rad)),
+          -scale_m * ((1 - a1) * std::cos(theta_rad) + a3 * std::cos(3 * theta_rad))};
+}
+
 std::vector<Eigen::Vector2d> LewisSection::contour(int n) const {
   std::vector<Eigen::Vector2d> pts;
   pts.reserve(n + 1);
-  for (int k = 0; k <= n; ++k) {
-    const double th = 0.5 * kPi * k / n;
-    pts.emplace_back(scale_m * ((1 + a1) * std::sin(th) - a3 * std::sin(3 * th)),
-                     -scale_m * ((1 - a1) * std::cos(th) + a3 * std::cos(3 * th)));
-  }
+  for (int k = 0; k <= n; ++k) pts.push_back(point(0.5 * kPi * k / n));
   pts.front().x() = 0;  // exact keel and waterline points
   pts.back().y() = 0;
   return pts;

@@ -34,10 +34,19 @@ struct LewisSection {
   bool clamped = false;
   double a1 = 0, a3 = 0, scale_m = 0;  // a1, a3, M
 
+  // The contour point (y, z) at θ ∈ [0, π/2].
+  Eigen::Vector2d point(double theta_rad) const;
   // n + 1 points (y ≥ 0, z ≤ 0) at θ = k·π/(2n), keel → waterline.
   std::vector<Eigen::Vector2d> contour(int n) const;
 };
 
+// A section of beam B, draught T and area coefficient σ ∈ (0, 1]
+// (InvalidArgument naming the value otherwise).
 Result<LewisSection> lewis_section(double beam_m, double draught_m, double sigma);
+
+// The fit itself, the one both the hull's sections and the seakeeping's
+// Ursell–Tasai sections use: B and T finite and > 0 are the caller's to
+// check; any σ > 0 is clamped into the admissible range.
+LewisSection fit_lewis_section(double beam_m, double draught_m, double sigma);
 
 }  // namespace seaprop

@@ -147,8 +147,8 @@ TriangleMesh port_half(const std::vector<double>& xs, const std::vector<double>&
 }  // namespace
 
 Status validate_offsets_table(const OffsetsTable& t) {
-  if (Status s = check_axis(t.station_x_m, "station_x_m"); !s.is_ok()) return s;
-  if (Status s = check_axis(t.waterline_z_m, "waterline_z_m"); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check_axis(t.station_x_m, "station_x_m"));
+  RETURN_IF_ERROR(check_axis(t.waterline_z_m, "waterline_z_m"));
   const std::size_t cells = t.station_count() * t.waterline_count();
   if (t.half_breadth_m.size() != cells) {
     return Status::invalid_argument("half_breadth_m: " + std::to_string(t.half_breadth_m.size()) +
@@ -170,7 +170,7 @@ Status validate_offsets_table(const OffsetsTable& t) {
 }
 
 Result<OffsetsHullMesh> mesh_offsets_table(const OffsetsTable& table, const OffsetsMeshOptions& options) {
-  if (Status s = validate_offsets_table(table); !s.is_ok()) return s;
+  RETURN_IF_ERROR(validate_offsets_table(table));
   const std::vector<double> xs = refined_axis(table.station_x_m, options.min_mesh_stations);
   const std::vector<double> zs = refined_axis(table.waterline_z_m, options.min_mesh_waterlines);
   OffsetsHullMesh out;

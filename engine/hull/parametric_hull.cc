@@ -39,7 +39,7 @@ Status validate(const MainParticulars& m) {
     return Status::invalid_argument(std::string(name) + " = " + std::to_string(v) + ": must be finite and > 0");
   };
   for (auto [v, name] : {std::pair{m.lpp_m, "lpp_m"}, {m.beam_m, "beam_m"}, {m.draught_m, "draught_m"}}) {
-    if (Status s = positive(v, name); !s.is_ok()) return s;
+    RETURN_IF_ERROR(positive(v, name));
   }
   for (auto [v, name] : {std::pair{m.block_coefficient, "block_coefficient"},
                          {m.midship_coefficient, "midship_coefficient"},
@@ -109,7 +109,7 @@ TriangleMesh ParametricHull::mesh() const {
 }
 
 Result<ParametricHull> parametric_hull(const MainParticulars& m, const ParametricHullOptions& options) {
-  if (Status s = validate(m); !s.is_ok()) return s;
+  RETURN_IF_ERROR(validate(m));
   if (options.stations < 2 || options.points_per_section < 4) {
     return Status::invalid_argument("stations = " + std::to_string(options.stations) + ", points_per_section = " +
                                     std::to_string(options.points_per_section) + ": need at least 2 and 4");

@@ -144,7 +144,7 @@ Result<TriangleMesh> parse_ascii(AsciiCursor& c, std::size_t text_bytes, std::st
         return Status::resource_exhausted(
             where(source, "more than max_triangles = " + std::to_string(options.max_triangles) + " facets"));
       }
-      if (Status s = parse_ascii_facet(c, source, mesh); !s.is_ok()) return s;
+      RETURN_IF_ERROR(parse_ascii_facet(c, source, mesh));
     }
   }
   if (solids == 0) return Status::data_loss(where(source, "empty ASCII STL (no 'solid')"));
@@ -381,7 +381,7 @@ Result<TriangleMesh> parse_stl(std::string_view bytes, std::string_view source, 
       return std::move(*streamed);
     }
     Inflated text;
-    if (Status s = text.inflate_gzip(bytes, source, max_stl_bytes(options)); !s.is_ok()) return s;
+    RETURN_IF_ERROR(text.inflate_gzip(bytes, source, max_stl_bytes(options)));
     if (is_gzip(text.view())) return Status::data_loss(where(source, "gzip inside gzip: not an STL"));
     return parse_stl(text.view(), source, options);
   }

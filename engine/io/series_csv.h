@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "engine/common/status.h"
-#include "engine/simulation/sample_sink.h"
+#include "engine/common/sample_sink.h"
 #include "engine/summary/series.h"
 
 namespace seaprop {

@@ -193,11 +193,12 @@ void ActuatorDisk::save_state(StateWriter& out) const {
   out.i64(last_iterations_);
 }
 
-bool ActuatorDisk::load_state(StateReader& in) {
+Status ActuatorDisk::load_state(StateReader& in) {
   std::int64_t iterations = 0;
-  const bool ok = in.f64(previous_thrust_n_) && in.i64(iterations);
+  if (!(in.f64(previous_thrust_n_) && in.i64(iterations)))
+    return Status::data_loss("checkpoint: the actuator disk's state is truncated");
   last_iterations_ = static_cast<int>(iterations);
-  return ok;
+  return Status::ok();
 }
 
 }  // namespace seaprop

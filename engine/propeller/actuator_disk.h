@@ -70,7 +70,7 @@ class ActuatorDisk final : public PropellerModel {
   std::vector<std::string> notes() const override;
   void disk_sample_points(std::vector<DiskPoint>& points, std::vector<double>& weights) const override;
   void save_state(StateWriter& out) const override;
-  bool load_state(StateReader& in) override;
+  Status load_state(StateReader& in) override;
 
   const std::vector<DiskCell>& cells() const { return cells_; }
   // The per-cell force field for the given loads at the given pose.

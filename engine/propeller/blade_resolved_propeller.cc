@@ -143,6 +143,17 @@ Result<PropellerLoads> BladeResolvedPropeller::solve(const InflowConditions& con
   return loads;
 }
 
+std::optional<ModelTimeStep> BladeResolvedPropeller::default_time_step(const TimeStepInputs& inputs) {
+  const double angle_deg = inputs.angle_increment_deg.value_or(2.0);
+  double rps = inputs.fixed_rps;
+  if (rps <= 0) rps = inputs.speed_mps * (1.0 - inputs.wake_fraction) / (0.7 * inputs.diameter_m);
+  ModelTimeStep step;
+  step.time_step_s = angle_deg / (360.0 * rps);
+  if (!inputs.angle_increment_deg)
+    step.estimate = EstimatedInput{"numerics.angle_increment_deg", angle_deg, "default 2 degrees per step (thesis: 1-5)"};
+  return step;
+}
+
 std::vector<ChannelInfo> BladeResolvedPropeller::extra_channels() const {
   std::vector<ChannelInfo> out;
   for (int k = 0; k < context_.geometry.blade_count; ++k)
@@ -186,19 +197,20 @@ void BladeResolvedPropeller::save_state(StateWriter& out) const {
   out.f64_vector(blade_torque_nm_);
 }
 
-bool BladeResolvedPropeller::load_state(StateReader& in) {
+Status BladeResolvedPropeller::load_state(StateReader& in) {
   std::vector<double> kt, kq, thrust, torque;
   if (!(in.f64(rotation_angle_rad_) && in.boolean(lag_initialised_) && in.f64_vector(kt) && in.f64_vector(kq) &&
         in.f64_vector(thrust) && in.f64_vector(torque)))
-    return false;
+    return Status::data_loss("checkpoint: the blade-resolved propeller's state is truncated");
   if (kt.size() != lagged_kt_.size() || kq.size() != lagged_kq_.size() || thrust.size() != blade_thrust_n_.size() ||
       torque.size() != blade_torque_nm_.size())
-    return false;
+    return Status::data_loss("checkpoint: the blade-resolved propeller's state has " + std::to_string(kt.size()) +
+                             " strips, this case " + std::to_string(lagged_kt_.size()));
   lagged_kt_ = std::move(kt);
   lagged_kq_ = std::move(kq);
   blade_thrust_n_ = std::move(thrust);
   blade_torque_nm_ = std::move(torque);
-  return true;
+  return Status::ok();
 }
 
 }  // namespace seaprop

@@ -48,6 +48,10 @@ struct BladeResolvedSettings {
 
 class BladeResolvedPropeller final : public PropellerModel {
  public:
+  // With no numerics.time_step_s the angle increment sets the step,
+  // Δt = Δθ / (2π n) (docs/engine.md §5.4), at the fixed rate or the rate
+  // estimated at J = 0.7; Δθ defaults to 2° (thesis: 1–5°).
+  static std::optional<ModelTimeStep> default_time_step(const TimeStepInputs& inputs);
   static Result<std::unique_ptr<BladeResolvedPropeller>> create(const PropellerModelContext& context,
                                                                 const BladeResolvedSettings& settings);
 
@@ -59,7 +63,7 @@ class BladeResolvedPropeller final : public PropellerModel {
   std::vector<std::string> notes() const override;
   void disk_sample_points(std::vector<DiskPoint>& points, std::vector<double>& weights) const override;
   void save_state(StateWriter& out) const override;
-  bool load_state(StateReader& in) override;
+  Status load_state(StateReader& in) override;
 
   // Algorithm 2: reference-frame position of strip j of blade k at the
   // current rotation angle and ship pose.

@@ -115,7 +115,7 @@ Result<std::unique_ptr<BSeriesOpenWater>> BSeriesOpenWater::create(const BSeries
       !s.is_ok()) {
     return s;
   }
-  if (Status s = validate_pitch(p.pitch_ratio); !s.is_ok()) return s;
+  RETURN_IF_ERROR(validate_pitch(p.pitch_ratio));
   std::unique_ptr<BSeriesOpenWater> curve(new BSeriesOpenWater(p));
   auto kt = [&p](double j) { return corrected(p, j).kt; };
   const std::optional<RootBracket> bracket =

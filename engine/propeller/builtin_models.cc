@@ -32,15 +32,17 @@ BladeResolvedSettings blade_settings_from(const PropellerModelContext& context) 
 }
 
 bool register_all() {
-  PropellerModelRegistry::add("blade", [](const PropellerModelContext& context) -> Result<std::unique_ptr<PropellerModel>> {
-    auto blade = BladeResolvedPropeller::create(context, blade_settings_from(context));
-    if (!blade.is_ok()) return blade.status();
-    return std::unique_ptr<PropellerModel>(std::move(*blade));
-  });
+  PropellerModelRegistry::add(
+      "blade",
+      [](const PropellerModelContext& context) -> Result<std::unique_ptr<PropellerModel>> {
+        ASSIGN_OR_RETURN(auto blade, BladeResolvedPropeller::create(context, blade_settings_from(context)));
+        return std::unique_ptr<PropellerModel>(std::move(blade));
+      },
+      &BladeResolvedPropeller::default_time_step);
   PropellerModelRegistry::add("ad", [](const PropellerModelContext& context) -> Result<std::unique_ptr<PropellerModel>> {
-    auto disk = ActuatorDisk::create(context, actuator_disk_settings_from(context.parameters.actuator_disk()));
-    if (!disk.is_ok()) return disk.status();
-    return std::unique_ptr<PropellerModel>(std::move(*disk));
+    ASSIGN_OR_RETURN(auto disk,
+                     ActuatorDisk::create(context, actuator_disk_settings_from(context.parameters.actuator_disk())));
+    return std::unique_ptr<PropellerModel>(std::move(disk));
   });
   return true;
 }

@@ -39,9 +39,9 @@ Status validate(const std::vector<double>& j, const std::vector<double>& kt,
         << j.size();
     return Status::invalid_argument(msg.str());
   }
-  if (Status s = validate_column_finite("advance_ratio", j); !s.is_ok()) return s;
-  if (Status s = validate_column_finite("kt", kt); !s.is_ok()) return s;
-  if (Status s = validate_column_finite("kq", kq); !s.is_ok()) return s;
+  RETURN_IF_ERROR(validate_column_finite("advance_ratio", j));
+  RETURN_IF_ERROR(validate_column_finite("kt", kt));
+  RETURN_IF_ERROR(validate_column_finite("kq", kq));
   if (j[0] < 0) {
     std::ostringstream rule;
     rule << "must be >= 0, got " << j[0];

@@ -9,17 +9,19 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/common/estimated_input.h"
 #include "engine/common/fluid.h"
+#include "engine/common/sample_sink.h"
 #include "engine/common/state_codec.h"
 #include "engine/common/status.h"
 #include "engine/propeller/open_water_curve.h"
 #include "engine/propeller/propeller_geometry.h"
 #include "engine/propeller/propeller_inflow.h"
 #include "engine/propeller/speed_governor.h"
-#include "engine/simulation/sample_sink.h"
 #include "seaprop/v1/case.pb.h"
 
 namespace seaprop {
@@ -80,16 +82,38 @@ class PropellerModel {
   // the effective wake fraction.
   virtual void disk_sample_points(std::vector<DiskPoint>& points, std::vector<double>& weights) const = 0;
 
-  // Warm-start and filter state, for checkpoints.
+  // Warm-start and filter state, for checkpoints. load_state is DataLoss,
+  // naming what is wrong, for truncated state or state of another shape.
   virtual void save_state(StateWriter& out) const = 0;
-  virtual bool load_state(StateReader& in) = 0;
+  virtual Status load_state(StateReader& in) = 0;
+};
+
+// What a model's default time step may depend on (the case gives no
+// numerics.time_step_s).
+struct TimeStepInputs {
+  std::optional<double> angle_increment_deg;  // numerics.angle_increment_deg
+  double fixed_rps = 0;                       // the governor's rate when fixed, else 0
+  double speed_mps = 0;
+  double wake_fraction = 0;
+  double diameter_m = 0;
+};
+
+// A model's own default step, and the estimated input the summary lists.
+struct ModelTimeStep {
+  double time_step_s = 0;
+  std::optional<EstimatedInput> estimate;
 };
 
 class PropellerModelRegistry {
  public:
   using Factory = std::function<Result<std::unique_ptr<PropellerModel>>(const PropellerModelContext&)>;
-  static bool add(const std::string& name, Factory factory);
+  // nullopt: the model takes the sea's default step (simulation/case_model.cc).
+  using DefaultTimeStep = std::function<std::optional<ModelTimeStep>(const TimeStepInputs&)>;
+  static bool add(const std::string& name, Factory factory, DefaultTimeStep default_time_step = {});
   static Result<std::unique_ptr<PropellerModel>> create(const std::string& name, const PropellerModelContext& context);
+  // The step model `name` needs (nullopt for an unknown name or a model
+  // without a rule of its own).
+  static std::optional<ModelTimeStep> default_time_step(const std::string& name, const TimeStepInputs& inputs);
   static std::vector<std::string> names();
 };
 

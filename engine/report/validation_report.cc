@@ -45,7 +45,7 @@ class Planner {
       auto o = overrides;
       o.insert(o.begin(), std::string("model.kind=") + model);
       if (model == std::string("blade")) o.insert(o.end(), blade_extra.begin(), blade_extra.end());
-      if (Status s = add(label + " " + model, file, o, keep, every_step); !s.is_ok()) return s;
+      RETURN_IF_ERROR(add(label + " " + model, file, o, keep, every_step));
     }
     return first;
   }
@@ -82,19 +82,19 @@ Result<PlannedIndices> plan(Planner& p) {
     if (r.is_ok()) into = *r;
     return r.status();
   };
-  if (Status s = check(p.add_pair("dtc_calm", "dtc_calm.yaml", {}, {}, false), at.calm); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check(p.add_pair("dtc_calm", "dtc_calm.yaml", {}, {}, false), at.calm));
   for (int c = 0; c < kWaveCases; ++c)
     for (int surge = 0; surge < 2; ++surge) {
       const std::vector<std::string> o = {surge ? "operation.surge=SURGE_FREE" : "operation.surge=SURGE_FIXED"};
       auto r = p.add_pair("dtc_waves_case" + std::to_string(c + 1) + (surge ? " free" : " fixed"), wave_file(c), o,
                           kWaveChannels, true);
-      if (Status s = check(r, at.waves[c][surge]); !s.is_ok()) return s;
+      RETURN_IF_ERROR(check(r, at.waves[c][surge]));
     }
-  if (Status s = check(p.add_pair("teu_trial", "teu14000_sea_trial.yaml", {}, {}, false), at.trial); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check(p.add_pair("teu_trial", "teu14000_sea_trial.yaml", {}, {}, false), at.trial));
   auto r87 = p.add_pair("teu_trial_87rpm", "teu14000_sea_trial.yaml", {"operation.propeller_speed.fixed_rpm=87"}, {}, false);
-  if (Status s = check(r87, at.trial_87); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check(r87, at.trial_87));
   auto rss = p.add_pair("teu_sea_state", "teu14000_sea_state.yaml", {}, {"power"}, false, kSeaStateBladeNumerics);
-  if (Status s = check(rss, at.sea_state); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check(rss, at.sea_state));
   p.requests()[at.sea_state + 1].long_running = true;
   // Verification: DTC case 3, surge fixed. The medium runs are the main
   // ones (default 2° per step; AD step Te/100, docs/engine.md §6).

@@ -39,7 +39,7 @@ double liu_papanikolaou_draught_factor(double draught_m, double wavelength_m, do
 // f(α) = −cos α = 1 (docs/reference_formulas.md; the reflection term and its
 // mirror term sum to (2.25/2)ρgζ²B αT sin²E1 (1 + 2ωU/g)(0.87/CB)^(1+4√Fn)).
 Result<AddedResistanceParts> liu_papanikolaou(const LiuPapanikolaouInput& in, double omega, double lambda) {
-  if (Status s = check_liu_papanikolaou(in); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check_liu_papanikolaou(in));
   if (!(omega > 0) || !(lambda > 0)) return Status::invalid_argument("Liu-Papanikolaou: ω and λ must be > 0");
   const double L = in.lpp_m, B = in.beam_m, cb = in.block_coefficient, kyy = in.pitch_gyradius_over_lpp;
   const double T = 0.5 * (in.draught_aft_m + in.draught_fore_m);

@@ -5,7 +5,7 @@
 // side the deep-water pulsating source needs (its argument
 // w = ν(z + ζ + i|y − η|) lies in the closed second quadrant). Relative
 // accuracy is about 1e-13 over |w| ≤ 700 in the right half plane and the
-// upper-left quadrant (pinned by seakeeping_exponential_integral_test).
+// upper-left quadrant (pinned by complex_exponential_integral_test).
 //
 // Method (Abramowitz & Stegun 5.1.11, 5.1.22, 5.1.51): the power series for
 // small |w| and near the negative real axis (where it has no cancellation),
@@ -39,7 +39,7 @@ std::complex<double> scaled_e1_plus_log(std::complex<double> w);
 // d/dw[e^w E1(w)] = e^w E1(w) − 1/w: with g(u) = e^w E1(w),
 // g′ = w g − 1 and g^(k+1) = w Σ_{m≤k} C(k,m) g^(m) (k ≥ 1). Nodes every 0.1
 // in s ∈ [−8, ln 64] and π/32 in θ, kTerms coefficients each; the truncation
-// error is below 1e-9 relative to 1 + |H| (seakeeping_exponential_integral_test). Outside that
+// error is below 1e-9 relative to 1 + |H| (complex_exponential_integral_test). Outside that
 // range of s the direct evaluation is used. The point of the table: in the
 // close-fit matrices s = ln ν + ln r1 and θ are fixed by the geometry except
 // for the frequency's shift ln ν, so one Horner polynomial replaces the

@@ -171,7 +171,7 @@ Status validate_contour(const SectionContour& c) {
 }  // namespace
 
 Result<FrankCloseFit> FrankCloseFit::create(const SectionContour& contour, const FrankCloseFitOptions& options) {
-  if (Status s = validate_contour(contour); !s.is_ok()) return s;
+  RETURN_IF_ERROR(validate_contour(contour));
   if (options.gauss_points_near < 1 || options.gauss_points_far < 1) {
     return Status::invalid_argument("FrankCloseFitOptions.gauss_points_*: must be >= 1");
   }

@@ -22,7 +22,7 @@
 // submerged body has no irregular frequencies (below): the flags stay false.
 // For a deeply submerged circle of radius R at depth h the heave solution
 // tends to the dipole R²·∂G/∂ζ, Φ_far = −2πiνR²e^(−νh), so
-// b33 → 4π²ρων²R⁴e^(−2νh) and a33 → ρπR² (seakeeping_submerged_section_test).
+// b33 → 4π²ρων²R⁴e^(−2νh) and a33 → ρπR² (submerged_section_test).
 //
 // Irregular frequencies (surface-piercing sections). The plain source formulation fails where the
 // interior Dirichlet problem (φ = 0 on the contour, ∂φ/∂z = νφ on the
@@ -48,7 +48,7 @@
 //       below `irregular_rcond_threshold_with_lid` for the lid system, whose
 //       rcond is lower but smooth in ν (0.015–0.3 on the semicircle and the
 //       B/T = 2 rectangle up to 1.5 ν_rect, no dip at their irregular
-//       frequencies; seakeeping_frank_close_fit_test): a value below 1e-3
+//       frequencies; frank_close_fit_test): a value below 1e-3
 //       there means the lid did not remove a near-singularity.
 // The coefficients also say whether the lid was used and whether ν was above
 // the bound (1), i.e. where the plain formulation could have been spoilt.
@@ -76,7 +76,7 @@ struct FrankCloseFitOptions {
   // Gauss points for the regular part: more where the collocation point is
   // within near_distance_panels panel lengths of the panel's image (the ln r1
   // gradient singularity). Accuracy at 30 panels is limited by the panels,
-  // not by these (seakeeping_frank_close_fit_test).
+  // not by these (frank_close_fit_test).
   int gauss_points_near = 4;
   int gauss_points_far = 1;
   double near_distance_panels = 2.0;

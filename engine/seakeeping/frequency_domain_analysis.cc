@@ -246,26 +246,37 @@ struct FrequencyDomainBuilder {
     Result<StripTheory> st = StripTheory::create(std::move(in));
     if (!st.is_ok()) return with_field("motions", st.status());
     out.strip_ = std::make_unique<StripTheory>(std::move(*st));
+    strip_theory_notes(*strips, so.solver, transom);
+    liu_papanikolaou_inputs(sections, kyy);
+    return Status::ok();
+  }
+
+  // What the strip theory was built from, for the summary's notes.
+  void strip_theory_notes(const StripSections& strips, SectionSolver solver, bool transom) {
     out.notes_.push_back(
         std::string("strip theory: Salvesen-Tuck-Faltinsen 1970, head seas, ") +
-        std::to_string(strips->sections.size()) + " strips, sections by " +
-        (so.solver == SectionSolver::kCloseFit ? "Frank close-fit (30 panels)" : "Lewis forms + Ursell-Tasai") +
+        std::to_string(strips.sections.size()) + " strips, sections by " +
+        (solver == SectionSolver::kCloseFit ? "Frank close-fit (30 panels)" : "Lewis forms + Ursell-Tasai") +
         (transom ? ", transom terms from the immersed transom section" : ", no immersed transom (no transom terms)"));
-    if (strips->submerged_sections_included > 0)
-      out.notes_.push_back(std::to_string(strips->submerged_sections_included) +
+    if (strips.submerged_sections_included > 0)
+      out.notes_.push_back(std::to_string(strips.submerged_sections_included) +
                            " station(s) below the waterline (bulb) solved as submerged close-fit sections "
                            "(added mass, damping, wave excitation; no waterplane)");
-    if (strips->submerged_sections_left_out > 0)
-      out.notes_.push_back(std::to_string(strips->submerged_sections_left_out) +
+    if (strips.submerged_sections_left_out > 0)
+      out.notes_.push_back(std::to_string(strips.submerged_sections_left_out) +
                            " station(s) not piercing the waterline left out of the strips" +
-                           (so.solver == SectionSolver::kCloseFit ? "" : " (Lewis forms need a waterline)"));
-    if (strips->sigma_clamped > 0)
-      out.notes_.push_back(std::to_string(strips->sigma_clamped) +
+                           (solver == SectionSolver::kCloseFit ? "" : " (Lewis forms need a waterline)"));
+    if (strips.sigma_clamped > 0)
+      out.notes_.push_back(std::to_string(strips.sigma_clamped) +
                            " Lewis section(s) with σ clamped to the admissible range");
     if (out.water_depth_m_)
       out.notes_.push_back(
           "finite depth: wavenumbers from the finite-depth dispersion; the 2-D sections are deep water");
+  }
 
+  // Liu & Papanikolaou's inputs (added resistance) from the hull and sections.
+  void liu_papanikolaou_inputs(const HullSections& sections, double kyy) {
+    const v1::Hull& h = spec.hull();
     out.liu_.lpp_m = h.lpp_m();
     out.liu_.beam_m = h.beam_m();
     out.liu_.draught_aft_m = placement.draughts.aft_m;
@@ -280,7 +291,6 @@ struct FrequencyDomainBuilder {
     out.bow_integral_m_ = bow_reflection_integral_m(out.strip_->input().sections);
     out.notes_.push_back("entrance length LE " + fmt("%.4f m", out.liu_.entrance_length_m) +
                          (parametric ? " (parametric hull)" : " (bow to 99 % of the largest beam)"));
-    return Status::ok();
   }
 
   Status methods() {
@@ -327,7 +337,7 @@ Result<std::unique_ptr<FrequencyDomainAnalysis>> FrequencyDomainAnalysis::build(
                                                                                 const ShipResponseContext& context) {
   std::unique_ptr<FrequencyDomainAnalysis> analysis(new FrequencyDomainAnalysis());
   FrequencyDomainBuilder b{spec, context, *analysis, {}, std::nullopt, {}, {}};
-  if (Status s = b.methods(); !s.is_ok()) return s;
+  RETURN_IF_ERROR(b.methods());
   b.fluid_and_speed();
   Status s = b.geometry();
   if (!s.is_ok()) return s;
@@ -342,8 +352,8 @@ Result<CaseHydrostatics> FrequencyDomainBuilder::case_at_rest(const v1::CaseSpec
   FrequencyDomainAnalysis scratch;  // receives the shared steps' results and notes
   FrequencyDomainBuilder b{spec, context, scratch, {}, std::nullopt, {}, {}};
   b.fluid_and_speed();
-  if (Status s = b.geometry(); !s.is_ok()) return s;
-  if (Status s = b.hydrostatics_mass_and_cg(); !s.is_ok()) return s;
+  RETURN_IF_ERROR(b.geometry());
+  RETURN_IF_ERROR(b.hydrostatics_mass_and_cg());
   CaseHydrostatics r;
   r.mass_kg = b.mass_kg();
   r.lpp_m = b.placement.lpp_m;

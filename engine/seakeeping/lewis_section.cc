@@ -94,31 +94,17 @@ HarmonicSample multipole_b(const LewisForm& l, int m, const ContourSample& s) {
 }  // namespace
 
 Result<LewisForm> LewisForm::create(double beam_m, double draught_m, double area_m2) {
-  if (Status s = require_positive("beam_m", beam_m); !s.is_ok()) return s;
-  if (Status s = require_positive("draught_m", draught_m); !s.is_ok()) return s;
-  if (Status s = require_positive("area_m2", area_m2); !s.is_ok()) return s;
+  RETURN_IF_ERROR(require_positive("beam_m", beam_m));
+  RETURN_IF_ERROR(require_positive("draught_m", draught_m));
+  RETURN_IF_ERROR(require_positive("area_m2", area_m2));
   LewisForm l;
-  l.beam_m_ = beam_m;
-  l.draught_m_ = draught_m;
-  const double h0 = beam_m / (2.0 * draught_m);
-  l.sigma_requested_ = area_m2 / (beam_m * draught_m);
-  const double lower = 3.0 * kPi / 32.0 * (h0 <= 1.0 ? 2.0 - h0 : 2.0 - 1.0 / h0);
-  const double upper = kPi / 32.0 * (10.0 + h0 + 1.0 / h0);
-  l.sigma_used_ = std::clamp(l.sigma_requested_, lower, upper);
-  // docs/reference_formulas.md "Lewis forms" (Lewis 1929; Journée 1992).
-  const double ratio = (h0 - 1.0) / (h0 + 1.0);
-  const double f = 4.0 * l.sigma_used_ / kPi;
-  const double c1 = 3.0 + f + (1.0 - f) * ratio * ratio;
-  l.a3_ = (-c1 + 3.0 + std::sqrt(std::max(0.0, 9.0 - 2.0 * c1))) / c1;
-  l.a1_ = ratio * (l.a3_ + 1.0);
-  l.scale_m_ = beam_m / (2.0 * (1.0 + l.a1_ + l.a3_));
+  l.fit_ = fit_lewis_section(beam_m, draught_m, area_m2 / (beam_m * draught_m));
   return l;
 }
 
 SectionPoint LewisForm::point(double theta_rad) const {
-  const double y = scale_m_ * ((1.0 + a1_) * std::sin(theta_rad) - a3_ * std::sin(3.0 * theta_rad));
-  const double d = scale_m_ * ((1.0 - a1_) * std::cos(theta_rad) + a3_ * std::cos(3.0 * theta_rad));
-  return {y, -d};
+  const Eigen::Vector2d p = fit_.point(theta_rad);
+  return {p.x(), p.y()};
 }
 
 SectionContour LewisForm::contour(int panel_count) const {
@@ -188,7 +174,7 @@ SourceInfluence UrsellTasaiSection::source(const SourcePoint& p, double nu_radpm
 }
 
 Result<SectionHeaveCoefficients> UrsellTasaiSection::heave(double omega_radps) const {
-  if (Status s = require_positive("omega_radps", omega_radps); !s.is_ok()) return s;
+  RETURN_IF_ERROR(require_positive("omega_radps", omega_radps));
   const int n = options_.multipoles;
   const double g = options_.gravity_mps2;
   const double nu = omega_radps * omega_radps / g;

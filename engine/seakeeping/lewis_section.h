@@ -26,25 +26,28 @@
 #include <vector>
 
 #include "engine/common/status.h"
+#include "engine/hull/lewis_section.h"
 #include "engine/seakeeping/frank_close_fit.h"
 #include "engine/seakeeping/pulsating_source.h"
 #include "engine/seakeeping/section_contour.h"
 
 namespace seaprop {
 
+// A Lewis section (the hull's fit, engine/hull/lewis_section.h) given by its
+// area, with the contour in the seakeeping's SectionPoint form.
 class LewisForm {
  public:
   // B > 0, T > 0, A > 0 (InvalidArgument naming the parameter otherwise).
   static Result<LewisForm> create(double beam_m, double draught_m, double area_m2);
 
-  double a1() const { return a1_; }
-  double a3() const { return a3_; }
-  double scale_m() const { return scale_m_; }  // M
-  double sigma_requested() const { return sigma_requested_; }
-  double sigma_used() const { return sigma_used_; }
-  bool sigma_clamped() const { return sigma_used_ != sigma_requested_; }
-  double beam_m() const { return beam_m_; }
-  double draught_m() const { return draught_m_; }
+  double a1() const { return fit_.a1; }
+  double a3() const { return fit_.a3; }
+  double scale_m() const { return fit_.scale_m; }  // M
+  double sigma_requested() const { return fit_.sigma_requested; }
+  double sigma_used() const { return fit_.sigma; }
+  bool sigma_clamped() const { return fit_.clamped; }
+  double beam_m() const { return fit_.beam_m; }
+  double draught_m() const { return fit_.draught_m; }
 
   // Contour point at θ ∈ [0, π/2] (ρ = 1).
   SectionPoint point(double theta_rad) const;
@@ -52,9 +55,7 @@ class LewisForm {
   SectionContour contour(int panel_count) const;
 
  private:
-  double a1_ = 0.0, a3_ = 0.0, scale_m_ = 0.0;
-  double sigma_requested_ = 0.0, sigma_used_ = 0.0;
-  double beam_m_ = 0.0, draught_m_ = 0.0;
+  LewisSection fit_;
 };
 
 struct UrsellTasaiOptions {

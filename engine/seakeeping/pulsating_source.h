@@ -56,7 +56,7 @@ SourcePairGeometry source_pair_geometry(double y_m, double z_m, double eta_m, do
 // The caller supplies ln ν and e^w = e^(νZ) e^(iν|Y|): the latter factorises
 // into a field-point and a source-point factor, so the close-fit assembly
 // gets it by one complex product instead of exp, sin and cos per pair.
-// Agrees with the direct evaluation to ~1e-9 (seakeeping_pulsating_source_test).
+// Agrees with the direct evaluation to ~1e-9 (pulsating_source_test).
 // (always_inline: it sits in the close-fit assembly's inner loop, where GCC at -O2
 // otherwise keeps it out of line and the call costs a fifth of a solve.)
 [[gnu::always_inline]] inline SourceInfluence pulsating_source_regular_part(

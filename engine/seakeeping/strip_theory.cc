@@ -72,6 +72,28 @@ struct StripIntegrals {
   double a0 = 0, b0 = 0, xa = 0, xb = 0, x2a = 0, x2b = 0;
 };
 
+// The transom strip's added mass, damping and lever from the CG (zero when
+// the stern ends in a point).
+struct TransomTerms {
+  double added_mass_kgpm = 0, damping_kgpms = 0, x_m = 0;
+};
+
+// The ship's heave-pitch added mass and damping with the forward-speed and
+// transom terms (Salvesen, Tuck & Faltinsen 1970; docs/engine.md §3.2).
+void ship_coefficients(const StripIntegrals& s, const TransomTerms& transom, double U, double we,
+                       Eigen::Matrix2d& A, Eigen::Matrix2d& B) {
+  const double aA = transom.added_mass_kgpm, bA = transom.damping_kgpms, xA = transom.x_m;
+  const double u_w2 = U / (we * we), u2_w2 = U * U / (we * we);
+  A(0, 0) = s.a0 - u_w2 * bA;
+  B(0, 0) = s.b0 + U * aA;
+  A(0, 1) = -s.xa - u_w2 * s.b0 + u_w2 * xA * bA - u2_w2 * aA;
+  B(0, 1) = -s.xb + U * s.a0 - U * xA * aA - u2_w2 * bA;
+  A(1, 0) = -s.xa + u_w2 * s.b0 + u_w2 * xA * bA;
+  B(1, 0) = -s.xb - U * s.a0 - U * xA * aA;
+  A(1, 1) = s.x2a + u2_w2 * s.a0 - u_w2 * xA * xA * bA + u2_w2 * xA * aA;
+  B(1, 1) = s.x2b + u2_w2 * s.b0 + U * xA * xA * aA + u2_w2 * xA * bA;
+}
+
 }  // namespace
 
 Status with_context(const Status& s, const std::string& prefix) {
@@ -203,23 +225,13 @@ Result<StripTheoryResponse> StripTheory::solve(double omega) const {
   f3 += U * rho_phi7_A;
   f5 += -U * xA * rho_phi7_A - U * rho_phi7_integral;
 
-  const double u_w2 = U / (we * we), u2_w2 = U * U / (we * we);
-  Eigen::Matrix2d& A = r.added_mass;
-  Eigen::Matrix2d& B = r.damping;
-  A(0, 0) = s.a0 - u_w2 * bA;
-  B(0, 0) = s.b0 + U * aA;
-  A(0, 1) = -s.xa - u_w2 * s.b0 + u_w2 * xA * bA - u2_w2 * aA;
-  B(0, 1) = -s.xb + U * s.a0 - U * xA * aA - u2_w2 * bA;
-  A(1, 0) = -s.xa + u_w2 * s.b0 + u_w2 * xA * bA;
-  B(1, 0) = -s.xb - U * s.a0 - U * xA * aA;
-  A(1, 1) = s.x2a + u2_w2 * s.a0 - u_w2 * xA * xA * bA + u2_w2 * xA * aA;
-  B(1, 1) = s.x2b + u2_w2 * s.b0 + U * xA * xA * aA + u2_w2 * xA * bA;
+  ship_coefficients(s, {aA, bA, xA}, U, we, r.added_mass, r.damping);
 
-  Eigen::Matrix2d M = Eigen::Matrix2d::Zero();
-  M(0, 0) = in.mass_kg;
-  M(1, 1) = in.pitch_inertia_kgm2;
+  const Eigen::Matrix2d M = Eigen::Vector2d(in.mass_kg, in.pitch_inertia_kgm2).asDiagonal();
   Eigen::Matrix2d C;
   C << in.c33_npm, in.c35_n, in.c35_n, in.c55_nm;
+  const Eigen::Matrix2d& A = r.added_mass;
+  const Eigen::Matrix2d& B = r.damping;
   const Eigen::Matrix2cd Z = (-we * we * (M + A) + C).cast<Complex>() + kI * we * B.cast<Complex>();
   const Eigen::Vector2cd eta = Z.partialPivLu().solve(Eigen::Vector2cd(f3, f5));
   r.heave_force_per_amplitude = f3;

@@ -5,6 +5,7 @@
 #include "engine/common/constants.h"
 #include "engine/propeller/builtin_models.h"
 #include "engine/resistance/air_resistance.h"
+#include "engine/simulation/base_channels.h"
 
 namespace seaprop {
 namespace {
@@ -12,34 +13,6 @@ namespace {
 // Event kinds, each reported once; the bit index is the position here.
 constexpr const char* kEventKinds[] = {"propeller_active", "self_propulsion_converged", "surge_released",
                                        "wave_ramp_start",  "wave_ramp_end",             "analysis_window_start"};
-
-std::vector<ChannelInfo> base_channels() {
-  return {
-      {"thrust", "N", "propeller thrust, + forward"},
-      {"torque", "Nm", "propeller shaft torque, + absorbing"},
-      {"n", "rps", "propeller revolution rate"},
-      {"J", "-", "advance ratio VA/(nD), thesis Eq. 40"},
-      {"KT", "-", "thrust coefficient, thesis Eq. 38"},
-      {"KQ", "-", "torque coefficient, thesis Eq. 39"},
-      {"VA", "mps", "advance velocity after the model's correction (AD: thesis Eq. 44)"},
-      {"VAD", "mps", "sampled inflow, volume-weighted mean over the disk (AD: V_AD of Eq. 44)"},
-      {"power", "W", "delivered power PD = 2 pi n Q, thesis Eq. 55"},
-      {"speed", "mps", "ship speed through the water, + forward"},
-      {"surge", "m", "surge displacement from the frame advancing at the case speed, + forward"},
-      {"resistance_towed", "N", "calm-water towed resistance R(V)"},
-      {"resistance_air", "N", "superstructure air resistance"},
-      {"resistance_with_propeller", "N", "hull resistance with running propeller R_towed + t T (R_T,AP of Eq. 48)"},
-      {"resistance_total", "N", "total resistance in the surge balance: R_towed + t T + R_air + R_aw"},
-      {"wave_cg", "m", "wave elevation at the longitudinal centre of gravity, + up"},
-      {"wave_fp", "m", "wave elevation at the forward perpendicular, + up"},
-      {"wave_probe", "m", "wave elevation at an earth-fixed probe (at the CG at t = 0), + up: absolute frequencies"},
-      {"heave", "m", "heave of the centre of gravity, + up (zero when held)"},
-      {"pitch", "rad", "pitch about the centre of gravity, rotation about +y: + bow down (zero when held)"},
-      {"heave_rate", "mps", "heave velocity, + up"},
-      {"pitch_rate", "radps", "pitch rate, + bow going down"},
-      {"resistance_added", "N", "mean added resistance in waves R_aw = r^2 sum a^2 Raw/za^2 (r: wave ramp)"},
-  };
-}
 
 }  // namespace
 
@@ -81,8 +54,8 @@ Result<std::unique_ptr<BuiltinSimulation>> BuiltinSimulation::create(std::shared
     theta.push_back(p.theta_rad);
   }
   sim->inflow_->wake().scale_to_mean(model->wake_fraction, radius_ratio, theta, weights);
-  if (Status s = sim->inflow_->prepare_disk_mean(points, weights); !s.is_ok()) return s;
-  sim->series_.channels = base_channels();
+  RETURN_IF_ERROR(sim->inflow_->prepare_disk_mean(points, weights));
+  sim->series_.channels = base_channel::channel_infos();
   for (auto& extra : sim->propeller_->extra_channels()) sim->series_.channels.push_back(extra);
   sim->speed_mps_ = model->speed_mps;
   sim->governor_ = model->governor;
@@ -167,19 +140,7 @@ Status BuiltinSimulation::step_once(std::vector<double>* row) {
   if (!air.is_ok()) return air.status();
   const double with_propeller = *towed + m.thrust_deduction * loads->thrust_n;
 
-  if (row != nullptr) {
-    const double wave_x = surge_offset_m_;
-    const double scale = conditions.wave_scale;
-    *row = {loads->thrust_n, loads->torque_nm, loads->rps, loads->advance_ratio, loads->kt, loads->kq,
-            loads->va_mps, loads->vad_mps, kTwoPi * loads->rps * loads->torque_nm, speed_mps_, surge_offset_m_,
-            *towed, *air, with_propeller, with_propeller + *air + motion.added_resistance_n,
-            waves_ ? scale * waves_->elevation_m(m.lcg_m + wave_x, t) : 0.0,
-            waves_ ? scale * waves_->elevation_m(m.lpp_m + wave_x, t) : 0.0,
-            waves_ ? scale * waves_->elevation_m(m.lcg_m - m.speed_mps * t, t) : 0.0,
-            motion.heave_m, motion.pitch_rad, motion.heave_rate_mps, motion.pitch_rate_radps,
-            motion.added_resistance_n};
-    propeller_->append_extra_values(*row);
-  }
+  if (row != nullptr) write_row(t, conditions.wave_scale, *loads, motion, {*towed, *air, with_propeller}, *row);
 
   const bool surge_free = m.free_surge && active && !(m.self_propulsion && !self_propulsion_done_);
   if (surge_free) {
@@ -191,6 +152,41 @@ Status BuiltinSimulation::step_once(std::vector<double>* row) {
   }
   ++step_;
   return Status::ok();
+}
+
+void BuiltinSimulation::write_row(double t, double wave_factor, const PropellerLoads& loads,
+                                  const ShipMotionState& motion, const SurgeForces& forces,
+                                  std::vector<double>& row) const {
+  const CaseModel& m = *model_;
+  const double wave_x = surge_offset_m_;
+  using namespace base_channel;
+  row.assign(kCount, 0.0);
+  row[kThrust] = loads.thrust_n;
+  row[kTorque] = loads.torque_nm;
+  row[kRps] = loads.rps;
+  row[kAdvanceRatio] = loads.advance_ratio;
+  row[kThrustCoefficient] = loads.kt;
+  row[kTorqueCoefficient] = loads.kq;
+  row[kAdvanceVelocity] = loads.va_mps;
+  row[kDiskInflow] = loads.vad_mps;
+  row[kPower] = kTwoPi * loads.rps * loads.torque_nm;
+  row[kSpeed] = speed_mps_;
+  row[kSurge] = surge_offset_m_;
+  row[kResistanceTowed] = forces.towed_n;
+  row[kResistanceAir] = forces.air_n;
+  row[kResistanceWithPropeller] = forces.with_propeller_n;
+  row[kResistanceTotal] = forces.with_propeller_n + forces.air_n + motion.added_resistance_n;
+  if (waves_) {
+    row[kWaveAtCg] = wave_factor * waves_->elevation_m(m.lcg_m + wave_x, t);
+    row[kWaveAtFp] = wave_factor * waves_->elevation_m(m.lpp_m + wave_x, t);
+    row[kWaveProbe] = wave_factor * waves_->elevation_m(m.lcg_m - m.speed_mps * t, t);
+  }
+  row[kHeave] = motion.heave_m;
+  row[kPitch] = motion.pitch_rad;
+  row[kHeaveRate] = motion.heave_rate_mps;
+  row[kPitchRate] = motion.pitch_rate_radps;
+  row[kResistanceAdded] = motion.added_resistance_n;
+  propeller_->append_extra_values(row);
 }
 
 Status BuiltinSimulation::advance(std::size_t max_samples, SampleSink& sink) {
@@ -215,9 +211,9 @@ Status BuiltinSimulation::advance(std::size_t max_samples, SampleSink& sink) {
   }
   pending_events_ = nullptr;
   if (batch.size() > 0)
-    if (Status s = sink.write(batch); !s.is_ok()) return s;
+    RETURN_IF_ERROR(sink.write(batch));
   for (const auto& event : pending)
-    if (Status s = sink.event(event); !s.is_ok()) return s;
+    RETURN_IF_ERROR(sink.event(event));
   return Status::ok();
 }
 

@@ -54,8 +54,19 @@ class BuiltinSimulation final : public Simulation {
   const std::vector<RunEvent>& events() const { return events_; }
 
  private:
+  // The resistances of one step's surge balance.
+  struct SurgeForces {
+    double towed_n = 0;
+    double air_n = 0;
+    double with_propeller_n = 0;  // R_towed + t T
+  };
+
   explicit BuiltinSimulation(std::shared_ptr<const CaseModel> model);
   Status step_once(std::vector<double>* row);
+  // The output row of the step at t (base_channels.h order, then the
+  // propeller model's own channels); wave_factor is the ramp's wave_scale(t).
+  void write_row(double t, double wave_factor, const PropellerLoads& loads, const ShipMotionState& motion,
+                 const SurgeForces& forces, std::vector<double>& row) const;
   double wave_scale(double t_s) const;
   double wave_scale_rate_per_s(double t_s) const;
   void note_event(const char* kind, std::string detail, std::vector<RunEvent>& pending);

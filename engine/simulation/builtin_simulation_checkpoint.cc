@@ -82,9 +82,10 @@ Status BuiltinSimulation::restore(std::string_view blob) {
   bool done = false;
   std::uint64_t emitted = 0;
   if (!(in.i64(step) && in.f64(speed) && in.f64(surge) && in.i64(mode) && in.f64(set_value) && in.boolean(done) &&
-        in.u64(emitted) && propeller_->load_state(in) && in.u64(event_count)) ||
-      event_count > 64)
+        in.u64(emitted)))
     return Status::data_loss("checkpoint: truncated or corrupt state");
+  RETURN_IF_ERROR(propeller_->load_state(in));
+  if (!in.u64(event_count) || event_count > 64) return Status::data_loss("checkpoint: truncated or corrupt state");
   std::vector<RunEvent> events(event_count);
   for (auto& e : events)
     if (!(in.i64(e.step) && in.f64(e.time_s) && in.text(e.kind) && in.text(e.detail)))

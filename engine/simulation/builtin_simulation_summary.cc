@@ -5,10 +5,44 @@
 #include "engine/summary/run_summary.h"
 
 namespace seaprop {
+namespace {
+
+SummaryCase summary_case(const CaseModel& model) {
+  SummaryCase c;
+  c.case_name = model.spec.name();
+  c.time_step_s = model.time_step_s;
+  c.output_every_steps = model.output_every_steps;
+  c.step_count = model.step_count;
+  c.analysis_start_s = model.analysis_start_s;
+  c.calm_run_in_s = model.calm_run_in_s;
+  c.activation_time_s = model.activation_time_s;
+  c.lpp_m = model.lpp_m;
+  c.water_density_kgpm3 = model.fluid.water_density_kgpm3;
+  c.diameter_m = model.geometry.diameter_m;
+  c.thrust_deduction_input = model.thrust_deduction;
+  c.wake_fraction_input = model.wake_fraction;
+  c.open_water = model.open_water.get();
+  c.resistance_source = model.resistance->source();
+  c.sea = model.sea;
+  c.encounter_frequency_radps = model.encounter_frequency_radps;
+  c.regular = model.regular ? &*model.regular : nullptr;
+  c.spectrum = model.spectrum ? &*model.spectrum : nullptr;
+  c.components = model.components;
+  c.repetition_period_s = model.repetition_period_s;
+  c.ship_response = model.ship_response.get();
+  c.component_responses = model.component_responses;
+  c.slowly_varying_drift = model.spec.motions().slowly_varying_drift();
+  c.estimates = model.estimates;
+  c.warnings = model.warnings;
+  return c;
+}
+
+}  // namespace
 
 Result<std::string> BuiltinSimulation::summary_json() const {
   if (!finished()) return Status::failed_precondition("summary: the run has not finished");
-  SummaryInputs inputs{model_.get(), &series_, &events_, propeller_->name(), propeller_->notes()};
+  const SummaryCase model = summary_case(*model_);
+  SummaryInputs inputs{&model, &series_, &events_, propeller_->name(), propeller_->notes()};
   return run_summary_json(inputs);
 }
 

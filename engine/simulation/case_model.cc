@@ -6,6 +6,8 @@
 
 #include "engine/case/case_validation.h"
 #include "engine/common/constants.h"
+#include "engine/propeller/builtin_models.h"
+#include "engine/propeller/propeller_model.h"
 #include "engine/simulation/case_model_parts.h"
 #include "engine/waves/dispersion.h"
 #include "engine/waves/wave_synthesis.h"
@@ -106,10 +108,23 @@ Status build_environment(const v1::CaseSpec& spec, CaseModel& model) {
   return Status::ok();
 }
 
-// Time step: from the case; else 1/100 of the encounter period (regular
-// waves, so that a period holds a whole number of steps), 1/20 of the
-// shortest component's encounter period (irregular), or the time the ship
-// takes to travel 1 % of its length (calm water).
+// The propeller model's own default step (PropellerModelRegistry), if it has one.
+std::optional<ModelTimeStep> model_time_step(const v1::Numerics& n, const CaseModel& model) {
+  ensure_builtin_propeller_models();
+  TimeStepInputs inputs;
+  if (n.has_angle_increment_deg()) inputs.angle_increment_deg = n.angle_increment_deg();
+  if (model.governor.mode() == SpeedGovernor::Mode::kFixedRps) inputs.fixed_rps = model.governor.set_value();
+  inputs.speed_mps = model.speed_mps;
+  inputs.wake_fraction = model.wake_fraction;
+  inputs.diameter_m = model.geometry.diameter_m;
+  return PropellerModelRegistry::default_time_step(model.model_name, inputs);
+}
+
+// Time step: from the case; else the propeller model's own rule (the
+// blade-resolved propeller's angle increment); else 1/100 of the encounter
+// period (regular waves, so that a period holds a whole number of steps),
+// 1/20 of the shortest component's encounter period (irregular), or the time
+// the ship takes to travel 1 % of its length (calm water).
 Status build_numerics(const v1::CaseSpec& spec, CaseModel& model) {
   const v1::Numerics& n = spec.numerics();
   model.duration_s = n.duration_s();
@@ -117,15 +132,9 @@ Status build_numerics(const v1::CaseSpec& spec, CaseModel& model) {
   if (model.sea == SeaKind::kRegular) encounter_period = kTwoPi / model.encounter_frequency_radps;
   if (n.has_time_step_s()) {
     model.time_step_s = n.time_step_s();
-  } else if (model.model_name == "blade") {
-    // Blade-resolved: the angle increment sets the step, Δt = Δθ / (2π n)
-    // (docs/engine.md §5.4), at the fixed rate or the rate estimated at J = 0.7.
-    const double angle_deg = n.has_angle_increment_deg() ? n.angle_increment_deg() : 2.0;
-    double rps = model.governor.mode() == SpeedGovernor::Mode::kFixedRps ? model.governor.set_value() : 0.0;
-    if (rps <= 0) rps = model.speed_mps * (1.0 - model.wake_fraction) / (0.7 * model.geometry.diameter_m);
-    model.time_step_s = angle_deg / (360.0 * rps);
-    if (!n.has_angle_increment_deg())
-      model.estimates.push_back({"numerics.angle_increment_deg", angle_deg, "default 2 degrees per step (thesis: 1-5)"});
+  } else if (const auto by_model = model_time_step(n, model)) {
+    model.time_step_s = by_model->time_step_s;
+    if (by_model->estimate) model.estimates.push_back(*by_model->estimate);
   } else if (model.sea == SeaKind::kRegular) {
     model.time_step_s = encounter_period / 100.0;
   } else if (model.sea == SeaKind::kIrregular) {
@@ -136,7 +145,7 @@ Status build_numerics(const v1::CaseSpec& spec, CaseModel& model) {
   } else {
     model.time_step_s = 0.01 * model.lpp_m / model.speed_mps;
   }
-  if (!n.has_time_step_s() && model.model_name != "blade")
+  if (!n.has_time_step_s() && !model_time_step(n, model))
     model.estimates.push_back({"numerics.time_step_s", model.time_step_s,
                                model.sea == SeaKind::kRegular     ? "encounter period / 100"
                                : model.sea == SeaKind::kIrregular ? "shortest component encounter period / 20"
@@ -180,16 +189,16 @@ Result<std::shared_ptr<const CaseModel>> build_case_model(const v1::CaseSpec& sp
   model->speed_mps = speed_from(spec.operation(), model->fluid, model->lpp_m);
   model->free_surge = spec.operation().surge() == v1::SURGE_FREE;
   for (auto step : {build_mass, build_resistance, build_interaction}) {
-    if (Status s = step(spec, *model); !s.is_ok()) return s;
+    RETURN_IF_ERROR(step(spec, *model));
   }
   build_air(spec, *model);
   model->lcg_m = spec.hull().has_lcg_m() ? spec.hull().lcg_m()
                                          : 0.5 * model->lpp_m + 0.01 * spec.hull().lcb_percent_lpp() * model->lpp_m;
   for (auto step : {build_propeller, build_environment}) {
-    if (Status s = step(spec, *model); !s.is_ok()) return s;
+    RETURN_IF_ERROR(step(spec, *model));
   }
-  if (Status s = build_numerics(spec, *model); !s.is_ok()) return s;
-  if (Status s = build_motions(spec, options, *model); !s.is_ok()) return s;
+  RETURN_IF_ERROR(build_numerics(spec, *model));
+  RETURN_IF_ERROR(build_motions(spec, options, *model));
   return std::shared_ptr<const CaseModel>(std::move(model));
 }
 

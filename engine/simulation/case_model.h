@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/common/estimated_input.h"
 #include "engine/common/fluid.h"
 #include "engine/common/status.h"
 #include "engine/propeller/open_water_curve.h"
@@ -25,14 +26,6 @@
 #include "seaprop/v1/case.pb.h"
 
 namespace seaprop {
-
-struct EstimatedInput {
-  std::string field;  // CaseSpec path of the input
-  double value = 0;
-  std::string rule;   // how it was obtained
-};
-
-enum class SeaKind { kCalm, kRegular, kIrregular };
 
 struct CaseModel {
   v1::CaseSpec spec;  // as run (after overrides)

@@ -108,7 +108,7 @@ Status build_governor(const v1::CaseSpec& spec, CaseModel& model) {
 Status build_propeller(const v1::CaseSpec& spec, CaseModel& model) {
   build_geometry(spec, model);
   build_wake_shape(spec, model);
-  if (Status s = build_open_water(spec, model); !s.is_ok()) return s;
+  RETURN_IF_ERROR(build_open_water(spec, model));
   const auto kind = spec.model().kind();
   model.model_name = model_name(kind);
   model.activation_time_s = spec.model().activation_time_s();

@@ -28,7 +28,7 @@ ordered_json statistics_json(const std::vector<double>& values, double factor) {
 }
 
 // RAOs from the series over the last whole number of encounter periods.
-ordered_json rao_json(const CaseModel& model, const Series& series, std::size_t first, std::size_t heave,
+ordered_json rao_json(const SummaryCase& model, const Series& series, std::size_t first, std::size_t heave,
                       std::size_t pitch) {
   const WaveComponent& wave = model.components.front();
   const ShipResponseAtFrequency& fd = model.component_responses.front();
@@ -70,7 +70,7 @@ ordered_json spectrum_json(const Series& series, std::size_t channel, std::size_
 
 }  // namespace
 
-ordered_json motion_summary_json(const CaseModel& model, const Series& series, std::size_t first) {
+ordered_json motion_summary_json(const SummaryCase& model, const Series& series, std::size_t first) {
   const auto heave = series.channel_index("heave"), pitch = series.channel_index("pitch");
   const auto added = series.channel_index("resistance_added"), power = series.channel_index("power");
   const bool moving = model.ship_response && model.ship_response->has_motions();
@@ -98,7 +98,7 @@ ordered_json motion_summary_json(const CaseModel& model, const Series& series, s
     }
     // Newman's slowly varying drift: its spread and where its wave-group
     // content sits (the difference frequencies, below the wave spectrum).
-    if (model.spec.motions().slowly_varying_drift()) {
+    if (model.slowly_varying_drift) {
       j["added_resistance"]["slowly_varying"] = statistics_json(series.column(*added, first), 1.0);
       j["spectra"]["resistance_added_N2"] = spectrum_json(series, *added, first, dt);
     }

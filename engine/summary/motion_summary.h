@@ -10,12 +10,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "engine/simulation/case_model.h"
 #include "engine/summary/series.h"
+#include "engine/summary/summary_case.h"
 
 namespace seaprop {
 
 // `first`: the first row of the analysis window.
-nlohmann::ordered_json motion_summary_json(const CaseModel& model, const Series& series, std::size_t first);
+nlohmann::ordered_json motion_summary_json(const SummaryCase& model, const Series& series, std::size_t first);
 
 }  // namespace seaprop

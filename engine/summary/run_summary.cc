@@ -20,7 +20,7 @@ constexpr const char* kLimits =
     "wake fraction and thrust deduction are inputs or empirical estimates (not predicted in waves), the wake field "
     "behind the hull and vortex structures are not resolved";
 
-ordered_json channel_json(const Series& series, std::size_t channel, std::size_t first, const CaseModel& model) {
+ordered_json channel_json(const Series& series, std::size_t channel, std::size_t first, const SummaryCase& model) {
   const auto values = series.column(channel, first);
   const SignalStatistics s = signal_statistics(values);
   ordered_json j = {{"unit", series.channels[channel].unit},
@@ -46,7 +46,7 @@ ordered_json channel_json(const Series& series, std::size_t channel, std::size_t
   return j;
 }
 
-ordered_json factors_json(const PropulsiveFactors& f, const CaseModel& model) {
+ordered_json factors_json(const PropulsiveFactors& f, const SummaryCase& model) {
   return {{"window_start_s", f.window_start_s},
           {"window_end_s", f.window_end_s},
           {"towed_resistance_N", f.towed_resistance_n},
@@ -64,13 +64,13 @@ ordered_json factors_json(const PropulsiveFactors& f, const CaseModel& model) {
           {"etaH", f.eta_h},
           {"etaR", f.eta_r},
           {"etaD", f.eta_d},
-          {"t_input", model.thrust_deduction},
-          {"w_input", model.wake_fraction},
+          {"t_input", model.thrust_deduction_input},
+          {"w_input", model.wake_fraction_input},
           {"method", "thrust identity, thesis Eqs. 45-50: instantaneous w, eta0, etaR averaged; t from window means "
                      "(Eq. 48); etaH = (1 - t)/(1 - w)"}};
 }
 
-ordered_json environment_json(const CaseModel& model, const Series& series, std::size_t first) {
+ordered_json environment_json(const SummaryCase& model, const Series& series, std::size_t first) {
   ordered_json env;
   if (model.sea == SeaKind::kCalm) return {{"kind", "calm"}};
   if (model.regular) {
@@ -112,7 +112,7 @@ ordered_json environment_json(const CaseModel& model, const Series& series, std:
 }  // namespace
 
 Result<std::string> run_summary_json(const SummaryInputs& in) {
-  const CaseModel& model = *in.model;
+  const SummaryCase& model = *in.model;
   const Series& series = *in.series;
   if (series.rows() == 0) return Status::failed_precondition("summary: no samples");
   const std::size_t first = series.first_row_at(model.analysis_start_s - 1e-9);
@@ -120,7 +120,7 @@ Result<std::string> run_summary_json(const SummaryInputs& in) {
   ordered_json j;
   j["engine"] = {{"backend", "builtin"}, {"version", build_version()}, {"physics_version", kPhysicsVersion},
                  {"model", in.model_name}};
-  j["case"] = {{"name", model.spec.name()}};
+  j["case"] = {{"name", model.case_name}};
   j["numerics"] = {{"time_step_s", model.time_step_s},       {"duration_s", model.step_count * model.time_step_s},
                    {"output_every_steps", model.output_every_steps}, {"samples", series.rows()},
                    {"analysis_start_s", series.times_s[first]},     {"analysis_end_s", series.times_s.back()}};
@@ -129,7 +129,7 @@ Result<std::string> run_summary_json(const SummaryInputs& in) {
     channels[series.channels[c].name] = channel_json(series, c, first, model);
   j["channels"] = channels;
 
-  const double rho = model.fluid.water_density_kgpm3, d = model.geometry.diameter_m;
+  const double rho = model.water_density_kgpm3, d = model.diameter_m;
   auto waves = thrust_identity_factors(series, first, series.rows(), *model.open_water, rho, d);
   if (waves.is_ok()) j["propulsive_factors"] = factors_json(*waves, model);
   else j["propulsive_factors"] = {{"error", waves.status().message()}};
@@ -147,16 +147,16 @@ Result<std::string> run_summary_json(const SummaryInputs& in) {
   ordered_json estimates = ordered_json::array();
   for (const auto& e : model.estimates) estimates.push_back({{"field", e.field}, {"value", e.value}, {"rule", e.rule}});
   j["inputs_estimated"] = estimates;
-  j["sources"] = {{"resistance", model.resistance->source()}, {"open_water", model.open_water->source()}};
+  j["sources"] = {{"resistance", model.resistance_source}, {"open_water", model.open_water->source()}};
   ordered_json notes = in.model_notes;
-  if (model.ship_response)
+  if (model.ship_response != nullptr)
     for (const auto& note : model.ship_response->notes())  // each once under "motions: "
       notes.push_back(note.rfind("motions: ", 0) == 0 ? note : "motions: " + note);
   notes.push_back(std::string(kLimits) + (model.ship_response && model.ship_response->has_motions()
                                               ? "; heave and pitch are linear (strip theory, superposed per component)"
                                               : "; heave and pitch are held in this run"));
   j["notes"] = notes;
-  j["warnings"] = model.warnings;
+  j["warnings"] = std::vector<std::string>(model.warnings.begin(), model.warnings.end());
   return j.dump(2);
 }
 

@@ -9,13 +9,14 @@
 #include <vector>
 
 #include "engine/common/status.h"
-#include "engine/simulation/case_model.h"
+#include "engine/common/sample_sink.h"
 #include "engine/summary/series.h"
+#include "engine/summary/summary_case.h"
 
 namespace seaprop {
 
 struct SummaryInputs {
-  const CaseModel* model = nullptr;
+  const SummaryCase* model = nullptr;
   const Series* series = nullptr;
   const std::vector<RunEvent>* events = nullptr;
   std::string model_name;

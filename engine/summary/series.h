@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/simulation/sample_sink.h"
+#include "engine/common/sample_sink.h"
 
 namespace seaprop {
 

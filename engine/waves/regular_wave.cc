@@ -36,7 +36,7 @@ Status check_inputs(double height_m, const char* given_name, double given_value,
 Result<RegularWave> RegularWave::from_height_and_period(double height_m, double period_s,
                                                         double gravity_mps2,
                                                         std::optional<double> depth_m) {
-  if (Status s = check_inputs(height_m, "period_s", period_s, gravity_mps2, depth_m); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check_inputs(height_m, "period_s", period_s, gravity_mps2, depth_m));
   const double wavelength = wavelength_for_period_m(period_s, gravity_mps2, depth_m);
   return validated(RegularWave(height_m, period_s, wavelength, depth_m, GivenQuantity::kPeriod));
 }

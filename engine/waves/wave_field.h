@@ -14,6 +14,9 @@
 
 namespace seaprop {
 
+// The sea a case runs in: calm water, one regular wave, or a spectrum's components.
+enum class SeaKind { kCalm, kRegular, kIrregular };
+
 struct WaveComponent {
   double amplitude_m = 0;
   double omega_radps = 0;       // absolute (earth-fixed) circular frequency

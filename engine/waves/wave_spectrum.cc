@@ -26,8 +26,8 @@ Status check_positive(const char* where, const char* name, double v) {
 }
 
 Status check_thesis_inputs(const char* where, double h13_m, double tz_s, double gravity_mps2) {
-  if (Status s = check_positive(where, "h13_m", h13_m); !s.is_ok()) return s;
-  if (Status s = check_positive(where, "tz_s", tz_s); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check_positive(where, "h13_m", h13_m));
+  RETURN_IF_ERROR(check_positive(where, "tz_s", tz_s));
   return check_positive(where, "gravity_mps2", gravity_mps2);
 }
 
@@ -60,14 +60,14 @@ Result<WaveSpectrum> WaveSpectrum::pierson_moskowitz_thesis(double h13_m, double
                                                            double gravity_mps2,
                                                            std::optional<double> wind_speed_mps) {
   const char* where = "Pierson-Moskowitz (thesis Eqs. 57-59)";
-  if (Status s = check_thesis_inputs(where, h13_m, tz_s, gravity_mps2); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check_thesis_inputs(where, h13_m, tz_s, gravity_mps2));
   if (!wind_speed_mps) {
     auto pm = pierson_moskowitz(h13_m, tz_s, PeriodKind::kZeroCrossing);
     if (pm.is_ok()) pm->description_ += " (thesis Eqs. 57-59, no wind speed)";
     return pm;
   }
   const double v = *wind_speed_mps;
-  if (Status s = check_positive(where, "wind_speed_mps", v); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check_positive(where, "wind_speed_mps", v));
   const double g = gravity_mps2;
   const double alpha = 4.0 * std::pow(kPi, 3) * std::pow(h13_m / (g * tz_s * tz_s), 2);  // Eq. 58, Tz² (see header)
   const double beta = 16.0 * std::pow(kPi, 3) * std::pow(v / (g * tz_s), 4);             // Eq. 59
@@ -85,14 +85,14 @@ Result<WaveSpectrum> WaveSpectrum::pierson_moskowitz_thesis(double h13_m, double
 Result<WaveSpectrum> WaveSpectrum::pierson_moskowitz_thesis_as_printed(
     double h13_m, double tz_s, double gravity_mps2, std::optional<double> wind_speed_mps) {
   const char* where = "Pierson-Moskowitz (thesis Eqs. 57-59 as printed)";
-  if (Status s = check_thesis_inputs(where, h13_m, tz_s, gravity_mps2); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check_thesis_inputs(where, h13_m, tz_s, gravity_mps2));
   const double g = gravity_mps2;
   WaveSpectrum s;
   s.a_ = 4.0 * std::pow(kPi, 3) * std::pow(h13_m / (g * tz_s), 2) * g * g;  // Eqs. 57-58 as printed
   s.q_ = 8.0;                                                              // (g/(V ω²))⁴ ∝ ω⁻⁸
   if (wind_speed_mps) {
     const double v = *wind_speed_mps;
-    if (Status st = check_positive(where, "wind_speed_mps", v); !st.is_ok()) return st;
+    RETURN_IF_ERROR(check_positive(where, "wind_speed_mps", v));
     s.b_ = 16.0 * std::pow(kPi, 3) * std::pow(v / (g * tz_s), 4) * std::pow(g / v, 4);
   } else {
     s.b_ = 16.0 * std::pow(kPi, 3) / std::pow(tz_s, 4);  // the same, V cancelled
@@ -107,8 +107,8 @@ Result<WaveSpectrum> WaveSpectrum::pierson_moskowitz_thesis_as_printed(
 
 Result<WaveSpectrum> WaveSpectrum::pierson_moskowitz(double hs_m, double period_s, PeriodKind period) {
   const char* where = "Pierson-Moskowitz";
-  if (Status s = check_positive(where, "hs_m", hs_m); !s.is_ok()) return s;
-  if (Status s = check_positive(where, "period_s", period_s); !s.is_ok()) return s;
+  RETURN_IF_ERROR(check_positive(where, "hs_m", hs_m));
+  RETURN_IF_ERROR(check_positive(where, "period_s", period_s));
   WaveSpectrum s;
   const char* label = "Tz";
   switch (period) {

@@ -126,7 +126,7 @@ double phase_from_bits(std::uint64_t bits) { return static_cast<double>(bits >> 
 Result<std::vector<WaveComponent>> discretise(const WaveSpectrum& spectrum,
                                               const DiscretisationOptions& options,
                                               double gravity_mps2, std::optional<double> depth_m) {
-  if (Status st = check_options(options, gravity_mps2, depth_m); !st.is_ok()) return st;
+  RETURN_IF_ERROR(check_options(options, gravity_mps2, depth_m));
   if (!(spectrum.band_moment(0, options.omega_min_radps, options.omega_max_radps) > 0.0)) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "wave discretisation: band %.6g..%.6g rad/s holds no energy of %s",

@@ -68,8 +68,7 @@ Status apply_node(const YAML::Node& node, const std::string& prefix, std::map<st
     }
     auto found = set.find(key);
     if (found == set.end()) return Status::invalid_argument(key + ": unknown configuration key");
-    Status s = found->second(it->second);
-    if (!s.is_ok()) return s;
+    RETURN_IF_ERROR(found->second(it->second));
   }
   return Status::ok();
 }

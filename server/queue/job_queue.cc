@@ -107,8 +107,7 @@ Result<std::optional<EventRecord>> JobQueue::restart_if_other_physics(Connection
   }
   auto st = c.prepare("UPDATE runs SET engine_version = ?, physics_version = ? WHERE id = ?");
   if (!st.is_ok()) return st.status();
-  Status s = (*st)->bind_text(1, offer.engine_version).bind(2, int64_t{offer.physics_version}).bind(3, run.id).run();
-  if (!s.is_ok()) return s;
+  RETURN_IF_ERROR((*st)->bind_text(1, offer.engine_version).bind(2, int64_t{offer.physics_version}).bind(3, run.id).run());
   return event;
 }
 
@@ -130,26 +129,11 @@ Result<std::optional<LeaseGrant>> JobQueue::acquire(const WorkerOffer& offer, in
   }
 }
 
-Status JobQueue::check_lease(Connection& c, int64_t run_id, const std::string& lease_id) {
-  auto st = c.prepare("SELECT state, lease_id, lease_expires_ms FROM runs WHERE id = ?");
-  if (!st.is_ok()) return st.status();
-  auto row = (*st)->bind(1, run_id).step();
-  if (!row.is_ok()) return row.status();
-  if (!*row) return Status::not_found("run " + std::to_string(run_id) + " not found");
-  const auto state = static_cast<RunState>((*st)->column_int(0));
-  if (state != RunState::kRunning || (*st)->column_text(1) != lease_id) {
-    return Status::aborted("lease_id: run " + std::to_string(run_id) + " is not leased under this lease (state " +
-                           run_state_name(state) + ")");
-  }
-  return Status::ok();
-}
-
 Result<HeartbeatResult> JobQueue::heartbeat(int64_t run_id, const std::string& lease_id) {
   HeartbeatResult out;
   const int64_t now = clock_();
   Status s = db_.write([&](Connection& c) {
-    Status l = check_lease(c, run_id, lease_id);
-    if (!l.is_ok()) return l;
+    RETURN_IF_ERROR(server::check_lease(c, run_id, lease_id));
     auto st = c.prepare("UPDATE runs SET lease_expires_ms = ? WHERE id = ? RETURNING cancel_requested");
     if (!st.is_ok()) return st.status();
     auto row = (*st)->bind(1, now + options_.lease_ms).bind(2, run_id).step();
@@ -167,8 +151,7 @@ Result<RunRecord> JobQueue::complete(int64_t run_id, const std::string& lease_id
   RunRecord out;
   const int64_t now = clock_();
   Status s = db_.write([&](Connection& c) {
-    Status l = check_lease(c, run_id, lease_id);
-    if (!l.is_ok()) return l;
+    RETURN_IF_ERROR(server::check_lease(c, run_id, lease_id));
     auto run = load_run(c, run_id);
     if (!run.is_ok()) return run.status();
     if (final_steps && *final_steps != run->stored_steps) {
@@ -231,8 +214,7 @@ Result<RunRecord> JobQueue::fail(int64_t run_id, const std::string& lease_id, co
   EventRecord event;
   RunState after = RunState::kFailed;
   Status s = db_.write([&](Connection& c) {
-    Status l = check_lease(c, run_id, lease_id);
-    if (!l.is_ok()) return l;
+    RETURN_IF_ERROR(server::check_lease(c, run_id, lease_id));
     auto run = load_run(c, run_id);
     if (!run.is_ok()) return run.status();
     auto e = end_attempt(c, *run, reason, retryable, &after);

@@ -71,8 +71,6 @@ class JobQueue {
   // Wakes waiting acquirers (a run was queued).
   void notify_queued();
 
-  // ABORTED when (run_id, lease_id) is not the run's current lease.
-  Status check_lease(Connection& c, int64_t run_id, const std::string& lease_id);
   Result<HeartbeatResult> heartbeat(int64_t run_id, const std::string& lease_id);
   // SUCCEEDED with the summary. final_steps, when set, must equal stored_steps.
   Result<RunRecord> complete(int64_t run_id, const std::string& lease_id, const std::string& summary_json,

@@ -69,7 +69,7 @@ grpc::Status CaseServiceImpl::CreateCase(grpc::ServerContext* ctx, const v1::Cre
   if (!s.is_ok()) return to_grpc(s);
   const std::string bytes = req->spec().SerializeAsString(), json = spec_to_json(req->spec());
   s = state_.db->write([&](Connection& c) {
-    if (Status artifacts = check_case_artifacts(c, req->spec()); !artifacts.is_ok()) return artifacts;
+    RETURN_IF_ERROR(check_case_artifacts(c, req->spec()));
     auto r = create_case(c, req->spec().name(), bytes, json, now_ms());
     if (!r.is_ok()) return r.status();
     to_proto(*r, resp);
@@ -84,7 +84,7 @@ grpc::Status CaseServiceImpl::UpdateCase(grpc::ServerContext* ctx, const v1::Upd
   if (!s.is_ok()) return to_grpc(s);
   const std::string bytes = req->spec().SerializeAsString(), json = spec_to_json(req->spec());
   s = state_.db->write([&](Connection& c) {
-    if (Status artifacts = check_case_artifacts(c, req->spec()); !artifacts.is_ok()) return artifacts;
+    RETURN_IF_ERROR(check_case_artifacts(c, req->spec()));
     auto r = add_revision(c, req->case_id(), bytes, json, now_ms());
     if (!r.is_ok()) return r.status();
     to_proto(*r, resp);

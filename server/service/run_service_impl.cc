@@ -22,12 +22,14 @@ Result<std::vector<Planned>> plan_runs(Connection& c, const v1::SubmitStudyReque
   if (!rev.is_ok()) return rev.status();
   *revision = *rev;
   std::vector<std::string> base(req.overrides().begin(), req.overrides().end());
-  std::vector<std::pair<std::string, std::vector<std::string>>> variants;  // (model, overrides)
+  std::vector<std::pair<v1::ModelKind, std::vector<std::string>>> variants;  // (model, overrides)
   std::vector<std::string> labels;
   if (req.has_models()) {
-    for (const auto& m : req.models().models()) {
-      variants.push_back({m, base});
-      labels.push_back(m);
+    for (int i = 0; i < req.models().models_size(); ++i) {
+      const auto model = static_cast<v1::ModelKind>(req.models().models(i));
+      RETURN_IF_ERROR(check_model(model, "models.models[" + std::to_string(i) + "]"));
+      variants.push_back({model, base});
+      labels.push_back(run_model_name(model));
     }
   } else {
     for (const auto& v : req.field().values()) {
@@ -48,7 +50,7 @@ Result<std::vector<Planned>> plan_runs(Connection& c, const v1::SubmitStudyReque
     NewRun r;
     r.case_id = rev->id;
     r.case_revision = rev->revision;
-    r.model = variants[i].first;
+    r.model = run_model_name(variants[i].first);
     r.overrides = variants[i].second;
     r.labels.insert(req.labels().begin(), req.labels().end());
     r.priority = req.priority();
@@ -87,12 +89,12 @@ grpc::Status RunServiceImpl::SubmitRun(grpc::ServerContext* ctx, const v1::Submi
     NewRun r;
     r.case_id = rev->id;
     r.case_revision = rev->revision;
-    r.model = req->model();
+    r.model = run_model_name(req->model());
     r.overrides.assign(req->overrides().begin(), req->overrides().end());
     r.labels.insert(req->labels().begin(), req->labels().end());
     r.priority = req->priority();
     r.max_attempts = req->max_attempts() > 0 ? req->max_attempts() : state_.config.default_max_attempts;
-    auto spec = resolve_spec(rev->spec, r.model, r.overrides);
+    auto spec = resolve_spec(rev->spec, req->model(), r.overrides);
     if (!spec.is_ok()) return spec.status();
     r.resolved_spec = *spec;
     auto id = insert_run(c, r, now_ms());

@@ -6,22 +6,24 @@
 
 namespace seaprop::server {
 
-Status check_model(const std::string& model) {
-  if (model_kind_from_name(model)) return Status::ok();
-  return Status::invalid_argument(model_name_rule("model", model));
+Status check_model(v1::ModelKind model, const std::string& field) {
+  if (v1::ModelKind_IsValid(model)) return Status::ok();
+  return Status::invalid_argument(field + ": must be MODEL_KIND_ACTUATOR_DISK or MODEL_KIND_BLADE_RESOLVED, got " +
+                                  std::to_string(static_cast<int>(model)));
 }
 
-Result<std::string> resolve_spec(const std::string& revision_spec, const std::string& model,
+std::string run_model_name(v1::ModelKind model) { return std::string(model_name(model)); }
+
+Result<std::string> resolve_spec(const std::string& revision_spec, v1::ModelKind model,
                                  const std::vector<std::string>& overrides) {
-  const std::optional<v1::ModelKind> kind = model_kind_from_name(model);
-  if (!kind) return Status::invalid_argument(model_name_rule("model", model));
+  RETURN_IF_ERROR(check_model(model));
   v1::CaseSpec spec;
   if (!spec.ParseFromString(revision_spec)) return Status::data_loss("stored case revision does not parse");
   for (const std::string& o : overrides) {
     Status s = apply_override(&spec, o);
     if (!s.is_ok()) return Status::invalid_argument("overrides: " + s.message());
   }
-  spec.mutable_model()->set_kind(*kind);
+  spec.mutable_model()->set_kind(model == v1::MODEL_KIND_UNSPECIFIED ? v1::MODEL_KIND_ACTUATOR_DISK : model);
   std::vector<FieldError> errors = validate_case(spec);
   if (!errors.empty()) return Status::invalid_argument(join_errors(errors));
   return spec.SerializeAsString();

@@ -11,11 +11,16 @@
 
 namespace seaprop::server {
 
-// INVALID_ARGUMENT unless model is "ad" or "blade".
-Status check_model(const std::string& model);
+// INVALID_ARGUMENT unless `model` is a ModelKind value this server knows
+// (a newer client may send one it does not). `field` names the request field.
+Status check_model(v1::ModelKind model, const std::string& field = "model");
+
+// The name a run's record carries and the workers are offered: "ad" for
+// MODEL_KIND_ACTUATOR_DISK (and UNSPECIFIED), "blade" for BLADE_RESOLVED.
+std::string run_model_name(v1::ModelKind model);
 
 // The resolved, validated spec (serialized) for a revision and overrides.
-Result<std::string> resolve_spec(const std::string& revision_spec, const std::string& model,
+Result<std::string> resolve_spec(const std::string& revision_spec, v1::ModelKind model,
                                  const std::vector<std::string>& overrides);
 
 // Checks labels, overrides, priority and attempts against the limits.

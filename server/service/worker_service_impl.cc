@@ -117,23 +117,10 @@ grpc::Status WorkerServiceImpl::PushSamples(
     rows.channel_count = b.channel_count();
     rows.times_s.assign(b.times_s().begin(), b.times_s().end());
     rows.values.assign(b.values().begin(), b.values().end());
-    AppendResult appended;
-    bool cancel_requested = false;
-    s = state_.db->write([&](Connection& c) {
-      Status l = state_.queue->check_lease(c, run_id, b.lease_id());
-      if (!l.is_ok()) return l;
-      if (req.channels_size() > 0) {
-        l = set_channels(c, run_id, from_proto(req.channels()));
-        if (!l.is_ok()) return l;
-      }
-      auto r = append_samples(c, run_id, rows);
-      if (!r.is_ok()) return r.status();
-      appended = std::move(r).value();
-      auto st = c.prepare("SELECT cancel_requested FROM runs WHERE id = ?");
-      if (!st.is_ok()) return st.status();
-      auto row = (*st)->bind(1, run_id).step();
-      if (!row.is_ok()) return row.status();
-      cancel_requested = (*st)->column_int(0) != 0;
+    const std::vector<ChannelInfo> channels = from_proto(req.channels());
+    IngestResult ingested;
+    s = state_.db->write([&](Connection& c) -> Status {
+      ASSIGN_OR_RETURN(ingested, ingest_batch(c, run_id, b.lease_id(), channels, rows));
       return Status::ok();
     });
     if (!s.is_ok()) return to_grpc(s);
@@ -141,13 +128,14 @@ grpc::Status WorkerServiceImpl::PushSamples(
     // Committed: acknowledge, then fan out.
     v1::PushSamplesResponse ack;
     ack.set_run_id(run_id);
+    const AppendResult& appended = ingested.appended;
     ack.set_durable_steps(appended.stored_steps);
     ack.set_accepted_rows(static_cast<int32_t>(appended.accepted_rows));
     ack.set_duplicate_rows(static_cast<int32_t>(appended.duplicate_rows));
-    ack.set_cancel_requested(cancel_requested);
+    ack.set_cancel_requested(ingested.cancel_requested);
     const bool ok = stream->Write(ack);
     if (appended.accepted_rows > 0) {
-      state_.fanout->publish(run_id, std::make_shared<const SampleRows>(std::move(appended.new_rows)));
+      state_.fanout->publish(run_id, std::make_shared<const SampleRows>(std::move(ingested.appended.new_rows)));
     }
     if (!ok) break;
   }
@@ -163,8 +151,7 @@ grpc::Status WorkerServiceImpl::SaveCheckpoint(grpc::ServerContext* ctx, const v
                                               " bytes, limit " + std::to_string(state_.config.limits.checkpoint_bytes)));
   }
   Status s = state_.db->write([&](Connection& c) {
-    Status l = state_.queue->check_lease(c, req->run_id(), req->lease_id());
-    if (!l.is_ok()) return l;
+    RETURN_IF_ERROR(check_lease(c, req->run_id(), req->lease_id()));
     auto run = load_run(c, req->run_id());
     if (!run.is_ok()) return run.status();
     if (req->checkpoint().step() < 0 || req->checkpoint().step() > run->stored_steps) {

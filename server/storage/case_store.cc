@@ -39,8 +39,7 @@ Result<CaseRecord> add_revision(Connection& c, int64_t case_id, const std::strin
   auto latest = load_case(c, case_id, "", 0);
   if (!latest.is_ok()) return latest.status();
   const int64_t rev = latest->latest_revision + 1;
-  Status s = insert_revision(c, case_id, rev, spec, spec_json, now);
-  if (!s.is_ok()) return s;
+  RETURN_IF_ERROR(insert_revision(c, case_id, rev, spec, spec_json, now));
   return CaseRecord{case_id, latest->name, rev, rev, spec, spec_json, latest->created_ms, now};
 }
 

@@ -39,8 +39,7 @@ Status apply_one(Connection& c, const Migration& m) {
 Result<int> schema_version(Database& db) {
   int version = 0;
   Status s = db.with_writer([&](Connection& c) {
-    Status t = ensure_version_table(c);
-    if (!t.is_ok()) return t;
+    RETURN_IF_ERROR(ensure_version_table(c));
     auto v = current_version(c);
     if (!v.is_ok()) return v.status();
     version = *v;

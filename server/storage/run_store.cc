@@ -121,6 +121,20 @@ Result<std::string> load_run_column(Connection& c, int64_t run_id, const std::st
 }
 }  // namespace
 
+Status check_lease(Connection& c, int64_t run_id, const std::string& lease_id) {
+  auto st = c.prepare("SELECT state, lease_id, lease_expires_ms FROM runs WHERE id = ?");
+  if (!st.is_ok()) return st.status();
+  auto row = (*st)->bind(1, run_id).step();
+  if (!row.is_ok()) return row.status();
+  if (!*row) return Status::not_found("run " + std::to_string(run_id) + " not found");
+  const auto state = static_cast<RunState>((*st)->column_int(0));
+  if (state != RunState::kRunning || (*st)->column_text(1) != lease_id) {
+    return Status::aborted("lease_id: run " + std::to_string(run_id) + " is not leased under this lease (state " +
+                           run_state_name(state) + ")");
+  }
+  return Status::ok();
+}
+
 Result<std::string> load_run_spec(Connection& c, int64_t run_id) { return load_run_column(c, run_id, "spec"); }
 Result<std::string> load_summary(Connection& c, int64_t run_id) { return load_run_column(c, run_id, "summary_json"); }
 

@@ -21,6 +21,9 @@ RunRecord read_run_row(const Statement& st);
 Result<int64_t> insert_run(Connection& c, const NewRun& run, int64_t now);
 // NOT_FOUND naming the run when absent.
 Result<RunRecord> load_run(Connection& c, int64_t run_id);
+// ABORTED when (run_id, lease_id) is not the run's current lease (the run is
+// not RUNNING, or another attempt holds it); NOT_FOUND for an unknown run.
+Status check_lease(Connection& c, int64_t run_id, const std::string& lease_id);
 // The resolved CaseSpec bytes of a run.
 Result<std::string> load_run_spec(Connection& c, int64_t run_id);
 Result<std::string> load_summary(Connection& c, int64_t run_id);

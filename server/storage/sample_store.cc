@@ -33,6 +33,18 @@ Result<RunCursor> run_cursor(Connection& c, int64_t run_id) {
 
 }  // namespace
 
+Result<IngestResult> ingest_batch(Connection& c, int64_t run_id, const std::string& lease_id,
+                                  const std::vector<ChannelInfo>& channels, const SampleRows& rows) {
+  RETURN_IF_ERROR(check_lease(c, run_id, lease_id));
+  if (!channels.empty()) RETURN_IF_ERROR(set_channels(c, run_id, channels));
+  IngestResult out;
+  ASSIGN_OR_RETURN(out.appended, append_samples(c, run_id, rows));
+  ASSIGN_OR_RETURN(auto st, c.prepare("SELECT cancel_requested FROM runs WHERE id = ?"));
+  RETURN_IF_ERROR(st->bind(1, run_id).step());
+  out.cancel_requested = st->column_int(0) != 0;
+  return out;
+}
+
 Status set_channels(Connection& c, int64_t run_id, const std::vector<ChannelInfo>& channels) {
   auto st = c.prepare("SELECT channels FROM runs WHERE id = ?");
   if (!st.is_ok()) return st.status();
@@ -177,8 +189,7 @@ Status drop_samples_and_checkpoint(Connection& c, int64_t run_id) {
                           "UPDATE runs SET stored_steps = 0, last_time_s = 0, channels = NULL WHERE id = ?"}) {
     auto st = c.prepare(sql);
     if (!st.is_ok()) return st.status();
-    Status s = (*st)->bind(1, run_id).run();
-    if (!s.is_ok()) return s;
+    RETURN_IF_ERROR((*st)->bind(1, run_id).run());
   }
   return Status::ok();
 }

@@ -31,6 +31,18 @@ struct AppendResult {
 // channel list must already be set (channel_count must match it).
 Result<AppendResult> append_samples(Connection& c, int64_t run_id, const SampleRows& rows);
 
+// One batch a worker pushed, ingested in the caller's write transaction:
+// the lease must be the run's current one (ABORTED otherwise), the channel
+// list, when given (a stream's first message), is set or must equal the
+// stored one, and the rows are appended as append_samples does. Any error
+// leaves the transaction for the caller to roll back: nothing is stored.
+struct IngestResult {
+  AppendResult appended;
+  bool cancel_requested = false;  // the run's flag after the append, for the ack
+};
+Result<IngestResult> ingest_batch(Connection& c, int64_t run_id, const std::string& lease_id,
+                                  const std::vector<ChannelInfo>& channels, const SampleRows& rows);
+
 // Sets the run's channel list when it has none; when it has one, `channels`
 // must equal it (FAILED_PRECONDITION otherwise).
 Status set_channels(Connection& c, int64_t run_id, const std::vector<ChannelInfo>& channels);

@@ -18,12 +18,3 @@ foreach(src ${integration_tests})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30
     PROPERTIES LABELS integration TIMEOUT 300)
 endforeach()
-
-# Pure-logic tests of the worker, client and CLI helpers (label "unit").
-file(GLOB service_unit_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*_test.cc)
-foreach(src ${service_unit_tests})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src} ${CMAKE_SOURCE_DIR}/cli/plot_svg.cc ${CMAKE_SOURCE_DIR}/cli/watch_view.cc)
-  target_link_libraries(${name} PRIVATE seaprop_worker_lib GTest::gtest_main GTest::gmock)
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30 PROPERTIES LABELS unit TIMEOUT 120)
-endforeach()

@@ -46,7 +46,7 @@ TEST_F(BadInput, InvalidCaseIsRefusedNamingTheFieldAndNotStored) {
 TEST_F(BadInput, BadOverrideIsRefusedNamingTheFieldAndNoRunIsQueued) {
   v1::SubmitRunRequest request;
   request.set_case_id(case_id_);
-  request.set_model("ad");
+  request.set_model(v1::MODEL_KIND_ACTUATOR_DISK);
   request.add_overrides("propeller.diameter_m=-0.14");
   v1::Run run;
   const grpc::Status status = service_.client().submit_run(request, &run);
@@ -71,7 +71,7 @@ TEST_F(BadInput, MissingTokenIsUnauthenticatedAndWrongRoleIsPermissionDenied) {
   client::SeapropClient as_worker(service_.client_config(service_.worker_token()));
   v1::SubmitRunRequest submit;
   submit.set_case_id(case_id_);
-  submit.set_model("ad");
+  submit.set_model(v1::MODEL_KIND_ACTUATOR_DISK);
   v1::Run run;
   EXPECT_EQ(as_worker.submit_run(submit, &run).error_code(), grpc::PERMISSION_DENIED);
 

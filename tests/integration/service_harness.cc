@@ -177,7 +177,7 @@ std::int64_t ServiceHarness::create_case(const std::string& path) {
 std::int64_t ServiceHarness::submit(std::int64_t case_id, const std::vector<std::string>& overrides) {
   v1::SubmitRunRequest request;
   request.set_case_id(case_id);
-  request.set_model("ad");
+  request.set_model(v1::MODEL_KIND_ACTUATOR_DISK);
   for (const auto& o : overrides) request.add_overrides(o);
   v1::Run run;
   const grpc::Status status = client_->submit_run(request, &run);

@@ -1,5 +1,5 @@
 // `seaprop hydrostatics` as a user calls it (the binary of this build,
-// as cli_run_test.cc): --json fields against the engine's
+// as run_command_test.cc): --json fields against the engine's
 // case_hydrostatics(), the table, and exit codes and messages for bad input.
 #include <gtest/gtest.h>
 

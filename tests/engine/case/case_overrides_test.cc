@@ -31,12 +31,12 @@ TEST(CaseOverrides, SetsScalarsEnumsAndBoolsThroughNestedPaths) {
   ASSERT_TRUE(apply_override(&spec, "hull.resistance.table.extrapolate_low_speed=false").is_ok());
   EXPECT_DOUBLE_EQ(spec.propeller().diameter_m(), 0.15);
   EXPECT_EQ(spec.propeller().blade_count(), 4);
-  EXPECT_EQ(spec.model().kind(), v1::BLADE_RESOLVED);
+  EXPECT_EQ(spec.model().kind(), v1::MODEL_KIND_BLADE_RESOLVED);
   EXPECT_EQ(spec.operation().surge(), v1::SURGE_FREE);
   EXPECT_TRUE(spec.hull().resistance().table().has_extrapolate_low_speed());
   EXPECT_FALSE(spec.hull().resistance().table().extrapolate_low_speed());
   ASSERT_TRUE(apply_override(&spec, "model.kind=ad").is_ok());
-  EXPECT_EQ(spec.model().kind(), v1::ACTUATOR_DISK);
+  EXPECT_EQ(spec.model().kind(), v1::MODEL_KIND_ACTUATOR_DISK);
 }
 
 TEST(CaseOverrides, SelectingAOneofMemberCreatesItAndClearsTheOthers) {
@@ -97,7 +97,7 @@ TEST(CaseOverrides, ErrorsNameThePathAndLeaveTheCaseUnchanged) {
        "environment.regular.wavelenght_over_lpp: unknown field; did you mean wavelength_over_lpp?"},
       {"propeller.blade_count=2.5", "propeller.blade_count: must be an integer (no fractional part), got 2.5"},
       {"propeller.diameter_m=.nan", "propeller.diameter_m: must be a finite number, got .nan"},
-      {"model.kind=propeller", "model.kind: must be one of ACTUATOR_DISK, BLADE_RESOLVED (or ad, blade, csm), got propeller"},
+      {"model.kind=propeller", "model.kind: must be one of MODEL_KIND_ACTUATOR_DISK, MODEL_KIND_BLADE_RESOLVED (or ad, blade, csm; the MODEL_KIND_ prefix may be left out), got propeller"},
       {"hull.resistance.table.speed_mps=1,x,3", "hull.resistance.table.speed_mps[1]: must be a number, got x"},
       {"hull.lpp_m.value=3", "hull.lpp_m: is not a message, so it has no field 'value'"},
       {"environment.regular=3", "environment.regular: is a message; only '{}' (select it) can be assigned, got 3"},

@@ -119,7 +119,7 @@ numerics: {angle_increment_deg: 2, duration_s: 30, output_rate_hz: 100}
 TEST(CaseLoader, YamlWriterRoundTripsEveryFieldKind) {
   const v1::CaseSpec spec = rich_case();
   EXPECT_EQ(spec.environment().irregular().seed(), 18446744073709551615ull);
-  EXPECT_EQ(spec.model().kind(), v1::BLADE_RESOLVED);
+  EXPECT_EQ(spec.model().kind(), v1::MODEL_KIND_BLADE_RESOLVED);
   EXPECT_TRUE(spec.propeller().open_water().bseries().has_reynolds_correction());
   EXPECT_TRUE(spec.hull().has_lcb_percent_lpp());  // presence of an explicit 0
   const std::string yaml = case_to_yaml(spec);
@@ -145,10 +145,26 @@ TEST(CaseLoader, AcceptsJsonCamelCaseNamesAndCaseInsensitiveEnumsAndAliases) {
       "environment": {"calm": null}})");
   EXPECT_DOUBLE_EQ(spec.hull().lpp_m(), 5.5);
   EXPECT_DOUBLE_EQ(spec.hull().block_coefficient(), 0.6);
-  EXPECT_EQ(spec.model().kind(), v1::ACTUATOR_DISK);
+  EXPECT_EQ(spec.model().kind(), v1::MODEL_KIND_ACTUATOR_DISK);
   EXPECT_EQ(spec.operation().surge(), v1::SURGE_FREE);
   EXPECT_DOUBLE_EQ(spec.operation().propeller_speed().fixed_rpm(), 600.0);
   EXPECT_TRUE(spec.environment().has_calm());  // an empty value selects the member
+}
+
+// ModelKind's values gained the MODEL_KIND_ prefix after case files had been
+// written with ACTUATOR_DISK / BLADE_RESOLVED: both spellings load.
+TEST(CaseLoader, EnumValuesLoadWithOrWithoutTheirEnumsPrefix) {
+  for (const char* kind : {"MODEL_KIND_BLADE_RESOLVED", "BLADE_RESOLVED", "blade_resolved", "blade", "2"}) {
+    const v1::CaseSpec spec = load_ok(std::string(R"({"hull": {"lppM": 5.5}, "model": {"kind": ")") + kind +
+                                      R"("}, "environment": {"calm": null}})");
+    EXPECT_EQ(spec.model().kind(), v1::MODEL_KIND_BLADE_RESOLVED) << kind;
+  }
+  v1::CaseSpec spec;
+  std::vector<FieldError> errors;
+  EXPECT_FALSE(load_case_text(R"({"model": {"kind": "KIND_BLADE_RESOLVED"}})", &spec, &errors).is_ok());
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].to_string().find("the MODEL_KIND_ prefix may be left out"), std::string::npos)
+      << errors[0].to_string();
 }
 
 TEST(CaseLoader, IntegralFloatingTextIsAnIntegerButFractionalIsNot) {

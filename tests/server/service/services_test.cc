@@ -16,7 +16,7 @@
 #include "server/service/case_service_impl.h"
 #include "server/service/run_service_impl.h"
 #include "server/service/worker_service_impl.h"
-#include "server_test_db.h"
+#include "tests/server/server_test_db.h"
 #include "worker/engine_backend.h"
 #include "worker/job_runner.h"
 
@@ -82,7 +82,7 @@ class Services : public ::testing::Test {
   v1::Run submit_calm_run() {
     v1::SubmitRunRequest sub;
     sub.set_case_id(create("dtc_calm.yaml"));
-    sub.set_model("ad");
+    sub.set_model(v1::MODEL_KIND_ACTUATOR_DISK);
     v1::Run run;
     grpc::Status s = run_stub_->SubmitRun(as(user_).get(), sub, &run);
     EXPECT_TRUE(s.ok()) << s.error_message();
@@ -176,7 +176,7 @@ TEST_F(Services, UnknownRunIsNotFoundAndBadOverrideIsInvalid) {
   EXPECT_EQ(run_stub_->GetRun(as(user_).get(), get, &run).error_code(), grpc::StatusCode::NOT_FOUND);
   v1::SubmitRunRequest sub;
   sub.set_case_id(create("dtc_calm.yaml"));
-  sub.set_model("ad");
+  sub.set_model(v1::MODEL_KIND_ACTUATOR_DISK);
   sub.add_overrides("propeller.diameter_m=-1");
   grpc::Status s = run_stub_->SubmitRun(as(user_).get(), sub, &run);
   EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
@@ -186,10 +186,34 @@ TEST_F(Services, UnknownRunIsNotFoundAndBadOverrideIsInvalid) {
   EXPECT_EQ(list.runs_size(), 0);
 }
 
+// The model is the API's ModelKind enum; a value this server does not know
+// (a newer client's) is refused naming the field, and nothing is stored.
+TEST_F(Services, AnUnknownModelKindIsInvalidAndTheRunsRecordNamesTheModel) {
+  v1::SubmitRunRequest sub;
+  sub.set_case_id(create("dtc_calm.yaml"));
+  sub.set_model(static_cast<v1::ModelKind>(7));
+  v1::Run run;
+  grpc::Status s = run_stub_->SubmitRun(as(user_).get(), sub, &run);
+  EXPECT_EQ(s.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(s.error_message().find("model: must be MODEL_KIND_ACTUATOR_DISK or MODEL_KIND_BLADE_RESOLVED, got 7"),
+            std::string::npos)
+      << s.error_message();
+  v1::ListRunsResponse list;
+  ASSERT_TRUE(run_stub_->ListRuns(as(user_).get(), {}, &list).ok());
+  EXPECT_EQ(list.runs_size(), 0);
+
+  sub.set_model(v1::MODEL_KIND_BLADE_RESOLVED);
+  ASSERT_TRUE(run_stub_->SubmitRun(as(user_).get(), sub, &run).ok());
+  EXPECT_EQ(run.model(), "blade");
+  sub.clear_model();  // UNSPECIFIED: the actuator disk
+  ASSERT_TRUE(run_stub_->SubmitRun(as(user_).get(), sub, &run).ok());
+  EXPECT_EQ(run.model(), "ad");
+}
+
 TEST_F(Services, SubmitLeasePushWatchCompleteDeliversEveryStepOnce) {
   v1::SubmitRunRequest sub;
   sub.set_case_id(create("dtc_calm.yaml"));
-  sub.set_model("ad");
+  sub.set_model(v1::MODEL_KIND_ACTUATOR_DISK);
   v1::Run run;
   ASSERT_TRUE(run_stub_->SubmitRun(as(user_).get(), sub, &run).ok());
 
@@ -219,7 +243,7 @@ TEST_F(Services, SubmitLeasePushWatchCompleteDeliversEveryStepOnce) {
   ASSERT_TRUE(worker_stub_->AcquireJob(as(worker_).get(), acq, &job).ok());
   ASSERT_TRUE(job.has_job());
   EXPECT_EQ(job.lease().run_id(), run.id());
-  EXPECT_EQ(job.spec().model().kind(), v1::ACTUATOR_DISK);
+  EXPECT_EQ(job.spec().model().kind(), v1::MODEL_KIND_ACTUATOR_DISK);
   const std::string lease = job.lease().lease_id();
 
   auto ctx = as(worker_);
@@ -291,7 +315,7 @@ TEST_F(Services, OversizedBatchAndGapGetTheirCodes) {
 TEST_F(Services, StudyOverThreeWaveLengthsCreatesThreeRunsAndATable) {
   v1::SubmitStudyRequest req;
   req.set_case_id(create("dtc_waves_case1.yaml"));
-  req.set_model("ad");
+  req.set_model(v1::MODEL_KIND_ACTUATOR_DISK);
   req.mutable_field()->set_field_path("environment.regular.wavelength_over_lpp");
   for (const char* v : {"0.187", "0.303", "0.451"}) req.mutable_field()->add_values(v);
   v1::SubmitStudyResponse resp;

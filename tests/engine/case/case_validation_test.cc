@@ -153,7 +153,7 @@ std::vector<Malformed> malformed_cases() {
       {"slowly varying drift in calm water", minimal_text() + "motions: {slowly_varying_drift: true}\n",
        "motions.slowly_varying_drift", "irregular seas only"},
       {"wrong enum name", patched("kind: ACTUATOR_DISK", "kind: PROPELLER_MAGIC"), "model.kind",
-       "must be one of ACTUATOR_DISK, BLADE_RESOLVED"},
+       "must be one of MODEL_KIND_ACTUATOR_DISK, MODEL_KIND_BLADE_RESOLVED"},
       {"huge text", minimal_text() + "# " + std::string(1 << 20, 'x') + "\n", "", "at most 1048576 bytes"},
       {"deeply nested garbage", minimal_text() + nested + "\n", "", "nesting must be at most 32 levels"},
       {"recursion bomb", very_deep, "", "nesting is deeper than the YAML parser allows"},

@@ -7,7 +7,7 @@
 
 #include "server/queue/job_queue.h"
 #include "server/storage/sample_store.h"
-#include "server_test_db.h"
+#include "tests/server/server_test_db.h"
 
 namespace seaprop::server {
 namespace {

@@ -43,7 +43,7 @@ TEST(RegularWave, FromPeriodDerivesWavelengthAndRecordsPeriodAsGiven) {
   auto wave = RegularWave::from_height_and_period(1.0, 8.0, kG, 10.0);
   ASSERT_TRUE(wave.is_ok());
   EXPECT_EQ(wave->given(), RegularWave::GivenQuantity::kPeriod);
-  EXPECT_NEAR(wave->wavelength_m(), 70.88340808211348, 1e-9);  // see waves_dispersion_test
+  EXPECT_NEAR(wave->wavelength_m(), 70.88340808211348, 1e-9);  // see dispersion_test
 }
 
 TEST(RegularWave, ComponentHasHalfHeightAmplitudeAndZeroPhase) {

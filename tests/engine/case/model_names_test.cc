@@ -7,8 +7,8 @@ namespace seaprop {
 namespace {
 
 TEST(ModelNames, EveryNameMapsToItsKindAndBack) {
-  EXPECT_EQ(model_kind_from_name("ad"), v1::ACTUATOR_DISK);
-  EXPECT_EQ(model_kind_from_name("blade"), v1::BLADE_RESOLVED);
+  EXPECT_EQ(model_kind_from_name("ad"), v1::MODEL_KIND_ACTUATOR_DISK);
+  EXPECT_EQ(model_kind_from_name("blade"), v1::MODEL_KIND_BLADE_RESOLVED);
   for (std::string_view name : kModelNames) EXPECT_EQ(model_name(*model_kind_from_name(name)), name);
   EXPECT_EQ(model_name(v1::MODEL_KIND_UNSPECIFIED), "ad") << "case.proto: unspecified is the actuator disk";
 }

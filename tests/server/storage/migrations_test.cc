@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "server/storage/migrations.h"
-#include "server_test_db.h"
+#include "tests/server/server_test_db.h"
 
 namespace seaprop::server {
 namespace {
