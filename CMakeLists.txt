@@ -19,6 +19,7 @@ endif()
 option(SEAPROP_WERROR "Treat warnings as errors" ON)
 option(SEAPROP_SANITIZE "Build with ASan + UBSan" OFF)
 option(SEAPROP_BUILD_SERVICE "Build the gRPC server, worker and client" ON)
+option(SEAPROP_BUILD_OPENFOAM "Build the OpenFOAM plugin (openfoam/) when OpenFOAM and its headers are installed" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SEAPROP_WERROR)
@@ -62,6 +63,12 @@ add_subdirectory(bench)
 if(SEAPROP_BUILD_SERVICE)
   add_custom_target(demo_programs)
   add_dependencies(demo_programs seaprop seaprop-server seaprop-worker)
+endif()
+
+# The thesis's actuator disk as an OpenFOAM v1912 fvOption; skipped with a
+# message when OpenFOAM or its headers (deploy/install-openfoam.sh) are absent.
+if(SEAPROP_BUILD_OPENFOAM)
+  add_subdirectory(openfoam)
 endif()
 
 enable_testing()

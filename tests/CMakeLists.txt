@@ -56,3 +56,10 @@ set_tests_properties(repo_size_limits PROPERTIES LABELS unit TIMEOUT 60 SKIP_RET
 # (tests/repo/layering_check_test.sh).
 add_test(NAME repo_layering_check COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/repo/layering_check_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(repo_layering_check PROPERTIES LABELS unit TIMEOUT 60)
+
+# The OpenFOAM plugin's tests (openfoam/CMakeLists.txt): the plugin's curves
+# against the engine's (label unit), the disk on a moving mesh and twin disks
+# (label openfoam; skipped where OpenFOAM or the plugin is absent).
+if(COMMAND seaprop_openfoam_add_tests)
+  seaprop_openfoam_add_tests()
+endif()

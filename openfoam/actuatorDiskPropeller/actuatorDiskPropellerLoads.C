@@ -1,0 +1,181 @@
+/*---------------------------------------------------------------------------*\
+  seaprop: the thesis's actuator disk propeller as an OpenFOAM (v1912) fvOption
+  Thrust and torque of one solve: table look-up, the corrective velocity
+  (thesis Eq. 44), the rpm governor and Eqs. 38-40 (see actuatorDiskPropeller.H)
+\*---------------------------------------------------------------------------*/
+
+#include "actuatorDiskPropeller.H"
+#include "mathematicalConstants.H"
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+::seaprop::curves::OpenWaterTable::Point
+Foam::fv::actuatorDiskPropeller::coefficients(const scalar J) const
+{
+    if (!table_.inRange(J))
+    {
+        FatalErrorInFunction
+            << name_ << ": advance ratio J = " << J << " is outside the "
+            << "openWaterTable range [" << table_.minJ() << ", " << table_.maxJ()
+            << "] (outOfRange error)" << exit(FatalError);
+    }
+    return table_.at(J);
+}
+
+
+// Eq. 44 as the root of f(V_A) = V_A - V_AD + T(V_A)/(2 rho A_D V_AD) with
+// T(V_A) = ramp K_T(V_A/(nD)) rho n^2 D^4 (rho cancels). The root lies in
+// [0, V_AD] (f(V_AD) >= 0 for T >= 0); safeguarded Newton keeps that bracket
+// and falls back to bisection where a step would leave it.
+Foam::scalar Foam::fv::actuatorDiskPropeller::correctedInflow
+(
+    const scalar VAD,
+    const scalar n,
+    const scalar ramp,
+    label& iterations
+) const
+{
+    iterations = 0;
+    if (!suctionCorrection_ || !(n > 0) || !(ramp > 0)) return max(VAD, scalar(0));
+    if (!(VAD > 0)) return 0;
+
+    const scalar D = diameter_;
+    const scalar c = ramp*sqr(n)*pow4(D)/(2*annulusArea()*VAD);
+    auto f = [&](const scalar VA, scalar& dfdVA)
+    {
+        const auto p = coefficients(VA/(n*D));
+        dfdVA = 1 + c*p.dktdJ/(n*D);
+        return VA - VAD + c*p.kt;
+    };
+
+    scalar lo = 0, hi = VAD, df = 0;
+    if (table_.policy() == seaprop::curves::OpenWaterTable::error)
+    {
+        lo = table_.minJ()*n*D;
+        hi = min(VAD, table_.maxJ()*n*D);
+    }
+    const bool rootBelowTable = f(lo, df) >= 0;
+    const bool rootAboveTable = !rootBelowTable && hi < VAD && f(hi, df) < 0;
+    if (rootBelowTable && lo == 0)
+    {
+        iterations = 1;   // the bollard/zero-inflow root V_A = 0 (J = 0)
+        return 0;
+    }
+    if (rootBelowTable || rootAboveTable)
+    {
+        FatalErrorInFunction
+            << name_ << ": the corrected advance ratio (Eq. 44) lies "
+            << (rootBelowTable ? "below" : "above") << " the openWaterTable "
+            << "range [" << table_.minJ() << ", " << table_.maxJ() << "] at "
+            << "V_AD = " << VAD << " m/s, n = " << n << " 1/s (outOfRange error)"
+            << exit(FatalError);
+    }
+
+    scalar VA = (lastVA_ > lo && lastVA_ < hi) ? lastVA_ : 0.5*(lo + hi);
+    for (iterations = 1; iterations <= maxCorrectionIterations_; ++iterations)
+    {
+        const scalar residual = f(VA, df);
+        if (mag(residual) <= correctionTolerance_*VAD) return VA;
+        (residual > 0 ? hi : lo) = VA;
+        const scalar newton = VA - residual/df;
+        const bool newtonInside = df > 0 && newton > lo && newton < hi;
+        VA = newtonInside ? newton : 0.5*(lo + hi);
+    }
+    FatalErrorInFunction
+        << name_ << ": the corrective velocity (Eq. 44) did not converge in "
+        << maxCorrectionIterations_ << " iterations (V_AD = " << VAD
+        << ", n = " << n << "); raise maxCorrectionIterations or "
+        << "correctionTolerance" << exit(FatalError);
+    return VA;
+}
+
+
+Foam::scalar Foam::fv::actuatorDiskPropeller::governedRate
+(
+    const scalar VA,
+    const scalar rho,
+    const scalar T
+) const
+{
+    const scalar D = diameter_;
+    if (!(VA > 0))
+    {
+        const scalar KT0 = coefficients(0).kt;
+        if (!(KT0 > 0))
+        {
+            FatalErrorInFunction
+                << name_ << ": KT(0) <= 0: no rate gives thrust at zero inflow"
+                << exit(FatalError);
+        }
+        return sqrt(T/(rho*pow4(D)*KT0));
+    }
+
+    // K_T(J)/J^2 decreases in J where K_T does: bisection over the table's
+    // measured range to machine precision, as the built-in engine does
+    const scalar target = T/(rho*sqr(D)*sqr(VA));
+    auto g = [&](const scalar J) { return coefficients(J).kt/sqr(J) - target; };
+    scalar lo = max(table_.minJ(), scalar(1e-6)), hi = table_.maxJ();
+    if (g(hi) > 0)
+    {
+        FatalErrorInFunction
+            << name_ << ": targetThrust " << T << " N at V_A = " << VA
+            << " m/s needs an advance ratio above the openWaterTable's "
+            << hi << exit(FatalError);
+    }
+    for (label i = 0; i < 200 && hi - lo > 1e-15*max(scalar(1), hi); ++i)
+    {
+        const scalar mid = 0.5*(lo + hi);
+        (g(mid) > 0 ? lo : hi) = mid;
+    }
+    return VA/(0.5*(lo + hi)*D);
+}
+
+
+void Foam::fv::actuatorDiskPropeller::computeLoads
+(
+    const volVectorField& U,
+    const scalar rho
+)
+{
+    const scalar D = diameter_;
+    loads s;
+    s.time = mesh_.time().value();
+    s.rho = rho;
+    s.nCells = state_.nCells;
+    s.ramp = rampFactor(s.time);
+    s.VAD = diskMean(-(U.primitiveField() & axis_));
+
+    if (rpmMode_ == rpmThrust && s.ramp > 0)
+    {
+        // V_A for the thrust the disk will deliver, then the rate for it
+        const scalar T = s.ramp*targetThrust_;
+        scalar VA = max(s.VAD, scalar(0));
+        if (suctionCorrection_ && s.VAD > 0)
+        {
+            VA = max(scalar(0), s.VAD - T/(2*rho*annulusArea()*s.VAD));   // Eq. 44
+        }
+        const scalar nStar = governedRate(VA, rho, targetThrust_);
+        n_ = n_ > 0 ? n_ + rpmRelaxation_*(nStar - n_) : nStar;
+    }
+    s.n = n_;
+
+    s.VA = correctedInflow(s.VAD, s.n, s.ramp, s.iterations);        // Eq. 44
+    if (s.n > 0)
+    {
+        s.J = s.VA/(s.n*D);                                            // Eq. 40
+        if (s.ramp > 0 || table_.inRange(s.J))
+        {
+            const auto p = coefficients(s.J);
+            s.KT = p.kt;
+            s.KQ = p.kq;
+        }
+    }
+    s.T = s.ramp*s.KT*rho*sqr(s.n)*pow4(D);                           // Eq. 38
+    s.Q = s.ramp*s.KQ*rho*sqr(s.n)*pow5(D);                           // Eq. 39
+    s.PD = constant::mathematical::twoPi*s.n*s.Q;
+    lastVA_ = s.VA;
+    state_ = s;
+}
+
+
+// ************************************************************************* //
