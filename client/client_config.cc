@@ -89,9 +89,8 @@ Result<ClientConfig> resolve_client_config(const ClientConfigFlags& flags, const
   FileSettings file;
   if (path && (explicit_path || fs::exists(*path))) {
     if (!fs::exists(*path)) return Status::not_found("config file \"" + *path + "\" does not exist");
-    auto read = read_config_file(*path, env);
-    if (!read.is_ok()) return read.status();
-    file = read.value();
+    ASSIGN_OR_RETURN(auto read, read_config_file(*path, env));
+    file = read;
   }
   const std::string file_source = path ? "config file " + *path : "";
 

@@ -39,9 +39,8 @@ Result<std::unique_ptr<Database>> open_database(const ServerConfig& cfg) {
   opts.reader_connections = cfg.reader_connections;
   auto db = Database::open(opts);
   if (!db.is_ok()) return db.status();
-  auto version = apply_migrations(**db, builtin_migrations());
-  if (!version.is_ok()) return version.status();
-  spdlog::info("event=storage_ready db={} schema_version={} synchronous={}", cfg.db_path, *version, cfg.synchronous);
+  ASSIGN_OR_RETURN(auto version, apply_migrations(**db, builtin_migrations()));
+  spdlog::info("event=storage_ready db={} schema_version={} synchronous={}", cfg.db_path, version, cfg.synchronous);
   return db;
 }
 
@@ -56,12 +55,10 @@ Result<std::string> read_pem(const std::string& field, const std::string& path) 
 
 Result<std::shared_ptr<grpc::ServerCredentials>> credentials(const ServerConfig& cfg) {
   if (cfg.tls_cert.empty()) return grpc::InsecureServerCredentials();
-  auto key = read_pem("tls.key", cfg.tls_key);
-  if (!key.is_ok()) return key.status();
-  auto cert = read_pem("tls.cert", cfg.tls_cert);
-  if (!cert.is_ok()) return cert.status();
+  ASSIGN_OR_RETURN(auto key, read_pem("tls.key", cfg.tls_key));
+  ASSIGN_OR_RETURN(auto cert, read_pem("tls.cert", cfg.tls_cert));
   grpc::SslServerCredentialsOptions ssl;
-  ssl.pem_key_cert_pairs.push_back({*key, *cert});
+  ssl.pem_key_cert_pairs.push_back({key, cert});
   return grpc::SslServerCredentials(ssl);
 }
 

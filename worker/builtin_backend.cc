@@ -9,9 +9,8 @@ Result<std::unique_ptr<EngineBackend>> BuiltinBackend::create(const std::string&
   if (!kind) return Status::invalid_argument(model_name_rule("model (builtin backend)", model));
   v1::CaseSpec effective = spec;
   effective.mutable_model()->set_kind(*kind);
-  auto sim = Simulation::create(effective);
-  if (!sim.is_ok()) return sim.status();
-  return std::unique_ptr<EngineBackend>(new BuiltinBackend(std::move(sim).value()));
+  ASSIGN_OR_RETURN(auto sim, Simulation::create(effective));
+  return std::unique_ptr<EngineBackend>(new BuiltinBackend(std::move(sim)));
 }
 
 }  // namespace seaprop::worker

@@ -47,17 +47,15 @@ Result<Eigen::MatrixXd> savitzky_golay_projection(std::size_t window, std::size_
 }
 
 Result<std::vector<double>> savitzky_golay_coefficients(std::size_t window, std::size_t order) {
-  auto h = savitzky_golay_projection(window, order);
-  if (!h.is_ok()) return h.status();
+  ASSIGN_OR_RETURN(auto h, savitzky_golay_projection(window, order));
   const auto centre = static_cast<Eigen::Index>(window / 2);
   std::vector<double> c(window);
-  for (std::size_t j = 0; j < window; ++j) c[j] = (*h)(centre, static_cast<Eigen::Index>(j));
+  for (std::size_t j = 0; j < window; ++j) c[j] = (h)(centre, static_cast<Eigen::Index>(j));
   return c;
 }
 
 Result<std::vector<double>> savitzky_golay_smooth(const std::vector<double>& x, std::size_t window, std::size_t order) {
-  auto h = savitzky_golay_projection(window, order);
-  if (!h.is_ok()) return h.status();
+  ASSIGN_OR_RETURN(auto h, savitzky_golay_projection(window, order));
   RETURN_IF_ERROR(check_min_samples("Savitzky-Golay", x.size(), window));
   RETURN_IF_ERROR(check_finite_samples("Savitzky-Golay", x));
   const std::size_t half = window / 2, n = x.size();
@@ -66,7 +64,7 @@ Result<std::vector<double>> savitzky_golay_smooth(const std::vector<double>& x, 
   auto fitted = [&](std::size_t first, std::size_t row) {
     double sum = 0.0;
     for (std::size_t j = 0; j < window; ++j)
-      sum += (*h)(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(j)) * x[first + j];
+      sum += (h)(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(j)) * x[first + j];
     return sum;
   };
   for (std::size_t i = 0; i < half; ++i) {

@@ -25,9 +25,8 @@ Result<std::string> read_file(const std::string& path, std::size_t max_bytes) {
 }
 
 Result<std::string> read_first_line(const std::string& path) {
-  Result<std::string> content = read_file(path, 1 << 20);
-  if (!content.is_ok()) return content.status();
-  std::string line = content->substr(0, content->find('\n'));
+  ASSIGN_OR_RETURN(auto content, read_file(path, 1 << 20));
+  std::string line = content.substr(0, content.find('\n'));
   while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
   return line;
 }

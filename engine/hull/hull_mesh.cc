@@ -169,12 +169,11 @@ Result<HullSurface> load_hull_surface(const std::string& path, const HullLoadOpt
   if (!(options.scale > 0) || !std::isfinite(options.scale)) {
     return Status::invalid_argument("scale = " + std::to_string(options.scale) + ": must be finite and > 0");
   }
-  Result<TriangleMesh> read = read_stl_file(path, options.stl);
-  if (!read.is_ok()) return read.status();
-  if (read->triangle_count() == 0) return Status::data_loss("STL file '" + path + "': no triangles");
-  const std::size_t triangles = read->triangle_count();
+  ASSIGN_OR_RETURN(auto read, read_stl_file(path, options.stl));
+  if (read.triangle_count() == 0) return Status::data_loss("STL file '" + path + "': no triangles");
+  const std::size_t triangles = read.triangle_count();
   HullSurface hull;
-  hull.mesh = translated(scaled(std::move(*read), options.scale), options.offset_m);
+  hull.mesh = translated(scaled(std::move(read), options.scale), options.offset_m);
   const double tol = options.relative_weld_tolerance * hull.mesh.bounds().size().maxCoeff();
   hull.topology = analyse_topology(hull.mesh, tol);
   if (is_half_hull(hull.mesh, hull.topology, tol)) {

@@ -183,9 +183,8 @@ Result<Draughts> solve_equilibrium_draughts(const TriangleMesh& mesh, const Hydr
   auto residual = [&](const Eigen::Vector2d& u, Eigen::Vector2d& r) -> Status {
     HydrostaticsInput in = input;
     in.placement.draughts = {u[0], u[1]};
-    Result<Hydrostatics> h = compute_hydrostatics(mesh, in);
-    if (!h.is_ok()) return h.status();
-    const EquilibriumCheck c = check_equilibrium(*h, in, mass_kg);
+    ASSIGN_OR_RETURN(auto h, compute_hydrostatics(mesh, in));
+    const EquilibriumCheck c = check_equilibrium(h, in, mass_kg);
     r = {c.imbalance_fraction, c.lever_m / lpp};
     return Status::ok();
   };

@@ -140,19 +140,18 @@ Result<ParametricHull> parametric_hull(const MainParticulars& m, const Parametri
   const StationLayout layout = cosine_stations(0, l, options.stations);
   for (std::size_t i = 0; i < layout.x_m.size(); ++i) {
     const double x = layout.x_m[i], b = h.waterline_beam_m(x), a = h.section_area_m2(x);
-    Result<LewisSection> lewis = lewis_section(b, m.draught_m, std::min(1.0, a / (b * m.draught_m)));
-    if (!lewis.is_ok()) return lewis.status();
-    h.clamped_sections += lewis->clamped ? 1 : 0;
+    ASSIGN_OR_RETURN(auto lewis, lewis_section(b, m.draught_m, std::min(1.0, a / (b * m.draught_m))));
+    h.clamped_sections += lewis.clamped ? 1 : 0;
     HullSection s;
     s.x_m = x;
     s.width_m = layout.width_m[i];
-    s.contour = lewis->contour(options.points_per_section);
+    s.contour = lewis.contour(options.points_per_section);
     compute_section_properties(s);
     // Exact Lewis values rather than those of the polygon (which cuts the
     // tight bilge of a full section: −0.5 % area at 64 points, σ = 0.98).
     s.beam_m = b;
-    s.area_m2 = lewis->sigma * b * m.draught_m;
-    s.sigma = lewis->sigma;
+    s.area_m2 = lewis.sigma * b * m.draught_m;
+    s.sigma = lewis.sigma;
     h.sections.sections.push_back(std::move(s));
   }
   char text[256];

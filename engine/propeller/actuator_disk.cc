@@ -119,14 +119,12 @@ Result<PropellerLoads> ActuatorDisk::solve(const InflowConditions& conditions, c
   for (int iteration = 1; iteration <= settings_.max_corrector_iterations; ++iteration) {
     const double vad = sampled_inflow_mps(thrust);
     const double va = vad - thrust / (2.0 * rho * area * vad);  // thesis Eq. 44
-    auto op = governor.operating_point(va, *context_.open_water, rho, d);
-    if (!op.is_ok()) return op.status();
-    auto coefficients = context_.open_water->at(op->advance_ratio);
-    if (!coefficients.is_ok()) return coefficients.status();
-    const double n = op->rps;
-    loads = PropellerLoads{coefficients->kt * rho * n * n * std::pow(d, 4),  // Eq. 38
-                           coefficients->kq * rho * n * n * std::pow(d, 5),  // Eq. 39
-                           n, op->advance_ratio, coefficients->kt, coefficients->kq, va, vad, iteration};
+    ASSIGN_OR_RETURN(auto op, governor.operating_point(va, *context_.open_water, rho, d));
+    ASSIGN_OR_RETURN(auto coefficients, context_.open_water->at(op.advance_ratio));
+    const double n = op.rps;
+    loads = PropellerLoads{coefficients.kt * rho * n * n * std::pow(d, 4),  // Eq. 38
+                           coefficients.kq * rho * n * n * std::pow(d, 5),  // Eq. 39
+                           n, op.advance_ratio, coefficients.kt, coefficients.kq, va, vad, iteration};
     const bool converged = iteration > 1 && std::abs(va - previous_va) <= settings_.corrector_tolerance * std::abs(va);
     previous_va = va;
     thrust = loads.thrust_n;

@@ -70,16 +70,15 @@ Result<double> OpenWaterCurve::advance_ratio_for_kt(double kt) const {
 }
 
 Result<double> OpenWaterCurve::efficiency(double advance_ratio) const {
-  Result<OpenWaterPoint> p = at(advance_ratio);
-  if (!p.is_ok()) return p.status();
-  if (!(p->kq > 0)) {
+  ASSIGN_OR_RETURN(auto p, at(advance_ratio));
+  if (!(p.kq > 0)) {
     std::ostringstream msg;
-    msg << "open-water efficiency at J = " << advance_ratio << ": KQ must be > 0, got " << p->kq
+    msg << "open-water efficiency at J = " << advance_ratio << ": KQ must be > 0, got " << p.kq
         << " (" << source() << ")";
     return Status::out_of_range(msg.str());
   }
   // η0 = J KT / (2π KQ) (thesis Eq. 46 with open-water KT, KQ).
-  return advance_ratio * p->kt / (kTwoPi * p->kq);
+  return advance_ratio * p.kt / (kTwoPi * p.kq);
 }
 
 }  // namespace seaprop

@@ -7,14 +7,12 @@ Status PropellerInflow::prepare_disk_mean(const std::vector<DiskPoint>& points, 
   std::vector<Eigen::Vector3d> positions;
   positions.reserve(points.size());
   for (const auto& p : points) positions.push_back(p.body_m);
-  auto mean = WeightedMeanOrbitalVelocity::create(*waves_, positions, weights);
-  if (!mean.is_ok()) return mean.status();
-  disk_mean_ = std::move(*mean);
+  ASSIGN_OR_RETURN(auto mean, WeightedMeanOrbitalVelocity::create(*waves_, positions, weights));
+  disk_mean_ = std::move(mean);
   disk_mean_points_ = points.size();
   if (!waves_->depth_m()) {
-    auto moving = PitchingDiskOrbitalMean::create(*waves_, positions, weights);
-    if (!moving.is_ok()) return moving.status();
-    moving_disk_mean_ = std::move(*moving);
+    ASSIGN_OR_RETURN(auto moving, PitchingDiskOrbitalMean::create(*waves_, positions, weights));
+    moving_disk_mean_ = std::move(moving);
   }
   return Status::ok();
 }

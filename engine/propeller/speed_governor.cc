@@ -13,16 +13,14 @@ namespace {
 // precision (deterministic, and cheap next to the rest of a step).
 Result<double> solve_decreasing(const std::function<Result<double>(double)>& f, double lo, double hi,
                                 const char* what) {
-  auto f_hi = f(hi);
-  if (!f_hi.is_ok()) return f_hi.status();
-  if (*f_hi > 0)
+  ASSIGN_OR_RETURN(auto f_hi, f(hi));
+  if (f_hi > 0)
     return Status::out_of_range(std::string(what) + ": the set value needs an advance ratio above the open-water curve's " +
                                 std::to_string(hi));
   for (int i = 0; i < 200 && hi - lo > 1e-15 * std::max(1.0, hi); ++i) {
     const double mid = 0.5 * (lo + hi);
-    auto f_mid = f(mid);
-    if (!f_mid.is_ok()) return f_mid.status();
-    (*f_mid > 0 ? lo : hi) = mid;
+    ASSIGN_OR_RETURN(auto f_mid, f(mid));
+    (f_mid > 0 ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
 }
@@ -42,31 +40,27 @@ Result<OperatingPoint> SpeedGovernor::operating_point(double va_mps, const OpenW
   switch (mode_) {
     case Mode::kThrustTarget:
       residual = [&](double j) -> Result<double> {
-        auto p = curve.at(j);
-        if (!p.is_ok()) return p.status();
-        return p->kt / (j * j) - set_value_ / (rho * d * d * va_mps * va_mps);
+        ASSIGN_OR_RETURN(auto p, curve.at(j));
+        return p.kt / (j * j) - set_value_ / (rho * d * d * va_mps * va_mps);
       };
       break;
     case Mode::kConstantTorque:
       residual = [&](double j) -> Result<double> {
-        auto p = curve.at(j);
-        if (!p.is_ok()) return p.status();
-        return p->kq / (j * j) - set_value_ / (rho * d * d * d * va_mps * va_mps);
+        ASSIGN_OR_RETURN(auto p, curve.at(j));
+        return p.kq / (j * j) - set_value_ / (rho * d * d * d * va_mps * va_mps);
       };
       break;
     case Mode::kConstantPower:
       residual = [&](double j) -> Result<double> {
-        auto p = curve.at(j);
-        if (!p.is_ok()) return p.status();
-        return p->kq / (j * j * j) - set_value_ / (kTwoPi * rho * d * d * va_mps * va_mps * va_mps);
+        ASSIGN_OR_RETURN(auto p, curve.at(j));
+        return p.kq / (j * j * j) - set_value_ / (kTwoPi * rho * d * d * va_mps * va_mps * va_mps);
       };
       break;
     case Mode::kFixedRps:
       break;
   }
-  auto j = solve_decreasing(residual, lo, hi, "propeller speed governor");
-  if (!j.is_ok()) return j.status();
-  return OperatingPoint{*j, va_mps / (*j * d)};
+  ASSIGN_OR_RETURN(auto j, solve_decreasing(residual, lo, hi, "propeller speed governor"));
+  return OperatingPoint{j, va_mps / (j * d)};
 }
 
 }  // namespace seaprop

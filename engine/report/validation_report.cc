@@ -153,22 +153,20 @@ void assemble(const Planner& planner, const PlannedIndices& at, const std::vecto
 
 Result<ValidationReport> build_validation_report(const ReportOptions& options) {
   Planner planner(options.examples_dir);
-  auto at = plan(planner);
-  if (!at.is_ok()) return at.status();
+  ASSIGN_OR_RETURN(auto at, plan(planner));
   const auto start = std::chrono::steady_clock::now();
-  auto runs = run_cases(planner.requests(), options.threads);
-  if (!runs.is_ok()) return runs.status();
+  ASSIGN_OR_RETURN(auto runs, run_cases(planner.requests(), options.threads));
   ValidationReport report;
   report.command = options.command;
   report.commit = options.commit;
-  report.runs = static_cast<int>(runs->size());
+  report.runs = static_cast<int>(runs.size());
   report.threads = options.threads > 0 ? options.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   report.run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (const auto& r : *runs) {
+  for (const auto& r : runs) {
     report.run_cpu_seconds += r.seconds;
     report.run_times.emplace_back(r.label, r.seconds);
   }
-  assemble(planner, *at, *runs, report);
+  assemble(planner, at, runs, report);
   return report;
 }
 

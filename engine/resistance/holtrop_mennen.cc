@@ -123,9 +123,8 @@ Result<HoltropHull> resolve_hull(const HoltropParticulars& p, const HoltropOptio
   h.SAPP = p.appendage_area_m2;
   h.k2_eq = p.appendage_form_factor;
   h.Cstern = p.stern_coefficient;
-  Result<double> s = p.wetted_surface_m2 ? Result<double>(*p.wetted_surface_m2) : holtrop_wetted_surface_m2(p);
-  if (!s.is_ok()) return s.status();
-  h.S = *s;
+  ASSIGN_OR_RETURN(auto s, p.wetted_surface_m2 ? Result<double>(*p.wetted_surface_m2) : holtrop_wetted_surface_m2(p));
+  h.S = s;
   h.LR = h.L * (1 - h.CP + 0.06 * h.CP * h.lcb / (4 * h.CP - 1));  // Holtrop 1982, length of run
   SEAPROP_RETURN_IF_ERROR(validate_shape(h, options));
   return h;
@@ -245,9 +244,8 @@ Result<HoltropBreakdown> holtrop_mennen_resistance(const HoltropParticulars& p, 
                                                    double speed_mps, const HoltropOptions& options) {
   SEAPROP_RETURN_IF_ERROR(validate_fluid(fluid));
   SEAPROP_RETURN_IF_ERROR(require_positive(kCtx, "speed_mps", speed_mps));
-  Result<HoltropHull> hull = holtrop_internal::resolve_hull(p, options);
-  if (!hull.is_ok()) return hull.status();
-  const HoltropHull& h = *hull;
+  ASSIGN_OR_RETURN(auto hull, holtrop_internal::resolve_hull(p, options));
+  const HoltropHull& h = hull;
   const double rho = fluid.water_density_kgpm3, g = fluid.gravity_mps2, v = speed_mps;
   const double q = 0.5 * rho * v * v;
 
@@ -255,9 +253,8 @@ Result<HoltropBreakdown> holtrop_mennen_resistance(const HoltropParticulars& p, 
   b.speed_mps = v;
   b.froude_number = v / std::sqrt(g * h.L);
   b.reynolds_number = v * h.L / fluid.kinematic_viscosity_m2ps;
-  Result<double> cf = friction_coefficient_ittc57(b.reynolds_number);
-  if (!cf.is_ok()) return cf.status();
-  b.cf = *cf;
+  ASSIGN_OR_RETURN(auto cf, friction_coefficient_ittc57(b.reynolds_number));
+  b.cf = cf;
   b.form_factor_1k1 = options.form_factor == HoltropFormFactor::k1984 ? form_factor_1984(h) : form_factor_1982(h);
   b.form_factor_1k = b.form_factor_1k1 + (h.k2_eq - b.form_factor_1k1) * h.SAPP / (h.S + h.SAPP);
   b.wetted_surface_m2 = h.S;
@@ -289,9 +286,8 @@ Result<HoltropBreakdown> HoltropMennen::breakdown(double speed_mps) const {
 }
 
 Result<double> HoltropMennen::towed_resistance_n(double speed_mps) const {
-  Result<HoltropBreakdown> b = breakdown(speed_mps);
-  if (!b.is_ok()) return b.status();
-  return b->rt_n;
+  ASSIGN_OR_RETURN(auto b, breakdown(speed_mps));
+  return b.rt_n;
 }
 
 std::string HoltropMennen::source() const {

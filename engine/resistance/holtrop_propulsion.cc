@@ -31,15 +31,13 @@ Result<HoltropPropulsionFactors> holtrop_single_screw_factors(const HoltropParti
   if (!p.propeller_diameter_m) {
     return Status::invalid_argument("Holtrop propulsion factors: propeller_diameter_m is empty; it is required");
   }
-  Result<HoltropBreakdown> b = holtrop_mennen_resistance(p, fluid, speed_mps, options);
-  if (!b.is_ok()) return b.status();
-  Result<HoltropHull> hull = holtrop_internal::resolve_hull(p, options);
-  if (!hull.is_ok()) return hull.status();
-  const HoltropHull& h = *hull;
+  ASSIGN_OR_RETURN(auto b, holtrop_mennen_resistance(p, fluid, speed_mps, options));
+  ASSIGN_OR_RETURN(auto hull, holtrop_internal::resolve_hull(p, options));
+  const HoltropHull& h = hull;
   const double d = *p.propeller_diameter_m;
 
   HoltropPropulsionFactors f;
-  f.cv = b->form_factor_1k * b->cf + b->ca;
+  f.cv = b.form_factor_1k * b.cf + b.ca;
   f.cp1 = 1.45 * h.CP - 0.315 - 0.0225 * h.lcb;
   if (f.cp1 >= 1) {
     return Status::invalid_argument(

@@ -70,12 +70,10 @@ Status full_scale_allowances(const ScaleConditions& s, const Ittc78Options& o, d
   *delta_cf = 0.0;
   *caa = 0.0;
   if (!s.is_full_scale()) return Status::ok();
-  Result<double> dcf = roughness_allowance_ittc78(s.length_m, o.roughness_m);
-  if (!dcf.is_ok()) return dcf.status();
-  Result<double> a = air_resistance_allowance_ittc78(o.transverse_area_m2, s.wetted_surface_m2);
-  if (!a.is_ok()) return a.status();
-  *delta_cf = *dcf;
-  *caa = *a;
+  ASSIGN_OR_RETURN(auto dcf, roughness_allowance_ittc78(s.length_m, o.roughness_m));
+  ASSIGN_OR_RETURN(auto a, air_resistance_allowance_ittc78(o.transverse_area_m2, s.wetted_surface_m2));
+  *delta_cf = dcf;
+  *caa = a;
   return Status::ok();
 }
 
@@ -97,17 +95,15 @@ Result<ScaledResistance> scale_resistance_ittc78(double speed_from_mps, double r
   }
   ScaledResistance r;
   r.speed_mps = froude_scaled_speed_mps(speed_from_mps, from, to);
-  Result<double> cf_from = friction_at(speed_from_mps, from);
-  if (!cf_from.is_ok()) return cf_from.status();
-  Result<double> cf_to = friction_at(r.speed_mps, to);
-  if (!cf_to.is_ok()) return cf_to.status();
+  ASSIGN_OR_RETURN(auto cf_from, friction_at(speed_from_mps, from));
+  ASSIGN_OR_RETURN(auto cf_to, friction_at(r.speed_mps, to));
   double dcf_from = 0, caa_from = 0, dcf_to = 0, caa_to = 0;
   SEAPROP_RETURN_IF_ERROR(full_scale_allowances(from, options, &dcf_from, &caa_from));
   SEAPROP_RETURN_IF_ERROR(full_scale_allowances(to, options, &dcf_to, &caa_to));
 
   const double one_k = 1.0 + options.form_factor_k;
-  r.cf_from = *cf_from;
-  r.cf_to = *cf_to;
+  r.cf_from = cf_from;
+  r.cf_to = cf_to;
   r.ct_from = resistance_from_n / (0.5 * from.density_kgpm3 * speed_from_mps * speed_from_mps * from.wetted_surface_m2);
   r.cr = r.ct_from - one_k * r.cf_from - dcf_from - caa_from;  // ITTC-78: CR = CTM − (1+k)CFM
   r.ct_to = one_k * r.cf_to + r.cr + dcf_to + caa_to;          // CTS = (1+k)CFS + CR + ΔCF + CAA
@@ -142,13 +138,11 @@ Result<double> scale_wake_ittc78(double wake_from, double thrust_deduction, doub
     return Status::invalid_argument(
         "ITTC-78 wake scaling: from.scale_ratio = 1 (full scale); the formula maps a model wake to another scale");
   }
-  Result<double> cf_from = friction_at(speed_from_mps, from);
-  if (!cf_from.is_ok()) return cf_from.status();
-  Result<double> cf_to = friction_at(froude_scaled_speed_mps(speed_from_mps, from, to), to);
-  if (!cf_to.is_ok()) return cf_to.status();
+  ASSIGN_OR_RETURN(auto cf_from, friction_at(speed_from_mps, from));
+  ASSIGN_OR_RETURN(auto cf_to, friction_at(froude_scaled_speed_mps(speed_from_mps, from, to), to));
   double dcf_to = 0, caa_to = 0;
   SEAPROP_RETURN_IF_ERROR(full_scale_allowances(to, options, &dcf_to, &caa_to));
-  return scale_wake_ittc78(wake_from, thrust_deduction, options.form_factor_k, *cf_from, *cf_to, dcf_to);
+  return scale_wake_ittc78(wake_from, thrust_deduction, options.form_factor_k, cf_from, cf_to, dcf_to);
 }
 
 }  // namespace seaprop

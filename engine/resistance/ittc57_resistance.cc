@@ -23,16 +23,14 @@ Result<Ittc57Resistance> Ittc57Resistance::create(Ittc57ResistanceSpec spec, con
 }
 
 Result<double> Ittc57Resistance::total_coefficient(double speed_mps) const {
-  Result<double> cf = friction_coefficient_ittc57(speed_mps * spec_.length_m / fluid_.kinematic_viscosity_m2ps);
-  if (!cf.is_ok()) return cf.status();
-  return (1.0 + spec_.form_factor_k) * *cf + spec_.wave_coefficient_cw + spec_.correlation_ca;
+  ASSIGN_OR_RETURN(auto cf, friction_coefficient_ittc57(speed_mps * spec_.length_m / fluid_.kinematic_viscosity_m2ps));
+  return (1.0 + spec_.form_factor_k) * cf + spec_.wave_coefficient_cw + spec_.correlation_ca;
 }
 
 Result<double> Ittc57Resistance::towed_resistance_n(double speed_mps) const {
   SEAPROP_RETURN_IF_ERROR(require_positive("ITTC-57 resistance", "speed_mps", speed_mps));
-  Result<double> ct = total_coefficient(speed_mps);
-  if (!ct.is_ok()) return ct.status();
-  return 0.5 * fluid_.water_density_kgpm3 * speed_mps * speed_mps * spec_.wetted_surface_m2 * *ct;
+  ASSIGN_OR_RETURN(auto ct, total_coefficient(speed_mps));
+  return 0.5 * fluid_.water_density_kgpm3 * speed_mps * speed_mps * spec_.wetted_surface_m2 * ct;
 }
 
 std::string Ittc57Resistance::source() const {

@@ -306,9 +306,8 @@ double FrankCloseFit::irregular_wavenumber_lower_bound_radpm() const {
 }
 
 Result<SectionHeaveCoefficients> FrankCloseFit::heave(double omega_radps) const {
-  Result<HeaveRadiationSolution> solution = heave_solution(omega_radps);
-  if (!solution.is_ok()) return solution.status();
-  return solution->coefficients;
+  ASSIGN_OR_RETURN(auto solution, heave_solution(omega_radps));
+  return solution.coefficients;
 }
 
 double FrankCloseFit::froude_krylov_heave_integral_m(double wavenumber_radpm) const {

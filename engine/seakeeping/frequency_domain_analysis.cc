@@ -422,14 +422,12 @@ Result<CaseHydrostatics> case_hydrostatics(const v1::CaseSpec& spec, const ShipR
 }
 
 Result<FrequencyDomainRow> FrequencyDomainAnalysis::at(double omega) const {
-  Result<StripTheoryResponse> strip = strip_->solve(omega);
-  if (!strip.is_ok()) return strip.status();
+  ASSIGN_OR_RETURN(auto strip, strip_->solve(omega));
   FrequencyDomainRow row;
-  row.strip = std::move(*strip);
+  row.strip = std::move(strip);
   row.wavelength_m = 2.0 * kPi / row.strip.wavenumber_radpm;
-  Result<AddedResistanceParts> lp = liu_papanikolaou(liu_, omega, row.wavelength_m);
-  if (!lp.is_ok()) return lp.status();
-  row.liu_papanikolaou = *lp;
+  ASSIGN_OR_RETURN(auto lp, liu_papanikolaou(liu_, omega, row.wavelength_m));
+  row.liu_papanikolaou = lp;
   const std::vector<StripSection>& sections = strip_->input().sections;
   row.gerritsma_beukelman_n_per_m2 = gerritsma_beukelman(row.strip, sections, speed_mps_);
   const double alpha_t = liu_papanikolaou_draught_factor(mean_draught_m_, row.wavelength_m, lpp_m_);
@@ -439,7 +437,7 @@ Result<FrequencyDomainRow> FrequencyDomainAnalysis::at(double omega) const {
     case AddedResistanceModel::kNone:
       break;
     case AddedResistanceModel::kLiuPapanikolaou:
-      row.added_resistance_n_per_m2 = lp->total_n_per_m2();
+      row.added_resistance_n_per_m2 = lp.total_n_per_m2();
       break;
     case AddedResistanceModel::kGerritsmaBeukelmanFaltinsen:
       row.added_resistance_n_per_m2 = row.gerritsma_beukelman_n_per_m2 + row.faltinsen_short_wave_n_per_m2;

@@ -214,9 +214,8 @@ Result<SectionHeaveCoefficients> UrsellTasaiSection::heave(double omega_radps) c
 
 Result<SectionHeaveCoefficients> ursell_tasai_heave(const LewisForm& lewis, double omega_radps,
                                                     const UrsellTasaiOptions& options) {
-  Result<UrsellTasaiSection> section = UrsellTasaiSection::create(lewis, options);
-  if (!section.is_ok()) return section.status();
-  return section->heave(omega_radps);
+  ASSIGN_OR_RETURN(auto section, UrsellTasaiSection::create(lewis, options));
+  return section.heave(omega_radps);
 }
 
 }  // namespace seaprop

@@ -22,15 +22,14 @@ class StripTheoryShipResponse final : public ShipResponseModel {
       if (!(omega > 0) || !std::isfinite(omega)) {
         return Status::invalid_argument("wave frequency " + std::to_string(omega) + " rad/s: must be finite and > 0");
       }
-      Result<FrequencyDomainRow> row = analysis_->at(omega);
-      if (!row.is_ok()) return row.status();
+      ASSIGN_OR_RETURN(auto row, analysis_->at(omega));
       ShipResponseAtFrequency r;
       r.wave_frequency_radps = omega;
-      r.encounter_frequency_radps = row->strip.encounter_frequency_radps;
-      r.wavenumber_radpm = row->strip.wavenumber_radpm;
-      r.heave_per_amplitude = row->strip.heave_per_amplitude;
-      r.pitch_per_amplitude = row->strip.pitch_per_amplitude;
-      r.added_resistance_n_per_m2 = row->added_resistance_n_per_m2;
+      r.encounter_frequency_radps = row.strip.encounter_frequency_radps;
+      r.wavenumber_radpm = row.strip.wavenumber_radpm;
+      r.heave_per_amplitude = row.strip.heave_per_amplitude;
+      r.pitch_per_amplitude = row.strip.pitch_per_amplitude;
+      r.added_resistance_n_per_m2 = row.added_resistance_n_per_m2;
       rows.push_back(r);
     }
     return rows;
@@ -55,9 +54,8 @@ Result<std::unique_ptr<ShipResponseModel>> build_ship_response_model(const v1::C
   if (calm || (!motions && m.added_resistance() == v1::ADDED_RESISTANCE_NONE)) {
     return std::unique_ptr<ShipResponseModel>{};
   }
-  Result<std::unique_ptr<FrequencyDomainAnalysis>> analysis = FrequencyDomainAnalysis::build(spec, context);
-  if (!analysis.is_ok()) return analysis.status();
-  return std::unique_ptr<ShipResponseModel>(std::make_unique<StripTheoryShipResponse>(std::move(*analysis)));
+  ASSIGN_OR_RETURN(auto analysis, FrequencyDomainAnalysis::build(spec, context));
+  return std::unique_ptr<ShipResponseModel>(std::make_unique<StripTheoryShipResponse>(std::move(analysis)));
 }
 
 }  // namespace seaprop

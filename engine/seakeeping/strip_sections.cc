@@ -20,21 +20,18 @@ Result<StripSection> strip_for(const HullSection& hs, const StripSectionOptions&
     FrankCloseFitOptions fo;
     fo.density_kgpm3 = options.density_kgpm3;
     fo.gravity_mps2 = options.gravity_mps2;
-    Result<FrankCloseFit> fit = FrankCloseFit::create(resampled_contour(hs, options.panels), fo);
-    if (!fit.is_ok()) return fit.status();
-    strip.hydrodynamics = close_fit_hydrodynamics(std::move(*fit));
+    ASSIGN_OR_RETURN(auto fit, FrankCloseFit::create(resampled_contour(hs, options.panels), fo));
+    strip.hydrodynamics = close_fit_hydrodynamics(std::move(fit));
     return strip;
   }
-  Result<LewisForm> form = LewisForm::create(hs.beam_m, hs.draught_m, hs.area_m2);
-  if (!form.is_ok()) return form.status();
-  if (form->sigma_clamped()) ++*clamped;
+  ASSIGN_OR_RETURN(auto form, LewisForm::create(hs.beam_m, hs.draught_m, hs.area_m2));
+  if (form.sigma_clamped()) ++*clamped;
   UrsellTasaiOptions uo;
   uo.density_kgpm3 = options.density_kgpm3;
   uo.gravity_mps2 = options.gravity_mps2;
-  SectionContour contour = form->contour(options.panels);
-  Result<std::unique_ptr<SectionHydrodynamics>> hydrodynamics = lewis_hydrodynamics(*form, std::move(contour), uo);
-  if (!hydrodynamics.is_ok()) return hydrodynamics.status();
-  strip.hydrodynamics = std::move(*hydrodynamics);
+  SectionContour contour = form.contour(options.panels);
+  ASSIGN_OR_RETURN(auto hydrodynamics, lewis_hydrodynamics(form, std::move(contour), uo));
+  strip.hydrodynamics = std::move(hydrodynamics);
   return strip;
 }
 
@@ -108,9 +105,8 @@ Result<std::optional<HullSection>> transom_section(const TriangleMesh& mesh, con
   cut.use_submerged_extent = false;
   cut.x_min_m = x_min;
   cut.x_max_m = x_min + 2.0 * offset / (1.0 - std::cos(kPi / 4));
-  Result<HullSections> aft = cut_sections(mesh, cut);
-  if (!aft.is_ok()) return aft.status();
-  for (const HullSection& s : aft->sections) {
+  ASSIGN_OR_RETURN(auto aft, cut_sections(mesh, cut));
+  for (const HullSection& s : aft.sections) {
     if (s.x_m > x_min + 1.5 * offset) continue;
     if (s.pierces_waterline && s.area_m2 > 0.01 * largest) {
       HullSection transom = s;

@@ -18,18 +18,17 @@ class CloseFitHydrodynamics final : public SectionHydrodynamics {
   explicit CloseFitHydrodynamics(FrankCloseFit fit) : fit_(std::move(fit)) {}
 
   Result<SectionWaveLoads> loads(double omega_e, double k) const override {
-    Result<HeaveRadiationSolution> solution = fit_.heave_solution(omega_e);
-    if (!solution.is_ok()) return solution.status();
+    ASSIGN_OR_RETURN(auto solution, fit_.heave_solution(omega_e));
     SectionWaveLoads out;
-    out.added_mass_kgpm = solution->coefficients.added_mass_kgpm;
-    out.damping_kgpms = solution->coefficients.damping_kgpms;
-    out.irregular_frequency_suspected = solution->coefficients.irregular_frequency_suspected;
+    out.added_mass_kgpm = solution.coefficients.added_mass_kgpm;
+    out.damping_kgpms = solution.coefficients.damping_kgpms;
+    out.irregular_frequency_suspected = solution.coefficients.irregular_frequency_suspected;
     // ψ3 (e^{+iωt}) = conj(φ̂ of the close-fit's e^{−iωt}); both sides, as
     // its own pressure integral (midpoint potential × panel length).
     const auto& panels = fit_.panels();
     for (std::size_t j = 0; j < panels.size(); ++j) {
       out.diffraction_integral +=
-          2.0 * std::conj(solution->panel_potential[j]) * std::exp(k * panels[j].zm) * panels[j].nz * panels[j].length;
+          2.0 * std::conj(solution.panel_potential[j]) * std::exp(k * panels[j].zm) * panels[j].nz * panels[j].length;
     }
     out.froude_krylov_integral_m = fit_.froude_krylov_heave_integral_m(k);
     return out;
@@ -48,14 +47,13 @@ class LewisHydrodynamics final : public SectionHydrodynamics {
         froude_krylov_at_k0_m_(froude_krylov_integral_m(contour_, 0.0)) {}
 
   Result<SectionWaveLoads> loads(double omega_e, double k) const override {
-    Result<SectionHeaveCoefficients> c = section_.heave(omega_e);
-    if (!c.is_ok()) return c.status();
+    ASSIGN_OR_RETURN(auto c, section_.heave(omega_e));
     SectionWaveLoads out;
-    out.added_mass_kgpm = c->added_mass_kgpm;
-    out.damping_kgpms = c->damping_kgpms;
+    out.added_mass_kgpm = c.added_mass_kgpm;
+    out.damping_kgpms = c.damping_kgpms;
     out.froude_krylov_integral_m = froude_krylov_integral_m(contour_, k);
     const double decay = out.froude_krylov_integral_m / froude_krylov_at_k0_m_;
-    const Complex t33(c->added_mass_kgpm, -c->damping_kgpms / omega_e);
+    const Complex t33(c.added_mass_kgpm, -c.damping_kgpms / omega_e);
     out.diffraction_integral = -t33 / options_.density_kgpm3 * decay;
     return out;
   }
@@ -124,10 +122,9 @@ std::unique_ptr<SectionHydrodynamics> close_fit_hydrodynamics(FrankCloseFit fit)
 
 Result<std::unique_ptr<SectionHydrodynamics>> lewis_hydrodynamics(const LewisForm& form, SectionContour contour,
                                                                   UrsellTasaiOptions options) {
-  Result<UrsellTasaiSection> section = UrsellTasaiSection::create(form, options);
-  if (!section.is_ok()) return section.status();
+  ASSIGN_OR_RETURN(auto section, UrsellTasaiSection::create(form, options));
   return std::unique_ptr<SectionHydrodynamics>(
-      std::make_unique<LewisHydrodynamics>(std::move(*section), std::move(contour), options));
+      std::make_unique<LewisHydrodynamics>(std::move(section), std::move(contour), options));
 }
 
 double froude_krylov_integral_m(const SectionContour& contour, double k) {
@@ -269,9 +266,8 @@ Result<NaturalPeriods> StripTheory::natural_periods() const {
     double we = std::sqrt(c / m);
     bool converged = false;
     for (int it = 0; it < 50 && !converged; ++it) {
-      Result<StripTheoryResponse> r = solve(wave_frequency_for_encounter(we));
-      if (!r.is_ok()) return r.status();
-      const double a = r->added_mass(mode, mode);
+      ASSIGN_OR_RETURN(auto r, solve(wave_frequency_for_encounter(we)));
+      const double a = r.added_mass(mode, mode);
       const double next = std::sqrt(c / (m + std::max(a, -0.9 * m)));
       converged = std::fabs(next - we) < 1e-6 * we;
       we = next;

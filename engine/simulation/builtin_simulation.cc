@@ -17,11 +17,9 @@ constexpr const char* kEventKinds[] = {"propeller_active", "self_propulsion_conv
 }  // namespace
 
 Result<std::unique_ptr<Simulation>> Simulation::create(const v1::CaseSpec& spec, const SimulationOptions& options) {
-  auto model = build_case_model(spec, options);
-  if (!model.is_ok()) return model.status();
-  auto sim = BuiltinSimulation::create(std::move(*model));
-  if (!sim.is_ok()) return sim.status();
-  return std::unique_ptr<Simulation>(std::move(*sim));
+  ASSIGN_OR_RETURN(auto model, build_case_model(spec, options));
+  ASSIGN_OR_RETURN(auto sim, BuiltinSimulation::create(std::move(model)));
+  return std::unique_ptr<Simulation>(std::move(sim));
 }
 
 BuiltinSimulation::BuiltinSimulation(std::shared_ptr<const CaseModel> model) : model_(std::move(model)) {}
@@ -43,9 +41,8 @@ Result<std::unique_ptr<BuiltinSimulation>> BuiltinSimulation::create(std::shared
   PropellerModelContext context{model->geometry, model->fluid, model->open_water.get(), sim->inflow_.get(),
                                 model->spec.model(), model->time_step_s,
                                 model->spec.propeller().has_expanded_area_ratio() ? model->spec.propeller().expanded_area_ratio() : 0.6};
-  auto propeller = PropellerModelRegistry::create(model->model_name, context);
-  if (!propeller.is_ok()) return propeller.status();
-  sim->propeller_ = std::move(*propeller);
+  ASSIGN_OR_RETURN(auto propeller, PropellerModelRegistry::create(model->model_name, context));
+  sim->propeller_ = std::move(propeller);
   std::vector<DiskPoint> points;
   std::vector<double> weights, radius_ratio, theta;
   sim->propeller_->disk_sample_points(points, weights);
@@ -95,11 +92,9 @@ void BuiltinSimulation::note_event(const char* kind, std::string detail, std::ve
 // Self-propulsion: the thrust that balances towed, air and added resistance,
 // T (1 − t) = R_towed + R_air + R_aw (R_aw is zero in the calm phase).
 Result<double> BuiltinSimulation::required_thrust_n(double speed, double added_resistance_n) const {
-  auto towed = model_->resistance->towed_resistance_n(speed);
-  if (!towed.is_ok()) return towed.status();
-  auto air = air_resistance_n(model_->air, model_->fluid.air_density_kgpm3, speed, model_->head_wind_mps);
-  if (!air.is_ok()) return air.status();
-  return (*towed + *air + added_resistance_n) / (1.0 - model_->thrust_deduction);
+  ASSIGN_OR_RETURN(auto towed, model_->resistance->towed_resistance_n(speed));
+  ASSIGN_OR_RETURN(auto air, air_resistance_n(model_->air, model_->fluid.air_density_kgpm3, speed, model_->head_wind_mps));
+  return (towed + air + added_resistance_n) / (1.0 - model_->thrust_deduction);
 }
 
 Status BuiltinSimulation::step_once(std::vector<double>* row) {
@@ -115,9 +110,8 @@ Status BuiltinSimulation::step_once(std::vector<double>* row) {
   const ShipMotionState motion = motion_state(t);
   const bool searching = m.self_propulsion && !self_propulsion_done_;
   if (searching) {
-    auto target = required_thrust_n(speed_mps_, motion.added_resistance_n);
-    if (!target.is_ok()) return target.status();
-    governor_.set(SpeedGovernor::Mode::kThrustTarget, *target);
+    ASSIGN_OR_RETURN(auto target, required_thrust_n(speed_mps_, motion.added_resistance_n));
+    governor_.set(SpeedGovernor::Mode::kThrustTarget, target);
   }
   InflowConditions conditions;
   conditions.time_s = t;
@@ -125,28 +119,25 @@ Status BuiltinSimulation::step_once(std::vector<double>* row) {
   conditions.wave_scale = wave_scale(t);
   conditions.pose = motions_ ? motions_->pose(motion, surge_offset_m_) : RigidBodyState::identity();
   if (!motions_) conditions.pose.origin_m = Eigen::Vector3d(surge_offset_m_, 0, 0);
-  auto loads = propeller_->solve(conditions, governor_, active);
-  if (!loads.is_ok()) return loads.status();
+  ASSIGN_OR_RETURN(auto loads, propeller_->solve(conditions, governor_, active));
   if (searching && active) {
     self_propulsion_done_ = true;
-    governor_.set(SpeedGovernor::Mode::kFixedRps, loads->rps);
-    note_event("self_propulsion_converged", "n = " + std::to_string(loads->rps) + " rps (" +
-                                                std::to_string(60.0 * loads->rps) + " rpm), held from here on",
+    governor_.set(SpeedGovernor::Mode::kFixedRps, loads.rps);
+    note_event("self_propulsion_converged", "n = " + std::to_string(loads.rps) + " rps (" +
+                                                std::to_string(60.0 * loads.rps) + " rpm), held from here on",
                pending);
   }
-  auto towed = m.resistance->towed_resistance_n(speed_mps_);
-  if (!towed.is_ok()) return towed.status();
-  auto air = air_resistance_n(m.air, m.fluid.air_density_kgpm3, speed_mps_, m.head_wind_mps);
-  if (!air.is_ok()) return air.status();
-  const double with_propeller = *towed + m.thrust_deduction * loads->thrust_n;
+  ASSIGN_OR_RETURN(auto towed, m.resistance->towed_resistance_n(speed_mps_));
+  ASSIGN_OR_RETURN(auto air, air_resistance_n(m.air, m.fluid.air_density_kgpm3, speed_mps_, m.head_wind_mps));
+  const double with_propeller = towed + m.thrust_deduction * loads.thrust_n;
 
-  if (row != nullptr) write_row(t, conditions.wave_scale, *loads, motion, {*towed, *air, with_propeller}, *row);
+  if (row != nullptr) write_row(t, conditions.wave_scale, loads, motion, {towed, air, with_propeller}, *row);
 
   const bool surge_free = m.free_surge && active && !(m.self_propulsion && !self_propulsion_done_);
   if (surge_free) {
     note_event("surge_released", "", pending);
     // T(1 − t) − R_towed − R_air − R_aw
-    const double net = loads->thrust_n - with_propeller - *air - motion.added_resistance_n;
+    const double net = loads.thrust_n - with_propeller - air - motion.added_resistance_n;
     speed_mps_ += m.time_step_s * net / (m.mass_kg + m.surge_added_mass_kg);
     surge_offset_m_ += m.time_step_s * (speed_mps_ - m.speed_mps);
   }

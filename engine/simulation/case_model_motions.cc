@@ -18,13 +18,12 @@ Status build_motions(const v1::CaseSpec& spec, const SimulationOptions& options,
   }
   const ShipResponseFactory& factory =
       options.ship_response_factory ? options.ship_response_factory : ShipResponseFactory(build_ship_response_model);
-  auto built = factory(spec, options.ship_response_context);
-  if (!built.is_ok()) return built.status();
-  if (*built == nullptr) return Status::ok();  // held and no added resistance
+  ASSIGN_OR_RETURN(auto built, factory(spec, options.ship_response_context));
+  if (built == nullptr) return Status::ok();  // held and no added resistance
   std::vector<double> omegas;
   omegas.reserve(model.components.size());
   for (const auto& c : model.components) omegas.push_back(c.omega_radps);
-  auto responses = (*built)->response(omegas);
+  auto responses = built->response(omegas);
   if (!responses.is_ok()) return responses.status();
   if (responses->size() != omegas.size())
     return Status::internal("motions: the ship-response model returned " + std::to_string(responses->size()) +
@@ -43,7 +42,7 @@ Status build_motions(const v1::CaseSpec& spec, const SimulationOptions& options,
     }
   }
   model.component_responses = std::move(*responses);
-  model.ship_response = std::shared_ptr<const ShipResponseModel>(std::move(*built));
+  model.ship_response = std::shared_ptr<const ShipResponseModel>(std::move(built));
   return Status::ok();
 }
 

@@ -45,9 +45,8 @@ Status build_open_water(const v1::CaseSpec& spec, CaseModel& model) {
     model.estimates.push_back({"propeller.open_water.bseries (Rn 0.75R)", *rn,
                                "chord Reynolds number at 0.75R for the Reynolds correction (n from the case, or J = 0.7)"});
   }
-  auto curve = BSeriesOpenWater::create(b);
-  if (!curve.is_ok()) return curve.status();
-  model.open_water = std::move(*curve);
+  ASSIGN_OR_RETURN(auto curve, BSeriesOpenWater::create(b));
+  model.open_water = std::move(curve);
   return Status::ok();
 }
 

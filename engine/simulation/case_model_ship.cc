@@ -98,9 +98,8 @@ Status build_resistance(const v1::CaseSpec& spec, CaseModel& model) {
       scaling.options.transverse_area_m2 = 0.0;
       table.scaling = scaling;
     }
-    auto r = ResistanceTable::create(std::move(table));
-    if (!r.is_ok()) return r.status();
-    model.resistance = std::make_unique<ResistanceTable>(std::move(*r));
+    ASSIGN_OR_RETURN(auto r, ResistanceTable::create(std::move(table)));
+    model.resistance = std::make_unique<ResistanceTable>(std::move(r));
   } else if (source.has_ittc57()) {
     Ittc57ResistanceSpec s;
     s.length_m = h.has_lwl_m() ? h.lwl_m() : h.lpp_m();
@@ -109,9 +108,8 @@ Status build_resistance(const v1::CaseSpec& spec, CaseModel& model) {
     s.wave_coefficient_cw = source.ittc57().wave_resistance_coefficient();
     s.correlation_ca = source.ittc57().correlation_allowance();
     s.source = "ITTC-57 friction with form factor k = " + std::to_string(s.form_factor_k);
-    auto r = Ittc57Resistance::create(std::move(s), model.fluid);
-    if (!r.is_ok()) return r.status();
-    model.resistance = std::make_unique<Ittc57Resistance>(std::move(*r));
+    ASSIGN_OR_RETURN(auto r, Ittc57Resistance::create(std::move(s), model.fluid));
+    model.resistance = std::make_unique<Ittc57Resistance>(std::move(r));
   } else {
     const bool paper_1982 = source.holtrop().variant() == "1982";
     auto r = HoltropMennen::create(holtrop_particulars(spec, model), model.fluid,

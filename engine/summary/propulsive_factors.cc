@@ -24,9 +24,8 @@ Result<PropulsiveFactors> thrust_identity_factors(const Series& series, std::siz
     auto j = curve.advance_ratio_for_kt(kt);
     if (!j.is_ok()) return Status::out_of_range("thrust identity at t = " + std::to_string(series.times_s[row]) +
                                                 " s: " + j.status().message());
-    auto open_water = curve.at(*j);
-    if (!open_water.is_ok()) return open_water.status();
-    const double kq0 = open_water->kq;
+    ASSIGN_OR_RETURN(auto open_water, curve.at(*j));
+    const double kq0 = open_water.kq;
     sum_j += *j;
     sum_w += 1.0 - *j * n * d / v;                 // Eq. 49
     sum_eta0 += *j * kt / (kTwoPi * kq0);          // Eq. 46

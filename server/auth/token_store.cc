@@ -47,9 +47,8 @@ Result<std::string> create_token(Database& db, Role role, const std::string& nam
     token += hex[b & 15];
   }
   Status s = db.write([&](Connection& c) {
-    auto st = c.prepare("INSERT INTO tokens(token_sha256, role, name, created_ms) VALUES(?, ?, ?, ?)");
-    if (!st.is_ok()) return st.status();
-    return (*st)->bind_text(1, sha256_hex(token)).bind_text(2, role_name(role)).bind_text(3, name).bind(4, now_ms()).run();
+    ASSIGN_OR_RETURN(auto st, c.prepare("INSERT INTO tokens(token_sha256, role, name, created_ms) VALUES(?, ?, ?, ?)"));
+    return st->bind_text(1, sha256_hex(token)).bind_text(2, role_name(role)).bind_text(3, name).bind(4, now_ms()).run();
   });
   if (!s.is_ok()) return s;
   return token;
@@ -59,11 +58,9 @@ Result<Role> lookup_token(Database& db, std::string_view token) {
   std::string role;
   const std::string hash = sha256_hex(token);
   Status s = db.read([&](Connection& c) {
-    auto st = c.prepare("SELECT role FROM tokens WHERE token_sha256 = ?");
-    if (!st.is_ok()) return st.status();
-    auto row = (*st)->bind_text(1, hash).step();
-    if (!row.is_ok()) return row.status();
-    if (*row) role = (*st)->column_text(0);
+    ASSIGN_OR_RETURN(auto st, c.prepare("SELECT role FROM tokens WHERE token_sha256 = ?"));
+    ASSIGN_OR_RETURN(auto row, st->bind_text(1, hash).step());
+    if (row) role = st->column_text(0);
     return Status::ok();
   });
   if (!s.is_ok()) return s;

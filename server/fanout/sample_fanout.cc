@@ -110,13 +110,12 @@ Result<std::optional<WatchItem>> Watcher::catch_up() {
     std::lock_guard lock(mu_);
     lagging_ = false;
   }
-  auto rows = fanout_.source().read(run_id_, next_step_, fanout_.options().replay_rows);
-  if (!rows.is_ok()) return rows.status();
-  if (rows->rows() == 0) return std::optional<WatchItem>();
-  next_step_ = rows->end_step();
+  ASSIGN_OR_RETURN(auto rows, fanout_.source().read(run_id_, next_step_, fanout_.options().replay_rows));
+  if (rows.rows() == 0) return std::optional<WatchItem>();
+  next_step_ = rows.end_step();
   WatchItem item;
   item.kind = WatchItem::Kind::kSamples;
-  item.rows = std::make_shared<const SampleRows>(std::move(rows).value());
+  item.rows = std::make_shared<const SampleRows>(std::move(rows));
   return std::optional<WatchItem>(std::move(item));
 }
 
@@ -174,9 +173,8 @@ Result<WatchItem> Watcher::next(std::chrono::milliseconds max_wait) {
         std::lock_guard lock(mu_);
         final_published = final_seen_;
       }
-      auto fin = fanout_.source().is_final(run_id_);
-      if (!fin.is_ok()) return fin.status();
-      if (final_published || *fin) {
+      ASSIGN_OR_RETURN(auto fin, fanout_.source().is_final(run_id_));
+      if (final_published || fin) {
         // Final and storage exhausted: every sample has been delivered.
         final_delivered_ = true;
         return WatchItem{WatchItem::Kind::kFinal, nullptr, {}};

@@ -55,29 +55,24 @@ Result<std::optional<LeaseGrant>> JobQueue::try_acquire(const WorkerOffer& offer
   const int64_t now = clock_();
   const std::string lease_id = random_hex_id();
   Status s = db_.write([&](Connection& c) {
-    auto st = c.prepare(sql);
-    if (!st.is_ok()) return st.status();
-    Statement& q = **st;
+    ASSIGN_OR_RETURN(auto st, c.prepare(sql));
+    Statement& q = *st;
     q.bind_text(1, lease_id).bind_text(2, offer.worker_id).bind(3, now + options_.lease_ms).bind(4, now);
     for (size_t i = 0; i < models.size(); ++i) q.bind_text(static_cast<int>(5 + i), models[i]);
-    auto row = q.step();
-    if (!row.is_ok()) return row.status();
-    if (!*row) return Status::ok();
+    ASSIGN_OR_RETURN(auto row, q.step());
+    if (!row) return Status::ok();
     const int64_t run_id = q.column_int(0);
     q.reset();
     auto run = load_run(c, run_id);  // engine and physics versions still the previous attempt's
     if (!run.is_ok()) return run.status();
-    auto cp = load_checkpoint(c, run_id);
-    if (!cp.is_ok()) return cp.status();
-    auto restart = restart_if_other_physics(c, *run, *cp, offer, now);
-    if (!restart.is_ok()) return restart.status();
-    restarted = *restart;
-    if (restarted) cp->reset();
+    ASSIGN_OR_RETURN(auto cp, load_checkpoint(c, run_id));
+    ASSIGN_OR_RETURN(auto restart, restart_if_other_physics(c, *run, cp, offer, now));
+    restarted = restart;
+    if (restarted) cp.reset();
     run = load_run(c, run_id);  // with this attempt's versions (and no samples when restarted)
     if (!run.is_ok()) return run.status();
-    auto spec = load_run_spec(c, run_id);
-    if (!spec.is_ok()) return spec.status();
-    grant = LeaseGrant{*run, *spec, *cp};
+    ASSIGN_OR_RETURN(auto spec, load_run_spec(c, run_id));
+    grant = LeaseGrant{*run, spec, cp};
     return add_event(c, {run_id, now, "leased", run->attempt, offer.worker_id});
   });
   if (!s.is_ok()) return s;
@@ -105,9 +100,8 @@ Result<std::optional<EventRecord>> JobQueue::restart_if_other_physics(Connection
     s = add_event(c, *event);
     if (!s.is_ok()) return s;
   }
-  auto st = c.prepare("UPDATE runs SET engine_version = ?, physics_version = ? WHERE id = ?");
-  if (!st.is_ok()) return st.status();
-  RETURN_IF_ERROR((*st)->bind_text(1, offer.engine_version).bind(2, int64_t{offer.physics_version}).bind(3, run.id).run());
+  ASSIGN_OR_RETURN(auto st, c.prepare("UPDATE runs SET engine_version = ?, physics_version = ? WHERE id = ?"));
+  RETURN_IF_ERROR(st->bind_text(1, offer.engine_version).bind(2, int64_t{offer.physics_version}).bind(3, run.id).run());
   return event;
 }
 
@@ -134,11 +128,9 @@ Result<HeartbeatResult> JobQueue::heartbeat(int64_t run_id, const std::string& l
   const int64_t now = clock_();
   Status s = db_.write([&](Connection& c) {
     RETURN_IF_ERROR(server::check_lease(c, run_id, lease_id));
-    auto st = c.prepare("UPDATE runs SET lease_expires_ms = ? WHERE id = ? RETURNING cancel_requested");
-    if (!st.is_ok()) return st.status();
-    auto row = (*st)->bind(1, now + options_.lease_ms).bind(2, run_id).step();
-    if (!row.is_ok()) return row.status();
-    out.cancel_requested = (*st)->column_int(0) != 0;
+    ASSIGN_OR_RETURN(auto st, c.prepare("UPDATE runs SET lease_expires_ms = ? WHERE id = ? RETURNING cancel_requested"));
+    RETURN_IF_ERROR(st->bind(1, now + options_.lease_ms).bind(2, run_id).step());
+    out.cancel_requested = st->column_int(0) != 0;
     out.expires_ms = now + options_.lease_ms;
     return Status::ok();
   });
@@ -166,9 +158,8 @@ Result<RunRecord> JobQueue::complete(int64_t run_id, const std::string& lease_id
     if (!u.is_ok()) return u;
     u = add_event(c, {run_id, now, "succeeded", run->attempt, ""});
     if (!u.is_ok()) return u;
-    auto done = load_run(c, run_id);
-    if (!done.is_ok()) return done.status();
-    out = *done;
+    ASSIGN_OR_RETURN(auto done, load_run(c, run_id));
+    out = done;
     return Status::ok();
   });
   if (!s.is_ok()) return s;
@@ -215,14 +206,11 @@ Result<RunRecord> JobQueue::fail(int64_t run_id, const std::string& lease_id, co
   RunState after = RunState::kFailed;
   Status s = db_.write([&](Connection& c) {
     RETURN_IF_ERROR(server::check_lease(c, run_id, lease_id));
-    auto run = load_run(c, run_id);
-    if (!run.is_ok()) return run.status();
-    auto e = end_attempt(c, *run, reason, retryable, &after);
-    if (!e.is_ok()) return e.status();
-    event = *e;
-    auto done = load_run(c, run_id);
-    if (!done.is_ok()) return done.status();
-    out = *done;
+    ASSIGN_OR_RETURN(auto run, load_run(c, run_id));
+    ASSIGN_OR_RETURN(auto e, end_attempt(c, run, reason, retryable, &after));
+    event = e;
+    ASSIGN_OR_RETURN(auto done, load_run(c, run_id));
+    out = done;
     return Status::ok();
   });
   if (!s.is_ok()) return s;
@@ -253,9 +241,8 @@ Result<RunRecord> JobQueue::cancel(int64_t run_id) {
     after = queued ? RunState::kCancelled : run->state;
     u = add_event(c, event);
     if (!u.is_ok()) return u;
-    auto done = load_run(c, run_id);
-    if (!done.is_ok()) return done.status();
-    out = *done;
+    ASSIGN_OR_RETURN(auto done, load_run(c, run_id));
+    out = done;
     return Status::ok();
   });
   if (!s.is_ok()) return s;
@@ -274,9 +261,8 @@ Result<std::vector<int64_t>> JobQueue::reap_expired() {
     (*st)->bind(1, now);
     std::vector<RunRecord> expired;
     for (;;) {
-      auto row = (*st)->step();
-      if (!row.is_ok()) return row.status();
-      if (!*row) break;
+      ASSIGN_OR_RETURN(auto row, (*st)->step());
+      if (!row) break;
       expired.push_back(read_run_row(**st));
     }
     (*st)->reset();

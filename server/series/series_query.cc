@@ -27,8 +27,7 @@ Result<Extent> selection_extent(Connection& c, const SeriesQuery& q) {
       "SELECT COALESCE(SUM(last_step - first_step + 1), 0), MIN(t_first_s), MAX(t_last_s) FROM sample_chunks "
       "WHERE run_id = ? AND t_last_s >= ? AND t_first_s <= ?");
   if (!st.is_ok()) return st.status();
-  auto row = (*st)->bind(1, q.run_id).bind(2, q.t_start_s).bind(3, q.t_end_s).step();
-  if (!row.is_ok()) return row.status();
+  RETURN_IF_ERROR((*st)->bind(1, q.run_id).bind(2, q.t_start_s).bind(3, q.t_end_s).step());
   Extent e;
   e.rows = (*st)->column_int(0);
   e.t_first = std::max(q.t_start_s, (*st)->column_double(1));
@@ -43,18 +42,17 @@ Result<SeriesResult> query_series(Connection& c, const SeriesQuery& q, int run_c
   const int n = static_cast<int>(sel.size());
   SeriesResult out;
   out.channel_count = n;
-  auto extent = selection_extent(c, q);
-  if (!extent.is_ok()) return extent.status();
-  out.source_rows = extent->rows;
+  ASSIGN_OR_RETURN(auto extent, selection_extent(c, q));
+  out.source_rows = extent.rows;
   std::vector<double> row(n);
   auto load_row = [&](const ChunkView& v, int64_t i) {
     const unsigned char* values = v.raw + 8 * v.rows;
     for (int k = 0; k < n; ++k) row[k] = chunk_double(values, i * v.channel_count + sel[k]);
   };
 
-  if (q.max_points > 0 && extent->rows > q.max_points) {
+  if (q.max_points > 0 && extent.rows > q.max_points) {
     out.decimated = true;
-    MinMaxDecimator dec(n, q.max_points / 2, extent->t_first, extent->t_last);
+    MinMaxDecimator dec(n, q.max_points / 2, extent.t_first, extent.t_last);
     Status s = visit_chunks(c, q.run_id, q.t_start_s, q.t_end_s, [&](const ChunkView& v) {
       for (int64_t i = 0; i < v.rows; ++i) {
         const double t = chunk_double(v.raw, i);

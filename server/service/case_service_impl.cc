@@ -31,9 +31,8 @@ Status check_case_artifacts(Connection& c, const v1::CaseSpec& spec) {
         "motions.geometry.stl.path: a file on the client cannot be read by the workers; upload it and set "
         "motions.geometry.stl.artifact_sha256 (seaprop case create|update does this for a local path)");
   }
-  auto exists = artifact_exists(c, stl.artifact_sha256());
-  if (!exists.is_ok()) return exists.status();
-  if (!*exists) {
+  ASSIGN_OR_RETURN(auto exists, artifact_exists(c, stl.artifact_sha256()));
+  if (!exists) {
     return Status::failed_precondition("motions.geometry.stl.artifact_sha256: no artifact " + stl.artifact_sha256() +
                                        " is stored; upload it first (UploadArtifact)");
   }
@@ -70,9 +69,8 @@ grpc::Status CaseServiceImpl::CreateCase(grpc::ServerContext* ctx, const v1::Cre
   const std::string bytes = req->spec().SerializeAsString(), json = spec_to_json(req->spec());
   s = state_.db->write([&](Connection& c) {
     RETURN_IF_ERROR(check_case_artifacts(c, req->spec()));
-    auto r = create_case(c, req->spec().name(), bytes, json, now_ms());
-    if (!r.is_ok()) return r.status();
-    to_proto(*r, resp);
+    ASSIGN_OR_RETURN(auto r, create_case(c, req->spec().name(), bytes, json, now_ms()));
+    to_proto(r, resp);
     return Status::ok();
   });
   return to_grpc(s);
@@ -85,9 +83,8 @@ grpc::Status CaseServiceImpl::UpdateCase(grpc::ServerContext* ctx, const v1::Upd
   const std::string bytes = req->spec().SerializeAsString(), json = spec_to_json(req->spec());
   s = state_.db->write([&](Connection& c) {
     RETURN_IF_ERROR(check_case_artifacts(c, req->spec()));
-    auto r = add_revision(c, req->case_id(), bytes, json, now_ms());
-    if (!r.is_ok()) return r.status();
-    to_proto(*r, resp);
+    ASSIGN_OR_RETURN(auto r, add_revision(c, req->case_id(), bytes, json, now_ms()));
+    to_proto(r, resp);
     return Status::ok();
   });
   return to_grpc(s);
@@ -99,9 +96,8 @@ grpc::Status CaseServiceImpl::GetCase(grpc::ServerContext* ctx, const v1::GetCas
     return to_grpc(Status::invalid_argument("case_id, name: exactly one must be set"));
   }
   Status s = state_.db->read([&](Connection& c) {
-    auto r = load_case(c, req->case_id(), req->name(), req->revision());
-    if (!r.is_ok()) return r.status();
-    to_proto(*r, resp);
+    ASSIGN_OR_RETURN(auto r, load_case(c, req->case_id(), req->name(), req->revision()));
+    to_proto(r, resp);
     return Status::ok();
   });
   return to_grpc(s);
@@ -114,10 +110,9 @@ grpc::Status CaseServiceImpl::ListCases(grpc::ServerContext* ctx, const v1::List
   if (!before.is_ok()) return to_grpc(before.status());
   const int limit = page_size(req->page_size(), state_.config.limits);
   Status s = state_.db->read([&](Connection& c) {
-    auto r = list_cases(c, req->name_prefix(), *before, limit + 1);
-    if (!r.is_ok()) return r.status();
-    for (size_t i = 0; i < r->size() && static_cast<int>(i) < limit; ++i) to_proto((*r)[i], resp->add_cases());
-    if (static_cast<int>(r->size()) > limit) resp->set_next_page_token(std::to_string((*r)[limit - 1].id));
+    ASSIGN_OR_RETURN(auto r, list_cases(c, req->name_prefix(), *before, limit + 1));
+    for (size_t i = 0; i < r.size() && static_cast<int>(i) < limit; ++i) to_proto(r[i], resp->add_cases());
+    if (static_cast<int>(r.size()) > limit) resp->set_next_page_token(std::to_string(r[limit - 1].id));
     return Status::ok();
   });
   return to_grpc(s);
@@ -137,9 +132,8 @@ grpc::Status CaseServiceImpl::UploadArtifact(grpc::ServerContext* ctx, const v1:
     return to_grpc(Status::invalid_argument("expected_sha256: content hashes to " + sha + ", got " + req->expected_sha256()));
   }
   Status s = state_.db->write([&](Connection& c) {
-    auto r = put_artifact(c, sha, req->media_type(), req->content(), now_ms());
-    if (!r.is_ok()) return r.status();
-    resp->set_already_existed(*r);
+    ASSIGN_OR_RETURN(auto r, put_artifact(c, sha, req->media_type(), req->content(), now_ms()));
+    resp->set_already_existed(r);
     return Status::ok();
   });
   resp->set_sha256(sha);
@@ -151,11 +145,10 @@ grpc::Status CaseServiceImpl::GetArtifact(grpc::ServerContext* ctx, const v1::Ge
                                           v1::GetArtifactResponse* resp) {
   if (auto a = check_role(ctx, *state_.db, {Role::kUser, Role::kWorker}); !a.ok()) return a;
   Status s = state_.db->read([&](Connection& c) {
-    auto r = load_artifact(c, req->sha256());
-    if (!r.is_ok()) return r.status();
-    resp->set_sha256(r->sha256);
-    resp->set_media_type(r->media_type);
-    resp->set_content(std::move(r->content));
+    ASSIGN_OR_RETURN(auto r, load_artifact(c, req->sha256()));
+    resp->set_sha256(r.sha256);
+    resp->set_media_type(r.media_type);
+    resp->set_content(std::move(r.content));
     return Status::ok();
   });
   return to_grpc(s);

@@ -18,9 +18,8 @@ struct Planned {
 // Builds the runs of a submission (one per sweep value) and validates all.
 Result<std::vector<Planned>> plan_runs(Connection& c, const v1::SubmitStudyRequest& req, const ServerConfig& cfg,
                                        CaseRecord* revision) {
-  auto rev = load_case(c, req.case_id(), "", req.case_revision());
-  if (!rev.is_ok()) return rev.status();
-  *revision = *rev;
+  ASSIGN_OR_RETURN(auto rev, load_case(c, req.case_id(), "", req.case_revision()));
+  *revision = rev;
   std::vector<std::string> base(req.overrides().begin(), req.overrides().end());
   std::vector<std::pair<v1::ModelKind, std::vector<std::string>>> variants;  // (model, overrides)
   std::vector<std::string> labels;
@@ -41,15 +40,15 @@ Result<std::vector<Planned>> plan_runs(Connection& c, const v1::SubmitStudyReque
   }
   std::vector<Planned> out;
   for (size_t i = 0; i < variants.size(); ++i) {
-    auto spec = resolve_spec(rev->spec, variants[i].first, variants[i].second);
+    auto spec = resolve_spec(rev.spec, variants[i].first, variants[i].second);
     if (!spec.is_ok()) {
       return Status(spec.status().code() == StatusCode::kInvalidArgument
                         ? Status::invalid_argument("run " + std::to_string(i) + " (" + labels[i] + "): " + spec.status().message())
                         : spec.status());
     }
     NewRun r;
-    r.case_id = rev->id;
-    r.case_revision = rev->revision;
+    r.case_id = rev.id;
+    r.case_revision = rev.revision;
     r.model = run_model_name(variants[i].first);
     r.overrides = variants[i].second;
     r.labels.insert(req.labels().begin(), req.labels().end());
@@ -67,9 +66,8 @@ Result<std::vector<Planned>> plan_runs(Connection& c, const v1::SubmitStudyReque
 Result<RunRecord> RunServiceImpl::load(int64_t run_id) {
   RunRecord out;
   Status s = state_.db->read([&](Connection& c) {
-    auto r = load_run(c, run_id);
-    if (!r.is_ok()) return r.status();
-    out = *r;
+    ASSIGN_OR_RETURN(auto r, load_run(c, run_id));
+    out = r;
     return Status::ok();
   });
   if (!s.is_ok()) return s;
@@ -84,24 +82,20 @@ grpc::Status RunServiceImpl::SubmitRun(grpc::ServerContext* ctx, const v1::Submi
   if (!s.is_ok()) return to_grpc(s);
   RunRecord created;
   s = state_.db->write([&](Connection& c) {
-    auto rev = load_case(c, req->case_id(), "", req->case_revision());
-    if (!rev.is_ok()) return rev.status();
+    ASSIGN_OR_RETURN(auto rev, load_case(c, req->case_id(), "", req->case_revision()));
     NewRun r;
-    r.case_id = rev->id;
-    r.case_revision = rev->revision;
+    r.case_id = rev.id;
+    r.case_revision = rev.revision;
     r.model = run_model_name(req->model());
     r.overrides.assign(req->overrides().begin(), req->overrides().end());
     r.labels.insert(req->labels().begin(), req->labels().end());
     r.priority = req->priority();
     r.max_attempts = req->max_attempts() > 0 ? req->max_attempts() : state_.config.default_max_attempts;
-    auto spec = resolve_spec(rev->spec, req->model(), r.overrides);
-    if (!spec.is_ok()) return spec.status();
-    r.resolved_spec = *spec;
-    auto id = insert_run(c, r, now_ms());
-    if (!id.is_ok()) return id.status();
-    auto run = load_run(c, *id);
-    if (!run.is_ok()) return run.status();
-    created = *run;
+    ASSIGN_OR_RETURN(auto spec, resolve_spec(rev.spec, req->model(), r.overrides));
+    r.resolved_spec = spec;
+    ASSIGN_OR_RETURN(auto id, insert_run(c, r, now_ms()));
+    ASSIGN_OR_RETURN(auto run, load_run(c, id));
+    created = run;
     return Status::ok();
   });
   if (!s.is_ok()) return to_grpc(s);
@@ -129,24 +123,19 @@ grpc::Status RunServiceImpl::SubmitStudy(grpc::ServerContext* ctx, const v1::Sub
   std::vector<RunRecord> runs;
   s = state_.db->write([&](Connection& c) {
     CaseRecord rev;
-    auto planned = plan_runs(c, *req, state_.config, &rev);
-    if (!planned.is_ok()) return planned.status();
+    ASSIGN_OR_RETURN(auto planned, plan_runs(c, *req, state_.config, &rev));
     const int64_t now = now_ms();
     study = {0, req->name(), rev.id, rev.revision, req->has_models() ? "" : req->field().field_path(), now, {}, {}};
-    auto sid = insert_study(c, study);
-    if (!sid.is_ok()) return sid.status();
-    for (Planned& p : *planned) {
-      p.run.study_id = *sid;
-      p.run.labels["study"] = std::to_string(*sid);
-      auto id = insert_run(c, p.run, now);
-      if (!id.is_ok()) return id.status();
-      auto run = load_run(c, *id);
-      if (!run.is_ok()) return run.status();
-      runs.push_back(*run);
+    ASSIGN_OR_RETURN(auto sid, insert_study(c, study));
+    for (Planned& p : planned) {
+      p.run.study_id = sid;
+      p.run.labels["study"] = std::to_string(sid);
+      ASSIGN_OR_RETURN(auto id, insert_run(c, p.run, now));
+      ASSIGN_OR_RETURN(auto run, load_run(c, id));
+      runs.push_back(run);
     }
-    auto loaded = load_study(c, *sid);
-    if (!loaded.is_ok()) return loaded.status();
-    study = *loaded;
+    ASSIGN_OR_RETURN(auto loaded, load_study(c, sid));
+    study = loaded;
     return Status::ok();
   });
   if (!s.is_ok()) return to_grpc(s);
@@ -186,10 +175,9 @@ grpc::Status RunServiceImpl::ListRuns(grpc::ServerContext* ctx, const v1::ListRu
   const int limit = page_size(req->page_size(), state_.config.limits);
   f.limit = limit + 1;
   Status s = state_.db->read([&](Connection& c) {
-    auto r = list_runs(c, f);
-    if (!r.is_ok()) return r.status();
-    for (size_t i = 0; i < r->size() && static_cast<int>(i) < limit; ++i) to_proto((*r)[i], resp->add_runs());
-    if (static_cast<int>(r->size()) > limit) resp->set_next_page_token(std::to_string((*r)[limit - 1].id));
+    ASSIGN_OR_RETURN(auto r, list_runs(c, f));
+    for (size_t i = 0; i < r.size() && static_cast<int>(i) < limit; ++i) to_proto(r[i], resp->add_runs());
+    if (static_cast<int>(r.size()) > limit) resp->set_next_page_token(std::to_string(r[limit - 1].id));
     return Status::ok();
   });
   return to_grpc(s);
@@ -207,13 +195,11 @@ grpc::Status RunServiceImpl::GetSummary(grpc::ServerContext* ctx, const v1::GetS
                                         v1::GetSummaryResponse* resp) {
   if (auto a = check_role(ctx, *state_.db, {Role::kUser}); !a.ok()) return a;
   Status s = state_.db->read([&](Connection& c) {
-    auto run = load_run(c, req->run_id());
-    if (!run.is_ok()) return run.status();
-    auto sum = load_summary(c, req->run_id());
-    if (!sum.is_ok()) return sum.status();
-    resp->set_run_id(run->id);
-    resp->set_state(static_cast<v1::RunState>(static_cast<int>(run->state)));
-    resp->set_summary_json(*sum);
+    ASSIGN_OR_RETURN(auto run, load_run(c, req->run_id()));
+    ASSIGN_OR_RETURN(auto sum, load_summary(c, req->run_id()));
+    resp->set_run_id(run.id);
+    resp->set_state(static_cast<v1::RunState>(static_cast<int>(run.state)));
+    resp->set_summary_json(sum);
     return Status::ok();
   });
   return to_grpc(s);
@@ -231,10 +217,9 @@ grpc::Status RunServiceImpl::CompareRuns(grpc::ServerContext* ctx, const v1::Com
     for (int64_t id : req->run_ids()) {
       auto run = load_run(c, id);
       if (!run.is_ok()) return run.status();
-      auto sum = load_summary(c, id);
-      if (!sum.is_ok()) return sum.status();
+      ASSIGN_OR_RETURN(auto sum, load_summary(c, id));
       to_proto(*run, resp->add_runs());
-      rows.push_back({id, "run " + std::to_string(id) + " (" + run->model + ")", run->state, *sum});
+      rows.push_back({id, "run " + std::to_string(id) + " (" + run->model + ")", run->state, sum});
     }
     return Status::ok();
   });
@@ -249,17 +234,14 @@ grpc::Status RunServiceImpl::GetStudy(grpc::ServerContext* ctx, const v1::GetStu
   std::vector<TableInput> rows;
   std::string field_path;
   Status s = state_.db->read([&](Connection& c) {
-    auto study = load_study(c, req->study_id());
-    if (!study.is_ok()) return study.status();
-    to_proto(*study, resp->mutable_study());
-    field_path = study->field_path;
-    for (size_t i = 0; i < study->run_ids.size(); ++i) {
-      auto run = load_run(c, study->run_ids[i]);
-      if (!run.is_ok()) return run.status();
-      auto sum = load_summary(c, run->id);
-      if (!sum.is_ok()) return sum.status();
-      to_proto(*run, resp->add_runs());
-      rows.push_back({run->id, study->values[i], run->state, *sum});
+    ASSIGN_OR_RETURN(auto study, load_study(c, req->study_id()));
+    to_proto(study, resp->mutable_study());
+    field_path = study.field_path;
+    for (size_t i = 0; i < study.run_ids.size(); ++i) {
+      ASSIGN_OR_RETURN(auto run, load_run(c, study.run_ids[i]));
+      ASSIGN_OR_RETURN(auto sum, load_summary(c, run.id));
+      to_proto(run, resp->add_runs());
+      rows.push_back({run.id, study.values[i], run.state, sum});
     }
     return Status::ok();
   });

@@ -95,9 +95,8 @@ grpc::Status RunServiceImpl::GetSeries(grpc::ServerContext* ctx, const v1::GetSe
   q.max_rows = lim.series_points;
   SeriesResult out;
   Status s = state_.db->read([&](Connection& c) {
-    auto r = query_series(c, q, static_cast<int>(run->channels.size()));
-    if (!r.is_ok()) return r.status();
-    out = std::move(r).value();
+    ASSIGN_OR_RETURN(auto r, query_series(c, q, static_cast<int>(run->channels.size())));
+    out = std::move(r);
     return Status::ok();
   });
   if (!s.is_ok()) return to_grpc(s);

@@ -8,9 +8,8 @@ namespace seaprop::server {
 Result<SampleRows> DatabaseSampleSource::read(int64_t run_id, int64_t from_step, int64_t max_rows) {
   SampleRows rows;
   Status s = db_.read([&](Connection& c) {
-    auto r = read_samples(c, run_id, from_step, max_rows);
-    if (!r.is_ok()) return r.status();
-    rows = std::move(r).value();
+    ASSIGN_OR_RETURN(auto r, read_samples(c, run_id, from_step, max_rows));
+    rows = std::move(r);
     return Status::ok();
   });
   if (!s.is_ok()) return s;
@@ -20,9 +19,8 @@ Result<SampleRows> DatabaseSampleSource::read(int64_t run_id, int64_t from_step,
 Result<bool> DatabaseSampleSource::is_final(int64_t run_id) {
   bool final = false;
   Status s = db_.read([&](Connection& c) {
-    auto r = load_run(c, run_id);
-    if (!r.is_ok()) return r.status();
-    final = server::is_final(r->state);
+    ASSIGN_OR_RETURN(auto r, load_run(c, run_id));
+    final = server::is_final(r.state);
     return Status::ok();
   });
   if (!s.is_ok()) return s;

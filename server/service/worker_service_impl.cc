@@ -152,14 +152,13 @@ grpc::Status WorkerServiceImpl::SaveCheckpoint(grpc::ServerContext* ctx, const v
   }
   Status s = state_.db->write([&](Connection& c) {
     RETURN_IF_ERROR(check_lease(c, req->run_id(), req->lease_id()));
-    auto run = load_run(c, req->run_id());
-    if (!run.is_ok()) return run.status();
-    if (req->checkpoint().step() < 0 || req->checkpoint().step() > run->stored_steps) {
+    ASSIGN_OR_RETURN(auto run, load_run(c, req->run_id()));
+    if (req->checkpoint().step() < 0 || req->checkpoint().step() > run.stored_steps) {
       return Status::failed_precondition("checkpoint.step: must be 0..stored steps (" +
-                                         std::to_string(run->stored_steps) + "), got " +
+                                         std::to_string(run.stored_steps) + "), got " +
                                          std::to_string(req->checkpoint().step()));
     }
-    return save_checkpoint(c, req->run_id(), run->attempt, req->checkpoint().step(), req->checkpoint().blob(), now_ms());
+    return save_checkpoint(c, req->run_id(), run.attempt, req->checkpoint().step(), req->checkpoint().blob(), now_ms());
   });
   if (!s.is_ok()) return to_grpc(s);
   resp->set_step(req->checkpoint().step());

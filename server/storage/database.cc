@@ -48,9 +48,8 @@ Result<bool> Statement::step() {
 
 Status Statement::run() {
   for (;;) {
-    Result<bool> r = step();
-    if (!r.is_ok()) return r.status();
-    if (!*r) return Status::ok();
+    ASSIGN_OR_RETURN(auto r, step());
+    if (!r) return Status::ok();
   }
 }
 
@@ -130,9 +129,8 @@ Result<std::unique_ptr<Database>> Database::open(const DatabaseOptions& options)
     return Status::invalid_argument("storage.synchronous: must be FULL or NORMAL, got " + options.synchronous);
   }
   std::unique_ptr<Database> db(new Database(options));
-  auto writer = Connection::open(options.path, false);
-  if (!writer.is_ok()) return writer.status();
-  db->writer_ = std::move(writer).value();
+  ASSIGN_OR_RETURN(auto writer, Connection::open(options.path, false));
+  db->writer_ = std::move(writer);
   sqlite3_busy_timeout(db->writer_->raw(), options.busy_timeout_ms);
   // The page size only takes effect on a new database (before WAL).
   Status s = db->writer_->exec("PRAGMA page_size=" + std::to_string(options.page_size) + ";");
@@ -141,20 +139,18 @@ Result<std::unique_ptr<Database>> Database::open(const DatabaseOptions& options)
                                options.synchronous + ";");
   if (!s.is_ok()) return s;
   for (int i = 0; i < std::max(1, options.reader_connections); ++i) {
-    auto reader = Connection::open(options.path, false);
-    if (!reader.is_ok()) return reader.status();
-    sqlite3_busy_timeout(reader.value()->raw(), options.busy_timeout_ms);
-    s = reader.value()->exec("PRAGMA foreign_keys=ON; PRAGMA query_only=1; PRAGMA mmap_size=" +
+    ASSIGN_OR_RETURN(auto reader, Connection::open(options.path, false));
+    sqlite3_busy_timeout(reader->raw(), options.busy_timeout_ms);
+    s = reader->exec("PRAGMA foreign_keys=ON; PRAGMA query_only=1; PRAGMA mmap_size=" +
                              std::to_string(options.reader_mmap_bytes) + ";");
     if (!s.is_ok()) return s;
-    db->readers_.push_back(std::move(reader).value());
+    db->readers_.push_back(std::move(reader));
   }
   if (options.checkpoint_interval_ms > 0) {
     s = db->writer_->exec("PRAGMA wal_autocheckpoint=0;");
     if (!s.is_ok()) return s;
-    auto checkpointer = Connection::open(options.path, false);
-    if (!checkpointer.is_ok()) return checkpointer.status();
-    db->checkpointer_ = std::move(checkpointer).value();
+    ASSIGN_OR_RETURN(auto checkpointer, Connection::open(options.path, false));
+    db->checkpointer_ = std::move(checkpointer);
     db->checkpoint_thread_ = std::thread([raw = db.get()] { raw->checkpoint_loop(); });
   }
   return db;

@@ -10,11 +10,9 @@ Status ensure_version_table(Connection& c) {
 }
 
 Result<int> current_version(Connection& c) {
-  auto st = c.prepare("SELECT COALESCE(MAX(version), 0) FROM schema_version");
-  if (!st.is_ok()) return st.status();
-  auto row = (*st)->step();
-  if (!row.is_ok()) return row.status();
-  return static_cast<int>((*st)->column_int(0));
+  ASSIGN_OR_RETURN(auto st, c.prepare("SELECT COALESCE(MAX(version), 0) FROM schema_version"));
+  RETURN_IF_ERROR(st->step());
+  return static_cast<int>(st->column_int(0));
 }
 
 Status apply_one(Connection& c, const Migration& m) {
@@ -40,9 +38,8 @@ Result<int> schema_version(Database& db) {
   int version = 0;
   Status s = db.with_writer([&](Connection& c) {
     RETURN_IF_ERROR(ensure_version_table(c));
-    auto v = current_version(c);
-    if (!v.is_ok()) return v.status();
-    version = *v;
+    ASSIGN_OR_RETURN(auto v, current_version(c));
+    version = v;
     return Status::ok();
   });
   if (!s.is_ok()) return s;
@@ -59,9 +56,8 @@ Result<int> apply_migrations(Database& db, const std::vector<Migration>& migrati
   Status s = db.with_writer([&](Connection& c) {
     Status t = ensure_version_table(c);
     if (!t.is_ok()) return t;
-    auto v = current_version(c);
-    if (!v.is_ok()) return v.status();
-    version = *v;
+    ASSIGN_OR_RETURN(auto v, current_version(c));
+    version = v;
     const int known = migrations.empty() ? 0 : migrations.back().version;
     if (version > known) {
       return Status::failed_precondition("database schema version " + std::to_string(version) +

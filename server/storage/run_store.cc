@@ -89,11 +89,10 @@ Result<int64_t> insert_run(Connection& c, const NewRun& run, int64_t now) {
   Status r = s.run();
   if (!r.is_ok()) return r;
   const int64_t id = c.last_insert_rowid();
-  auto ls = c.prepare("INSERT INTO run_labels(run_id, key, value) VALUES(?, ?, ?)");
-  if (!ls.is_ok()) return ls.status();
+  ASSIGN_OR_RETURN(auto ls, c.prepare("INSERT INTO run_labels(run_id, key, value) VALUES(?, ?, ?)"));
   for (const auto& [k, v] : run.labels) {
-    (*ls)->reset();
-    r = (*ls)->bind(1, id).bind_text(2, k).bind_text(3, v).run();
+    ls->reset();
+    r = ls->bind(1, id).bind_text(2, k).bind_text(3, v).run();
     if (!r.is_ok()) return r;
   }
   r = add_event(c, {id, now, "submitted", 0, ""});
@@ -102,33 +101,27 @@ Result<int64_t> insert_run(Connection& c, const NewRun& run, int64_t now) {
 }
 
 Result<RunRecord> load_run(Connection& c, int64_t run_id) {
-  auto st = c.prepare(std::string("SELECT ") + kRunColumns + " FROM runs WHERE id = ?");
-  if (!st.is_ok()) return st.status();
-  auto row = (*st)->bind(1, run_id).step();
-  if (!row.is_ok()) return row.status();
-  if (!*row) return Status::not_found("run " + std::to_string(run_id) + " not found");
-  return read_run_row(**st);
+  ASSIGN_OR_RETURN(auto st, c.prepare(std::string("SELECT ") + kRunColumns + " FROM runs WHERE id = ?"));
+  ASSIGN_OR_RETURN(auto row, st->bind(1, run_id).step());
+  if (!row) return Status::not_found("run " + std::to_string(run_id) + " not found");
+  return read_run_row(*st);
 }
 
 namespace {
 Result<std::string> load_run_column(Connection& c, int64_t run_id, const std::string& column) {
-  auto st = c.prepare("SELECT " + column + " FROM runs WHERE id = ?");
-  if (!st.is_ok()) return st.status();
-  auto row = (*st)->bind(1, run_id).step();
-  if (!row.is_ok()) return row.status();
-  if (!*row) return Status::not_found("run " + std::to_string(run_id) + " not found");
-  return (*st)->column_blob(0);
+  ASSIGN_OR_RETURN(auto st, c.prepare("SELECT " + column + " FROM runs WHERE id = ?"));
+  ASSIGN_OR_RETURN(auto row, st->bind(1, run_id).step());
+  if (!row) return Status::not_found("run " + std::to_string(run_id) + " not found");
+  return st->column_blob(0);
 }
 }  // namespace
 
 Status check_lease(Connection& c, int64_t run_id, const std::string& lease_id) {
-  auto st = c.prepare("SELECT state, lease_id, lease_expires_ms FROM runs WHERE id = ?");
-  if (!st.is_ok()) return st.status();
-  auto row = (*st)->bind(1, run_id).step();
-  if (!row.is_ok()) return row.status();
-  if (!*row) return Status::not_found("run " + std::to_string(run_id) + " not found");
-  const auto state = static_cast<RunState>((*st)->column_int(0));
-  if (state != RunState::kRunning || (*st)->column_text(1) != lease_id) {
+  ASSIGN_OR_RETURN(auto st, c.prepare("SELECT state, lease_id, lease_expires_ms FROM runs WHERE id = ?"));
+  ASSIGN_OR_RETURN(auto row, st->bind(1, run_id).step());
+  if (!row) return Status::not_found("run " + std::to_string(run_id) + " not found");
+  const auto state = static_cast<RunState>(st->column_int(0));
+  if (state != RunState::kRunning || st->column_text(1) != lease_id) {
     return Status::aborted("lease_id: run " + std::to_string(run_id) + " is not leased under this lease (state " +
                            run_state_name(state) + ")");
   }
@@ -152,9 +145,8 @@ Result<std::vector<RunRecord>> list_runs(Connection& c, const RunFilter& f) {
     sql += " AND EXISTS (SELECT 1 FROM run_labels l WHERE l.run_id = runs.id AND l.key = ?" + k + " AND l.value = ?" + v + ")";
   }
   sql += " ORDER BY id DESC LIMIT ?8";
-  auto st = c.prepare(sql);
-  if (!st.is_ok()) return st.status();
-  Statement& s = **st;
+  ASSIGN_OR_RETURN(auto st, c.prepare(sql));
+  Statement& s = *st;
   s.bind(1, f.case_id).bind(2, static_cast<int64_t>(f.state ? static_cast<int>(*f.state) : 0)).bind_text(3, f.model);
   s.bind(4, f.created_after_ms).bind(5, f.created_before_ms).bind(6, f.study_id).bind(7, f.before_id);
   s.bind(8, int64_t{f.limit});
@@ -163,61 +155,52 @@ Result<std::vector<RunRecord>> list_runs(Connection& c, const RunFilter& f) {
   }
   std::vector<RunRecord> out;
   for (;;) {
-    auto row = s.step();
-    if (!row.is_ok()) return row.status();
-    if (!*row) break;
+    ASSIGN_OR_RETURN(auto row, s.step());
+    if (!row) break;
     out.push_back(read_run_row(s));
   }
   return out;
 }
 
 Status add_event(Connection& c, const EventRecord& e) {
-  auto st = c.prepare("INSERT INTO events(run_id, at_ms, kind, attempt, message) VALUES(?, ?, ?, ?, ?)");
-  if (!st.is_ok()) return st.status();
-  return (*st)->bind(1, e.run_id).bind(2, e.at_ms).bind_text(3, e.kind).bind(4, int64_t{e.attempt}).bind_text(5, e.message).run();
+  ASSIGN_OR_RETURN(auto st, c.prepare("INSERT INTO events(run_id, at_ms, kind, attempt, message) VALUES(?, ?, ?, ?, ?)"));
+  return st->bind(1, e.run_id).bind(2, e.at_ms).bind_text(3, e.kind).bind(4, int64_t{e.attempt}).bind_text(5, e.message).run();
 }
 
 Result<std::vector<EventRecord>> list_events(Connection& c, int64_t run_id) {
-  auto st = c.prepare("SELECT run_id, at_ms, kind, attempt, message FROM events WHERE run_id = ? ORDER BY id");
-  if (!st.is_ok()) return st.status();
-  (*st)->bind(1, run_id);
+  ASSIGN_OR_RETURN(auto st, c.prepare("SELECT run_id, at_ms, kind, attempt, message FROM events WHERE run_id = ? ORDER BY id"));
+  st->bind(1, run_id);
   std::vector<EventRecord> out;
   for (;;) {
-    auto row = (*st)->step();
-    if (!row.is_ok()) return row.status();
-    if (!*row) break;
-    Statement& s = **st;
+    ASSIGN_OR_RETURN(auto row, st->step());
+    if (!row) break;
+    Statement& s = *st;
     out.push_back({s.column_int(0), s.column_int(1), s.column_text(2), static_cast<int>(s.column_int(3)), s.column_text(4)});
   }
   return out;
 }
 
 Result<int64_t> insert_study(Connection& c, const StudyRecord& study) {
-  auto st = c.prepare("INSERT INTO studies(name, case_id, case_revision, field_path, created_ms) VALUES(?, ?, ?, ?, ?)");
-  if (!st.is_ok()) return st.status();
-  Status r = (*st)->bind_text(1, study.name).bind(2, study.case_id).bind(3, study.case_revision)
+  ASSIGN_OR_RETURN(auto st, c.prepare("INSERT INTO studies(name, case_id, case_revision, field_path, created_ms) VALUES(?, ?, ?, ?, ?)"));
+  Status r = st->bind_text(1, study.name).bind(2, study.case_id).bind(3, study.case_revision)
                  .bind_text(4, study.field_path).bind(5, study.created_ms).run();
   if (!r.is_ok()) return r;
   return c.last_insert_rowid();
 }
 
 Result<StudyRecord> load_study(Connection& c, int64_t study_id) {
-  auto st = c.prepare("SELECT id, name, case_id, case_revision, field_path, created_ms FROM studies WHERE id = ?");
-  if (!st.is_ok()) return st.status();
-  auto row = (*st)->bind(1, study_id).step();
-  if (!row.is_ok()) return row.status();
-  if (!*row) return Status::not_found("study " + std::to_string(study_id) + " not found");
-  Statement& s = **st;
+  ASSIGN_OR_RETURN(auto st, c.prepare("SELECT id, name, case_id, case_revision, field_path, created_ms FROM studies WHERE id = ?"));
+  ASSIGN_OR_RETURN(auto row, st->bind(1, study_id).step());
+  if (!row) return Status::not_found("study " + std::to_string(study_id) + " not found");
+  Statement& s = *st;
   StudyRecord out{s.column_int(0), s.column_text(1), s.column_int(2), s.column_int(3), s.column_text(4), s.column_int(5), {}, {}};
-  auto runs = c.prepare("SELECT id, study_value FROM runs WHERE study_id = ? ORDER BY id");
-  if (!runs.is_ok()) return runs.status();
-  (*runs)->bind(1, study_id);
+  ASSIGN_OR_RETURN(auto runs, c.prepare("SELECT id, study_value FROM runs WHERE study_id = ? ORDER BY id"));
+  runs->bind(1, study_id);
   for (;;) {
-    auto r = (*runs)->step();
-    if (!r.is_ok()) return r.status();
-    if (!*r) break;
-    out.run_ids.push_back((*runs)->column_int(0));
-    out.values.push_back((*runs)->column_text(1));
+    ASSIGN_OR_RETURN(auto r, runs->step());
+    if (!r) break;
+    out.run_ids.push_back(runs->column_int(0));
+    out.values.push_back(runs->column_text(1));
   }
   return out;
 }

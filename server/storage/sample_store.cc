@@ -23,12 +23,10 @@ struct RunCursor {
 };
 
 Result<RunCursor> run_cursor(Connection& c, int64_t run_id) {
-  auto st = c.prepare("SELECT stored_steps, channels FROM runs WHERE id = ?");
-  if (!st.is_ok()) return st.status();
-  auto row = (*st)->bind(1, run_id).step();
-  if (!row.is_ok()) return row.status();
-  if (!*row) return Status::not_found("run " + std::to_string(run_id) + " not found");
-  return RunCursor{(*st)->column_int(0), static_cast<int>(channels_from_json((*st)->column_text(1)).size())};
+  ASSIGN_OR_RETURN(auto st, c.prepare("SELECT stored_steps, channels FROM runs WHERE id = ?"));
+  ASSIGN_OR_RETURN(auto row, st->bind(1, run_id).step());
+  if (!row) return Status::not_found("run " + std::to_string(run_id) + " not found");
+  return RunCursor{st->column_int(0), static_cast<int>(channels_from_json(st->column_text(1)).size())};
 }
 
 }  // namespace
@@ -46,44 +44,40 @@ Result<IngestResult> ingest_batch(Connection& c, int64_t run_id, const std::stri
 }
 
 Status set_channels(Connection& c, int64_t run_id, const std::vector<ChannelInfo>& channels) {
-  auto st = c.prepare("SELECT channels FROM runs WHERE id = ?");
-  if (!st.is_ok()) return st.status();
-  auto row = (*st)->bind(1, run_id).step();
-  if (!row.is_ok()) return row.status();
-  if (!*row) return Status::not_found("run " + std::to_string(run_id) + " not found");
-  const std::vector<ChannelInfo> stored = channels_from_json((*st)->column_text(0));
+  ASSIGN_OR_RETURN(auto st, c.prepare("SELECT channels FROM runs WHERE id = ?"));
+  ASSIGN_OR_RETURN(auto row, st->bind(1, run_id).step());
+  if (!row) return Status::not_found("run " + std::to_string(run_id) + " not found");
+  const std::vector<ChannelInfo> stored = channels_from_json(st->column_text(0));
   if (!stored.empty()) {
     if (stored == channels) return Status::ok();
     return Status::failed_precondition("channels: must equal the run's stored channel list (" +
                                        std::to_string(stored.size()) + " channels, first '" + stored[0].name + "')");
   }
-  auto up = c.prepare("UPDATE runs SET channels = ? WHERE id = ?");
-  if (!up.is_ok()) return up.status();
-  return (*up)->bind_text(1, channels_to_json(channels)).bind(2, run_id).run();
+  ASSIGN_OR_RETURN(auto up, c.prepare("UPDATE runs SET channels = ? WHERE id = ?"));
+  return up->bind_text(1, channels_to_json(channels)).bind(2, run_id).run();
 }
 
 Result<AppendResult> append_samples(Connection& c, int64_t run_id, const SampleRows& rows) {
-  auto cur = run_cursor(c, run_id);
-  if (!cur.is_ok()) return cur.status();
-  if (cur->channel_count == 0) return Status::failed_precondition("channels: the run has no channel list yet; send it first");
-  if (rows.channel_count != cur->channel_count) {
-    return Status::invalid_argument("channel_count: must equal the run's " + std::to_string(cur->channel_count) +
+  ASSIGN_OR_RETURN(auto cur, run_cursor(c, run_id));
+  if (cur.channel_count == 0) return Status::failed_precondition("channels: the run has no channel list yet; send it first");
+  if (rows.channel_count != cur.channel_count) {
+    return Status::invalid_argument("channel_count: must equal the run's " + std::to_string(cur.channel_count) +
                                     " channels, got " + std::to_string(rows.channel_count));
   }
-  if (rows.first_step > cur->stored_steps) {
-    return Status::failed_precondition("first_step: gap, expected step " + std::to_string(cur->stored_steps) +
+  if (rows.first_step > cur.stored_steps) {
+    return Status::failed_precondition("first_step: gap, expected step " + std::to_string(cur.stored_steps) +
                                        ", got " + std::to_string(rows.first_step));
   }
   AppendResult out;
-  const int64_t skip = std::min(rows.rows(), cur->stored_steps - rows.first_step);
+  const int64_t skip = std::min(rows.rows(), cur.stored_steps - rows.first_step);
   out.duplicate_rows = skip;
   out.accepted_rows = rows.rows() - skip;
-  out.stored_steps = cur->stored_steps + out.accepted_rows;
+  out.stored_steps = cur.stored_steps + out.accepted_rows;
   if (out.accepted_rows == 0) return out;
 
   const int n = rows.channel_count;
   SampleRows& nr = out.new_rows;
-  nr.first_step = cur->stored_steps;
+  nr.first_step = cur.stored_steps;
   nr.channel_count = n;
   nr.times_s.assign(rows.times_s.begin() + skip, rows.times_s.end());
   nr.values.assign(rows.values.begin() + skip * n, rows.values.end());
@@ -98,9 +92,8 @@ Result<AppendResult> append_samples(Connection& c, int64_t run_id, const SampleR
   Status s = (*ins)->bind(1, run_id).bind(2, nr.first_step).bind(3, nr.end_step() - 1).bind(4, nr.times_s.front())
                  .bind(5, nr.times_s.back()).bind(6, int64_t{n}).bind_blob(7, blob.data(), blob.size()).run();
   if (!s.is_ok()) return s;
-  auto up = c.prepare("UPDATE runs SET stored_steps = ?, last_time_s = ? WHERE id = ?");
-  if (!up.is_ok()) return up.status();
-  s = (*up)->bind(1, out.stored_steps).bind(2, nr.times_s.back()).bind(3, run_id).run();
+  ASSIGN_OR_RETURN(auto up, c.prepare("UPDATE runs SET stored_steps = ?, last_time_s = ? WHERE id = ?"));
+  s = up->bind(1, out.stored_steps).bind(2, nr.times_s.back()).bind(3, run_id).run();
   if (!s.is_ok()) return s;
   return out;
 }
@@ -114,9 +107,8 @@ Result<SampleRows> read_samples(Connection& c, int64_t run_id, int64_t from_step
   SampleRows out;
   out.first_step = from_step;
   while (out.rows() < max_rows) {
-    auto row = (*st)->step();
-    if (!row.is_ok()) return row.status();
-    if (!*row) break;
+    ASSIGN_OR_RETURN(auto row, (*st)->step());
+    if (!row) break;
     const Statement& s = **st;
     const int64_t first = s.column_int(0), rows = s.column_int(1) - first + 1;
     const int n = static_cast<int>(s.column_int(2));
@@ -141,9 +133,8 @@ Status visit_chunks(Connection& c, int64_t run_id, double t_start, double t_end,
   if (!st.is_ok()) return st.status();
   (*st)->bind(1, run_id).bind(2, t_start).bind(3, t_end);
   for (;;) {
-    auto row = (*st)->step();
-    if (!row.is_ok()) return row.status();
-    if (!*row) break;
+    ASSIGN_OR_RETURN(auto row, (*st)->step());
+    if (!row) break;
     const Statement& s = **st;
     ChunkView v{};
     v.first_step = s.column_int(0);
@@ -174,22 +165,19 @@ Status save_checkpoint(Connection& c, int64_t run_id, int attempt, int64_t step,
 }
 
 Result<std::optional<CheckpointRecord>> load_checkpoint(Connection& c, int64_t run_id) {
-  auto st = c.prepare("SELECT step, attempt, blob, physics_version, engine_version FROM checkpoints WHERE run_id = ?");
-  if (!st.is_ok()) return st.status();
-  auto row = (*st)->bind(1, run_id).step();
-  if (!row.is_ok()) return row.status();
-  if (!*row) return std::optional<CheckpointRecord>();
-  return std::optional<CheckpointRecord>(CheckpointRecord{(*st)->column_int(0), static_cast<int>((*st)->column_int(1)),
-                                                          (*st)->column_blob(2), static_cast<int>((*st)->column_int(3)),
-                                                          (*st)->column_text(4)});
+  ASSIGN_OR_RETURN(auto st, c.prepare("SELECT step, attempt, blob, physics_version, engine_version FROM checkpoints WHERE run_id = ?"));
+  ASSIGN_OR_RETURN(auto row, st->bind(1, run_id).step());
+  if (!row) return std::optional<CheckpointRecord>();
+  return std::optional<CheckpointRecord>(CheckpointRecord{st->column_int(0), static_cast<int>(st->column_int(1)),
+                                                          st->column_blob(2), static_cast<int>(st->column_int(3)),
+                                                          st->column_text(4)});
 }
 
 Status drop_samples_and_checkpoint(Connection& c, int64_t run_id) {
   for (const char* sql : {"DELETE FROM sample_chunks WHERE run_id = ?", "DELETE FROM checkpoints WHERE run_id = ?",
                           "UPDATE runs SET stored_steps = 0, last_time_s = 0, channels = NULL WHERE id = ?"}) {
-    auto st = c.prepare(sql);
-    if (!st.is_ok()) return st.status();
-    RETURN_IF_ERROR((*st)->bind(1, run_id).run());
+    ASSIGN_OR_RETURN(auto st, c.prepare(sql));
+    RETURN_IF_ERROR(st->bind(1, run_id).run());
   }
   return Status::ok();
 }
