@@ -106,17 +106,10 @@ Result<ClientConfig> resolve_client_config(const ClientConfigFlags& flags, const
   config.tls = file.tls;
   config.ca_file = file.ca_file;
   if (config.server.empty()) return Status::invalid_argument("server: must be host:port, got an empty string");
-  RETURN_IF_ERROR(load_ca_pem(config, file_source + ": ca_file"));
+  if (!config.ca_file.empty()) {
+    ASSIGN_OR_RETURN(config.ca_pem, read_setting_file(file_source + ": ca_file", config.ca_file));
+  }
   return config;
-}
-
-Status load_ca_pem(ClientConfig& config, const std::string& field) {
-  if (config.ca_file.empty()) return Status::ok();
-  Result<std::string> pem = read_file(config.ca_file, 1 << 20);
-  if (!pem.is_ok()) return Status::invalid_argument(field + ": " + pem.status().message());
-  if (pem->empty()) return Status::invalid_argument(field + ": " + config.ca_file + " is empty");
-  config.ca_pem = std::move(*pem);
-  return Status::ok();
 }
 
 }  // namespace seaprop::client

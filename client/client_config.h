@@ -47,8 +47,4 @@ EnvLookup process_env();
 // naming the file and the key; so is a ca_file that cannot be read.
 Result<ClientConfig> resolve_client_config(const ClientConfigFlags& flags, const EnvLookup& env);
 
-// Reads config.ca_file into config.ca_pem (nothing to do when it is empty);
-// the error names `field` (e.g. "ca_file") and the path.
-Status load_ca_pem(ClientConfig& config, const std::string& field);
-
 }  // namespace seaprop::client

@@ -44,19 +44,12 @@ Result<std::unique_ptr<Database>> open_database(const ServerConfig& cfg) {
   return db;
 }
 
-// A PEM file named by config key `field`; an unreadable or empty file is an
-// error naming the key and the path (gRPC would only fail to listen).
-Result<std::string> read_pem(const std::string& field, const std::string& path) {
-  Result<std::string> pem = read_file(path, 1 << 20);
-  if (!pem.is_ok()) return Status::invalid_argument(field + ": " + pem.status().message());
-  if (pem->empty()) return Status::invalid_argument(field + ": " + path + " is empty");
-  return pem;
-}
-
 Result<std::shared_ptr<grpc::ServerCredentials>> credentials(const ServerConfig& cfg) {
   if (cfg.tls_cert.empty()) return grpc::InsecureServerCredentials();
-  ASSIGN_OR_RETURN(auto key, read_pem("tls.key", cfg.tls_key));
-  ASSIGN_OR_RETURN(auto cert, read_pem("tls.cert", cfg.tls_cert));
+  // An unreadable or empty PEM is an error naming the key and the path
+  // (gRPC would only fail to listen).
+  ASSIGN_OR_RETURN(auto key, read_setting_file("tls.key", cfg.tls_key));
+  ASSIGN_OR_RETURN(auto cert, read_setting_file("tls.cert", cfg.tls_cert));
   grpc::SslServerCredentialsOptions ssl;
   ssl.pem_key_cert_pairs.push_back({key, cert});
   return grpc::SslServerCredentials(ssl);

@@ -6,7 +6,6 @@
 #include <functional>
 #include <map>
 
-#include "client/client_config.h"
 #include "engine/common/file_reader.h"
 #include "engine/common/version.h"
 
@@ -82,10 +81,9 @@ Status load_worker_files(WorkerConfig& config) {
     if (token->empty()) return Status::invalid_argument("token_file: " + config.token_file + " holds no token");
     config.token = std::move(*token);
   }
-  client::ClientConfig channel;
-  channel.ca_file = config.ca_file;
-  RETURN_IF_ERROR(client::load_ca_pem(channel, "ca_file"));
-  config.ca_pem = std::move(channel.ca_pem);
+  if (!config.ca_file.empty()) {
+    ASSIGN_OR_RETURN(config.ca_pem, read_setting_file("ca_file", config.ca_file));
+  }
   return Status::ok();
 }
 

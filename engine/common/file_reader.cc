@@ -24,6 +24,13 @@ Result<std::string> read_file(const std::string& path, std::size_t max_bytes) {
   return content;
 }
 
+Result<std::string> read_setting_file(const std::string& setting, const std::string& path, std::size_t max_bytes) {
+  Result<std::string> content = read_file(path, max_bytes);
+  if (!content.is_ok()) return Status::invalid_argument(setting + ": " + content.status().message());
+  if (content->empty()) return Status::invalid_argument(setting + ": " + path + " is empty");
+  return content;
+}
+
 Result<std::string> read_first_line(const std::string& path) {
   ASSIGN_OR_RETURN(auto content, read_file(path, 1 << 20));
   std::string line = content.substr(0, content.find('\n'));

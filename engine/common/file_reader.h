@@ -18,6 +18,13 @@ inline constexpr std::size_t kDefaultMaxFileBytes = std::size_t{1} << 30;  // 1 
 // reading fails part way.
 Result<std::string> read_file(const std::string& path, std::size_t max_bytes = kDefaultMaxFileBytes);
 
+// The file a setting names (a PEM file, say): read_file bounded to
+// max_bytes, and empty counts as an error. Errors are InvalidArgument
+// prefixed with `setting` ("tls.cert: cannot read /etc/... (No such file or
+// directory)"), so that a mistyped path is reported where it was set.
+Result<std::string> read_setting_file(const std::string& setting, const std::string& path,
+                                      std::size_t max_bytes = std::size_t{1} << 20);
+
 // The first line, without trailing CR or spaces (a token file's form).
 Result<std::string> read_first_line(const std::string& path);
 

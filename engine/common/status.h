@@ -95,7 +95,8 @@ const Status& to_status(const Result<T>& result) {
 //   ASSIGN_OR_RETURN(out->rows, read(c, id));    // or assigns to an existing lvalue
 //
 // The expression is evaluated once. (Macros, because a function cannot
-// return from its caller.)
+// return from its caller.) ASSIGN_OR_RETURN is several statements: brace it
+// under an if.
 #define SEAPROP_STATUS_CONCAT_INNER(a, b) a##b
 #define SEAPROP_STATUS_CONCAT(a, b) SEAPROP_STATUS_CONCAT_INNER(a, b)
 

@@ -130,9 +130,11 @@ Status build_numerics(const v1::CaseSpec& spec, CaseModel& model) {
   model.duration_s = n.duration_s();
   double encounter_period = 0;
   if (model.sea == SeaKind::kRegular) encounter_period = kTwoPi / model.encounter_frequency_radps;
+  const std::optional<ModelTimeStep> by_model =
+      n.has_time_step_s() ? std::nullopt : model_time_step(n, model);
   if (n.has_time_step_s()) {
     model.time_step_s = n.time_step_s();
-  } else if (const auto by_model = model_time_step(n, model)) {
+  } else if (by_model) {
     model.time_step_s = by_model->time_step_s;
     if (by_model->estimate) model.estimates.push_back(*by_model->estimate);
   } else if (model.sea == SeaKind::kRegular) {
@@ -145,7 +147,7 @@ Status build_numerics(const v1::CaseSpec& spec, CaseModel& model) {
   } else {
     model.time_step_s = 0.01 * model.lpp_m / model.speed_mps;
   }
-  if (!n.has_time_step_s() && !model_time_step(n, model))
+  if (!n.has_time_step_s() && !by_model)
     model.estimates.push_back({"numerics.time_step_s", model.time_step_s,
                                model.sea == SeaKind::kRegular     ? "encounter period / 100"
                                : model.sea == SeaKind::kIrregular ? "shortest component encounter period / 20"
