@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# The openfoam backend's cost per verification case: cells, solver steps,
+# The openfoam backend's cost per verification case (the open-water disk and
+# the 2-D wave tank): cells, solver steps,
 # wall time per step and in all, serial and on 2 ranks, each run as a user
 # runs it (`seaprop run CASE --backend openfoam`). Not a test: figures only.
 #
@@ -28,19 +29,29 @@ trap 'rm -rf "$work"' EXIT
 # summary_value FILE KEY: a number from the summary's engine block
 summary_value() { grep -m1 "\"$2\":" "$1" | sed 's/.*: *//; s/,$//'; }
 
-printf '%-28s %-7s %-6s %-8s %-7s %-10s %-9s %s\n' case mesh ranks cells steps "s/step" "wall s" "J_AD"
-for mesh in "${meshes[@]}"; do
-  for ranks in 1 2; do
-    out="$work/open_water_${mesh}_$ranks"
-    start="$(date +%s.%N)"
-    "$seaprop" run "$root/examples/propeller_open_water.yaml" --backend openfoam --mesh "$mesh" --ranks "$ranks" \
-      --quiet --out "$out" 2>"$out.log" || { tail -20 "$out.log"; exit 1; }
-    wall="$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.1f", e - s }')"
-    s="$out/summary.json"
-    jad="$(grep -A3 '"J": {' "$s" | grep -m1 '"mean"' | sed 's/.*: *//; s/,$//')"
-    printf '%-28s %-7s %-6s %-8s %-7s %-10.4f %-9s %s\n' propeller_open_water "$mesh" "$ranks" \
-      "$(summary_value "$s" cells)" "$(summary_value "$s" solver_steps)" "$(summary_value "$s" seconds_per_step)" \
-      "$wall" "$jad"
+# The result column: the open-water disk's mean J_AD; the wave tank's
+# first harmonic at mid-tank over H/2 (incident wave only).
+result_of() {
+  case "$1" in
+    propeller_open_water) grep -A3 '"J": {' "$2" | grep -m1 '"mean"' | sed 's/.*: *//; s/,$//' ;;
+    wave_tank) grep -A5 '"incident": {' "$2" | grep -m1 '"first_harmonic_over_input"' | sed 's/.*: *//; s/,$//' ;;
+  esac
+}
+
+printf '%-22s %-7s %-6s %-8s %-7s %-10s %-9s %s\n' case mesh ranks cells steps "s/step" "wall s" "J_AD | a1/(H/2)"
+for example in propeller_open_water wave_tank; do
+  for mesh in "${meshes[@]}"; do
+    for ranks in 1 2; do
+      out="$work/${example}_${mesh}_$ranks"
+      start="$(date +%s.%N)"
+      "$seaprop" run "$root/examples/$example.yaml" --backend openfoam --mesh "$mesh" --ranks "$ranks" \
+        --quiet --out "$out" 2>"$out.log" || { tail -20 "$out.log"; exit 1; }
+      wall="$(awk -v s="$start" -v e="$(date +%s.%N)" 'BEGIN { printf "%.1f", e - s }')"
+      s="$out/summary.json"
+      printf '%-22s %-7s %-6s %-8s %-7s %-10.4f %-9s %s\n' "$example" "$mesh" "$ranks" \
+        "$(summary_value "$s" cells)" "$(summary_value "$s" solver_steps)" "$(summary_value "$s" seconds_per_step)" \
+        "$wall" "$(result_of "$example" "$s")"
+    done
   done
 done
 echo "(\$ bench/openfoam_bench.sh ${meshes[*]/#/--mesh }; $(nproc) cores, $(date -u +%Y-%m-%d))"

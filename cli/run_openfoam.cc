@@ -145,9 +145,10 @@ int run_openfoam(const OpenFoamRunArguments& arguments) {
   if (Status s = prepare_case_directory(case_dir); !s.is_ok()) return fail(s);
   if (Status s = write_case_files(case_dir, openfoam_case_files(*plan)); !s.is_ok()) return fail(s);
   if (!arguments.quiet)
-    std::cerr << "openfoam case " << case_dir.string() << ": " << plan->box.cell_count() << " cells ("
+    std::cerr << "openfoam case " << case_dir.string() << ": " << plan->cell_count() << " cells ("
               << mesh_preset_name(plan->mesh) << "), " << openfoam_solver(*plan) << " on " << plan->ranks
-              << " rank(s), dt " << plan->time_step_s << " s to " << plan->end_time_s << " s\n";
+              << " rank(s), dt " << (plan->domain == OpenFoamDomainKind::kWaveTank ? "adjustable from " : "")
+              << plan->time_step_s << " s to " << plan->end_time_s << " s\n";
 
   ProgressPrinter progress(arguments.quiet);
   StopSignals signals;

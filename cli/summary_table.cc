@@ -77,6 +77,44 @@ void render_motions(const nlohmann::ordered_json& summary, std::ostringstream& o
   }
 }
 
+std::string percent(const nlohmann::ordered_json& fraction) { return number(100.0 * double(fraction)) + " %"; }
+
+// The openfoam WAVE_TANK summary: the verification figures instead of the
+// propeller's channel table and factors.
+void render_wave_tank(const nlohmann::ordered_json& tank, std::ostringstream& out) {
+  const auto& in = tank["input"];
+  out << "wave tank: " << in["wave_model"].get<std::string>() << " H " << number(in["height_m"]) << " m, T "
+      << number(in["period_s"]) << " s, lambda " << number(in["wavelength_m"]) << " m, depth " << number(in["depth_m"])
+      << " m (kh " << number(in["kh"]) << "); tank " << number(tank["tank"]["length_m"]) << " m, sponge from "
+      << number(tank["tank"]["sponge_start_m"]) << " m\n\n";
+  const auto& mid = tank["mid_tank"];
+  out << "mid-tank gauge " << mid["gauge"] << " at x = " << number(mid["x_m"]) << " m ("
+      << number(mid["x_over_wavelength"]) << " lambda)\n";
+  out << pad("", 30) << pad("a1/(H/2)", 12) << pad("error", 12) << pad("a2/(H/2)", 12) << pad("period s", 12)
+      << pad("error", 12) << "window s\n";
+  for (const char* window : {"incident", "late"}) {
+    if (!mid.contains(window)) continue;
+    const auto& w = mid[window];
+    out << pad(std::string(window) == "incident" ? "  incident wave only" : "  with the reflection (late)", 30)
+        << pad(number(w["first_harmonic_over_input"]), 12) << pad(percent(w["first_harmonic_error"]), 12)
+        << pad(number(w["second_harmonic_over_input"]), 12) << pad(number(w["period_s"]), 12)
+        << pad(percent(w["period_error"]), 12) << number(w["window_start_s"]) << " - " << number(w["window_end_s"])
+        << " (" << w["periods"] << " T)\n";
+  }
+  if (mid.contains("error")) out << "  " << mid["error"].get<std::string>() << "\n";
+  const auto& r = tank["reflection"];
+  out << "\nreflection: ";
+  if (r.contains("error")) out << r["error"].get<std::string>() << "\n";
+  else
+    out << "Kr = " << number(r["reflection_coefficient"]) << " (incident " << number(r["incident_amplitude_m"])
+        << " m, reflected " << number(r["reflected_amplitude_m"]) << " m, " << number(r["window_start_s"]) << " - "
+        << number(r["window_end_s"]) << " s)\n";
+  out << "  " << r["method"].get<std::string>() << "\n\nfirst harmonic / (H/2) along the tank, incident wave only\n";
+  for (const auto& g : tank["gauges"])
+    out << "  x = " << pad(number(g["x_m"]) + " m", 12) << pad(number(g["first_harmonic_over_input"]), 10)
+        << "period " << percent(g["period_error"]) << "\n";
+}
+
 }  // namespace
 
 std::string render_summary_table(const std::string& summary_json) {
@@ -87,9 +125,13 @@ std::string render_summary_table(const std::string& summary_json) {
   out << "case " << summary["case"]["name"].get<std::string>() << ", model " << summary["engine"]["model"].get<std::string>()
       << ": " << numerics["samples"] << " samples, dt " << number(numerics["time_step_s"]) << " s, analysis window "
       << number(numerics["analysis_start_s"]) << " - " << number(numerics["analysis_end_s"]) << " s\n\n";
-  render_channels(summary["channels"], out);
-  render_factors(summary, out);
-  render_motions(summary, out);
+  if (summary.contains("wave_tank")) {
+    render_wave_tank(summary["wave_tank"], out);
+  } else {
+    render_channels(summary["channels"], out);
+    render_factors(summary, out);
+    render_motions(summary, out);
+  }
   if (!summary["events"].empty()) {
     out << "\nevents\n";
     for (const auto& e : summary["events"])

@@ -27,7 +27,7 @@ target_include_directories(seaprop_common PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
 seaprop_engine_module(analysis
   SOURCES fft.cc harmonic_series.cc harmonics.cc record_statistics.cc savitzky_golay.cc verification.cc
-          welch_psd.cc zero_crossing.cc
+          wave_reflection.cc welch_psd.cc zero_crossing.cc
   DEPENDS common)
 
 seaprop_engine_module(case
@@ -86,7 +86,8 @@ seaprop_engine_module(simulation
 # (docs/openfoam_backend.md). Needs no OpenFOAM to build or to unit-test.
 seaprop_engine_module(openfoam
   SOURCES disk_output.cc openfoam_case_plan.cc openfoam_dictionaries.cc openfoam_runner.cc openfoam_summary.cc
-  DEPENDS common propeller simulation summary
+          wave_tank_dictionaries.cc wave_tank_plan.cc wave_tank_summary.cc
+  DEPENDS analysis common propeller simulation summary waves
   LINKS nlohmann_json::nlohmann_json)
 
 # Everything a program that runs cases needs (the server, worker and CLI).

@@ -400,6 +400,7 @@ void check_openfoam(RuleChecker& c, const v1::CaseSpec& spec, const CaseContext&
   if (of.has_max_courant()) c.within("openfoam.max_courant", of.max_courant(), 0.05, 5.0);
   if (of.has_load_ramp_s() && c.at_least("openfoam.load_ramp_s", of.load_ramp_s(), 0.0) && ctx.duration_s > 0)
     c.less_than("openfoam.load_ramp_s", of.load_ramp_s(), ctx.duration_s, "numerics.duration_s");
+  if (of.has_tank_depth_m()) c.positive("openfoam.tank_depth_m", of.tank_depth_m());
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "engine/openfoam/disk_output.h"
 
 #include <charconv>
+#include <cstdio>
 #include <cmath>
 #include <sstream>
 
@@ -9,19 +10,14 @@
 namespace seaprop {
 namespace {
 
-struct ChannelSource {
-  const char* plugin_column;  // header name without its [unit]; nullptr: the ship speed
-  ChannelInfo info;
-};
-
 ChannelInfo base(base_channel::Index index) {
   const auto& spec = base_channel::kSpecs[index];
   return {spec.name, spec.unit, spec.description};
 }
 
-const std::vector<ChannelSource>& channel_sources() {
+const std::vector<PluginColumn>& disk_columns() {
   using namespace base_channel;
-  static const std::vector<ChannelSource> sources = {
+  static const std::vector<PluginColumn> sources = {
       {"T", base(kThrust)},
       {"Q", base(kTorque)},
       {"n", base(kRps)},
@@ -31,7 +27,7 @@ const std::vector<ChannelSource>& channel_sources() {
       {"V_A", base(kAdvanceVelocity)},
       {"V_AD", base(kDiskInflow)},
       {"P_D", base(kPower)},
-      {nullptr, base(kSpeed)},
+      {"", base(kSpeed)},
       {"cells", {"ad_cells", "-", "mesh cells loaded by the disk (its cell selection, Algorithm 1)"}},
       {"iterations", {"ad_iterations", "-", "corrector iterations of thesis Eq. 44 at this step"}},
   };
@@ -51,15 +47,43 @@ std::string without_unit(const std::string& name) { return name.substr(0, name.f
 
 std::vector<ChannelInfo> disk_output_channels() {
   std::vector<ChannelInfo> channels;
-  for (const auto& s : channel_sources()) channels.push_back(s.info);
+  for (const auto& s : disk_columns()) channels.push_back(s.info);
   return channels;
 }
 
-DiskOutputReader::DiskOutputReader(double ship_speed_mps) : ship_speed_mps_(ship_speed_mps) {
-  series_.channels = disk_output_channels();
+PluginOutputReader::PluginOutputReader(std::string file_label, std::vector<PluginColumn> columns)
+    : file_label_(std::move(file_label)), columns_(std::move(columns)) {
+  for (const auto& c : columns_) series_.channels.push_back(c.info);
 }
 
-Status DiskOutputReader::add_text(const std::string& text) {
+namespace {
+std::vector<PluginColumn> disk_columns_with_speed(double ship_speed_mps) {
+  std::vector<PluginColumn> columns = disk_columns();
+  for (auto& c : columns)
+    if (c.column.empty()) c.constant = ship_speed_mps;
+  return columns;
+}
+
+std::vector<PluginColumn> gauge_columns(const std::vector<double>& gauge_x_m) {
+  std::vector<PluginColumn> columns;
+  for (std::size_t i = 0; i < gauge_x_m.size(); ++i) {
+    const std::string name = std::string(i + 1 < 10 ? "eta_0" : "eta_") + std::to_string(i + 1);
+    char description[96];
+    std::snprintf(description, sizeof description, "wave elevation above still water at gauge x = %.4g m, + up",
+                  gauge_x_m[i]);
+    columns.push_back({name, {name, "m", description}});
+  }
+  return columns;
+}
+}  // namespace
+
+DiskOutputReader::DiskOutputReader(double ship_speed_mps)
+    : PluginOutputReader("actuatorDiskPropeller.dat", disk_columns_with_speed(ship_speed_mps)) {}
+
+WaveGaugeReader::WaveGaugeReader(const std::vector<double>& gauge_x_m)
+    : PluginOutputReader("waveGauges.dat", gauge_columns(gauge_x_m)) {}
+
+Status PluginOutputReader::add_text(const std::string& text) {
   pending_ += text;
   std::size_t start = 0;
   for (std::size_t end; (end = pending_.find('\n', start)) != std::string::npos; start = end + 1) {
@@ -75,31 +99,31 @@ Status DiskOutputReader::add_text(const std::string& text) {
   return Status::ok();
 }
 
-Status DiskOutputReader::parse_header(const std::string& line) {
+Status PluginOutputReader::parse_header(const std::string& line) {
   const std::vector<std::string> names = split_words(line.substr(2));
   std::vector<int> columns;
-  for (const auto& source : channel_sources()) {
-    if (source.plugin_column == nullptr) {
+  for (const auto& source : columns_) {
+    if (source.column.empty()) {
       columns.push_back(-1);
       continue;
     }
     int found = -1;
     for (std::size_t i = 0; i < names.size(); ++i)
-      if (without_unit(names[i]) == source.plugin_column) found = static_cast<int>(i);
+      if (without_unit(names[i]) == source.column) found = static_cast<int>(i);
     if (found < 0)
-      return Status::invalid_argument("actuatorDiskPropeller.dat line " + std::to_string(line_number_) +
-                                      ": the header has no column " + source.plugin_column);
+      return Status::invalid_argument(file_label_ + " line " + std::to_string(line_number_) +
+                                      ": the header has no column " + source.column);
     columns.push_back(found);
   }
   if (!source_column_.empty() && columns != source_column_)
-    return Status::invalid_argument("actuatorDiskPropeller.dat line " + std::to_string(line_number_) +
+    return Status::invalid_argument(file_label_ + " line " + std::to_string(line_number_) +
                                     ": the columns differ from the first header's");
   source_column_ = std::move(columns);
   return Status::ok();
 }
 
-Status DiskOutputReader::parse_row(const std::string& line) {
-  const std::string where = "actuatorDiskPropeller.dat line " + std::to_string(line_number_);
+Status PluginOutputReader::parse_row(const std::string& line) {
+  const std::string where = file_label_ + " line " + std::to_string(line_number_);
   if (source_column_.empty()) return Status::invalid_argument(where + ": a data row before the \"# time\" header");
   const std::vector<std::string> words = split_words(line);
   std::vector<double> numbers(words.size());
@@ -113,11 +137,12 @@ Status DiskOutputReader::parse_row(const std::string& line) {
   if (numbers.empty()) return Status::ok();
   const double time = numbers[0];
   std::vector<double> row;
-  for (int column : source_column_) {
+  for (std::size_t c = 0; c < source_column_.size(); ++c) {
+    const int column = source_column_[c];
     if (column >= static_cast<int>(numbers.size()))
       return Status::invalid_argument(where + ": " + std::to_string(numbers.size()) + " columns, the header names " +
                                       std::to_string(column + 1) + " or more");
-    row.push_back(column < 0 ? ship_speed_mps_ : numbers[column]);
+    row.push_back(column < 0 ? columns_[c].constant : numbers[column]);
   }
   // A step written again (outer corrector, restart) replaces the rows from its time on.
   while (series_.rows() > 0 && series_.times_s.back() >= time) {

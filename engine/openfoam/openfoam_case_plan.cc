@@ -5,10 +5,16 @@
 
 #include "engine/common/constants.h"
 #include "engine/openfoam/number_text.h"
+#include "engine/openfoam/plan_rules.h"
+#include "engine/openfoam/wave_tank_plan.h"
 #include "engine/propeller/actuator_disk.h"
 
 namespace seaprop {
 namespace {
+
+using openfoam_plan::Refusals;
+using openfoam_plan::refined;
+using openfoam_plan::round_down_2_digits;
 
 // The open-water box, in propeller diameters (the verified phase-1 set-up,
 // openfoam/README.md): inlet 2 D ahead of the disk, outlet 6 D behind it,
@@ -28,13 +34,6 @@ constexpr double kDefaultMaxCourant = 1.0;
 constexpr double kInletTurbulenceIntensity = 0.01;    // a towing tank's calm water
 constexpr double kInletMixingLengthDiameters = 0.1;
 constexpr double kBSeriesTableStep = 0.025;           // J spacing of a tabulated polynomial curve
-
-struct Refusals {
-  std::vector<std::string> lines;
-  void add(const std::string& field, const std::string& reason) {
-    lines.push_back(field + ": not supported by the openfoam backend (" + reason + ")");
-  }
-};
 
 void refuse_unsupported_operation(const v1::CaseSpec& spec, Refusals& r) {
   const v1::Operation& op = spec.operation();
@@ -88,7 +87,7 @@ void refuse_unsupported_environment(const v1::CaseSpec& spec, Refusals& r) {
 Refusals refusals_of(const v1::CaseSpec& spec) {
   Refusals r;
   if (spec.openfoam().domain() == v1::OPENFOAM_DOMAIN_UNSPECIFIED) {
-    r.lines.push_back("openfoam.domain: required by the openfoam backend (one of PROPELLER_OPEN_WATER)");
+    r.lines.push_back("openfoam.domain: required by the openfoam backend (PROPELLER_OPEN_WATER or WAVE_TANK)");
     return r;
   }
   refuse_unsupported_operation(spec, r);
@@ -126,11 +125,6 @@ const char* inflow_sampling_keyword(v1::DiskInflowSampling sampling) {
   }
 }
 
-int refined(int cells, MeshPreset preset) {
-  const double factor = std::pow(kMeshRefinementRatio, static_cast<int>(preset));
-  return std::max(1, static_cast<int>(std::lround(cells * factor)));
-}
-
 BoxMesh box_mesh(double diameter_m, double thickness_m, int axial_cells, MeshPreset preset) {
   const double d = diameter_m;
   const double core_cell = d / kCoarseCellsPerDiameter;
@@ -164,12 +158,6 @@ BoxMesh box_mesh(double diameter_m, double thickness_m, int axial_cells, MeshPre
 double slipstream_speed_mps(const OpenFoamCasePlan& plan, double thrust_n) {
   const double area = kPi / 4.0 * (plan.diameter_m * plan.diameter_m - plan.hub_diameter_m * plan.hub_diameter_m);
   return std::sqrt(plan.inflow_mps * plan.inflow_mps + 2.0 * std::max(thrust_n, 0.0) / (plan.water_density_kgpm3 * area));
-}
-
-// Rounded down to two significant digits: the written times stay readable.
-double round_down_2_digits(double value) {
-  const double scale = std::pow(10.0, std::floor(std::log10(value)) - 1.0);
-  return std::floor(value / scale) * scale;
 }
 
 Status plan_time(const CaseModel& model, OpenFoamCasePlan& plan) {
@@ -252,16 +240,21 @@ GradedSegment graded_segment(double length_m, double fine_cell_m, double max_gro
   return {length_m, cells, std::pow(0.5 * (low + high), cells - 1)};
 }
 
+long long OpenFoamCasePlan::cell_count() const {
+  return domain == OpenFoamDomainKind::kWaveTank ? wave_tank.cell_count() : box.cell_count();
+}
+
 Result<OpenFoamCasePlan> plan_openfoam_case(const CaseModel& model, const OpenFoamRunOptions& options) {
+  if (options.ranks < 1 || options.ranks > kMaxOpenFoamRanks)
+    return Status::invalid_argument("--ranks: " + std::to_string(options.ranks) + " must be 1.." +
+                                    std::to_string(kMaxOpenFoamRanks));
+  if (model.spec.openfoam().domain() == v1::WAVE_TANK) return plan_wave_tank(model, options);
   const Refusals refusals = refusals_of(model.spec);
   if (!refusals.lines.empty()) {
     std::string message;
     for (const auto& line : refusals.lines) message += (message.empty() ? "" : "\n") + line;
     return Status::invalid_argument(message);
   }
-  if (options.ranks < 1 || options.ranks > kMaxOpenFoamRanks)
-    return Status::invalid_argument("--ranks: " + std::to_string(options.ranks) + " must be 1.." +
-                                    std::to_string(kMaxOpenFoamRanks));
   OpenFoamCasePlan plan;
   plan.case_name = model.spec.name();
   plan.mesh = options.mesh;
@@ -269,6 +262,7 @@ Result<OpenFoamCasePlan> plan_openfoam_case(const CaseModel& model, const OpenFo
   plan.plugin_path = options.plugin_path;
   plan.water_density_kgpm3 = model.fluid.water_density_kgpm3;
   plan.kinematic_viscosity_m2ps = model.fluid.kinematic_viscosity_m2ps;
+  plan.gravity_mps2 = model.fluid.gravity_mps2;
   plan.ship_speed_mps = model.speed_mps;
   plan.inflow_mps = model.speed_mps * (1.0 - model.wake_fraction);
   plan.turbulence_intensity = kInletTurbulenceIntensity;

@@ -60,11 +60,49 @@ struct BoxMesh {
   long long cell_count() const;
 };
 
+// The 2-D numerical wave tank (domain WAVE_TANK): x along the tank from the
+// wave-making inlet (x = 0) to a wall at x = length, z up from the bottom
+// (the still water surface at z = depth), one cell across in y. The settings
+// are the measured study's best (docs/openfoam_backend.md, "The wave tank").
+struct WaveTankPlan {
+  std::string wave_model;           // OpenFOAM's waveModel: StokesI, StokesII, StokesV
+  double wave_height_m = 0;
+  double wave_period_s = 0;         // the period at the inlet (the tank's own dispersion)
+  double wavelength_m = 0;
+  double depth_m = 0;
+  double group_velocity_mps = 0;    // c_g = ω/(2k) (1 + 2kh / sinh 2kh)
+  double ramp_time_s = 0;           // waveProperties rampTime
+  double length_m = 0;              // 4 λ
+  double sponge_start_m = 0;        // 2.5 λ: the acousticDampingSource layer to the wall
+  double sponge_rate_per_s = 0;     // its damping rate at the wall: ω
+  double width_m = 0;               // the one cell across (empty sides)
+  int x_cells = 0;
+  // z segments, bottom to top: below the band, the band (uniform, the still
+  // water level on a face), above it to the top.
+  std::vector<GradedSegment> z_segments;
+  double band_half_height_m = 0;    // the uniform band spans depth ± this
+  std::vector<double> gauge_x_m;    // every λ/8, each at the centre of the column holding it
+  int mid_gauge = 0;                // index of the gauge at 2 λ (mid-tank)
+  double max_time_step_s = 0;       // maxDeltaT
+  // Analysis windows (whole periods are taken inside them):
+  // the incident wave alone at mid-tank: after the ramp and the front's
+  // arrival, before the wall's first reflection returns;
+  double incident_window_start_s = 0, incident_window_end_s = 0;
+  // the reflection: gauges 1.5 λ .. 2.5 λ, after the reflected front has
+  // passed all of them, to the end of the run.
+  int reflection_first_gauge = 0, reflection_last_gauge = 0;
+  double reflection_window_start_s = 0;
+  long long cell_count() const;
+};
+
 struct OpenWaterRow {
   double advance_ratio = 0, kt = 0, kq = 0;
 };
 
+enum class OpenFoamDomainKind { kPropellerOpenWater, kWaveTank };
+
 struct OpenFoamCasePlan {
+  OpenFoamDomainKind domain = OpenFoamDomainKind::kPropellerOpenWater;
   std::string case_name;
   MeshPreset mesh = MeshPreset::kCoarse;
   int ranks = 1;
@@ -73,6 +111,7 @@ struct OpenFoamCasePlan {
   // Fluid and inflow
   double water_density_kgpm3 = 0;
   double kinematic_viscosity_m2ps = 0;
+  double gravity_mps2 = 0;
   double inflow_mps = 0;             // V (1 − w): the disk's undisturbed advance velocity
   double ship_speed_mps = 0;         // V: the series' speed channel
   double turbulence_intensity = 0;   // inlet k = 1.5 (I U)²
@@ -103,8 +142,13 @@ struct OpenFoamCasePlan {
   double analysis_start_s = 0;
   std::int64_t output_every_steps = 1;
 
+  // WAVE_TANK only (the propeller fields above are unused there)
+  WaveTankPlan wave_tank;
+
   // What the domain leaves out of the case, for the summary's notes.
   std::vector<std::string> notes;
+
+  long long cell_count() const;
 };
 
 // The plan for `model`'s case, or InvalidArgument listing every field the

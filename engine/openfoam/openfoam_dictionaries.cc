@@ -3,35 +3,18 @@
 #include <cmath>
 #include <fstream>
 
+#include "engine/openfoam/foam_text.h"
 #include "engine/openfoam/number_text.h"
+#include "engine/openfoam/wave_tank_dictionaries.h"
 
 namespace seaprop {
 namespace {
 
-std::string header(const char* cls, const char* object) {
-  return std::string("// Written by seaprop (openfoam backend, docs/openfoam_backend.md) for OpenFOAM v1912.\n") +
-         "FoamFile\n{\n    version     2.0;\n    format      ascii;\n    class       " + cls +
-         ";\n    object      " + object + ";\n}\n\n";
-}
-
-std::string grading(const std::vector<GradedSegment>& segments, double total_m) {
-  std::string text = "(";
-  for (const auto& s : segments)
-    text += " (" + number_text(s.length_m / total_m) + " " + std::to_string(s.cells) + " " + number_text(s.expansion) + ")";
-  return text + " )";
-}
-
-double total_length(const std::vector<GradedSegment>& segments) {
-  double total = 0;
-  for (const auto& s : segments) total += s.length_m;
-  return total;
-}
-
-int total_cells(const std::vector<GradedSegment>& segments) {
-  int total = 0;
-  for (const auto& s : segments) total += s.cells;
-  return total;
-}
+using foam_text::grading;
+using foam_text::header;
+using foam_text::total_cells;
+using foam_text::total_length;
+using foam_text::vertex;
 
 std::string block_mesh_dict(const OpenFoamCasePlan& plan) {
   const BoxMesh& b = plan.box;
@@ -39,7 +22,6 @@ std::string block_mesh_dict(const OpenFoamCasePlan& plan) {
   const double c0 = b.cross_min_m, c1 = c0 + total_length(b.cross_segments);
   const int nx = total_cells(b.x_segments), nc = total_cells(b.cross_segments);
   const std::string gx = grading(b.x_segments, x1 - x0), gc = grading(b.cross_segments, c1 - c0);
-  auto vertex = [](double x, double y, double z) { return "(" + number_text(x) + " " + number_text(y) + " " + number_text(z) + ")"; };
   return header("dictionary", "blockMeshDict") +
          "// The open-water box: x along the stream, the disk at the origin, " + mesh_preset_name(plan.mesh) +
          " preset (" + std::to_string(b.cell_count()) + " cells).\nscale 1;\n\nvertices\n(\n    " +
@@ -175,25 +157,28 @@ std::string decompose_par_dict(const OpenFoamCasePlan& plan) {
          std::to_string(n[2]) + ");\n    order       xyz;\n}\n";
 }
 
-std::string allrun(const OpenFoamCasePlan& plan) {
-  std::string run = std::string(openfoam_solver(plan)) + " > log." + openfoam_solver(plan) + " 2>&1\n";
-  std::string decompose;
+}  // namespace
+
+const char* openfoam_solver(const OpenFoamCasePlan& plan) {
+  return plan.domain == OpenFoamDomainKind::kWaveTank ? "interFoam" : "pimpleFoam";
+}
+
+std::string allrun_script(const OpenFoamCasePlan& plan, const std::vector<std::string>& preparation_tools) {
+  const std::string solver = openfoam_solver(plan);
+  std::string run = solver + " > log." + solver + " 2>&1\n";
+  std::string tools;
+  for (const auto& tool : preparation_tools) tools += tool + " > log." + tool + " 2>&1\n";
   if (plan.ranks > 1) {
-    decompose = "decomposePar -force > log.decomposePar 2>&1\n";
-    run = "mpirun -np " + std::to_string(plan.ranks) + " $MPI_ROOT_FLAG " + openfoam_solver(plan) + " -parallel > log." +
-          openfoam_solver(plan) + " 2>&1\n";
+    tools += "decomposePar -force > log.decomposePar 2>&1\n";
+    run = "mpirun -np " + std::to_string(plan.ranks) + " $MPI_ROOT_FLAG " + solver + " -parallel > log." + solver +
+          " 2>&1\n";
   }
   return "#!/bin/sh\n# What `seaprop run --backend openfoam` ran in this directory (" +
          std::string(mesh_preset_name(plan.mesh)) + " preset, " + std::to_string(plan.ranks) +
          " rank(s)).\n# Debian's OpenFOAM needs only WM_PROJECT_DIR; do not source its etc/bashrc.\nset -e\n"
          "cd \"$(dirname \"$0\")\"\nexport WM_PROJECT_DIR=\"${WM_PROJECT_DIR:-/usr/share/openfoam}\"\n"
-         "MPI_ROOT_FLAG=\"\"; [ \"$(id -u)\" -eq 0 ] && MPI_ROOT_FLAG=--allow-run-as-root\n"
-         "blockMesh > log.blockMesh 2>&1\n" + decompose + run;
+         "MPI_ROOT_FLAG=\"\"; [ \"$(id -u)\" -eq 0 ] && MPI_ROOT_FLAG=--allow-run-as-root\n" + tools + run;
 }
-
-}  // namespace
-
-const char* openfoam_solver(const OpenFoamCasePlan&) { return "pimpleFoam"; }
 
 std::array<int, 3> hierarchical_split(int ranks, const BoxMesh& box) {
   std::array<double, 3> cells = {static_cast<double>(total_cells(box.x_segments)),
@@ -219,6 +204,7 @@ std::array<int, 3> hierarchical_split(int ranks, const BoxMesh& box) {
 }
 
 std::vector<CaseFile> openfoam_case_files(const OpenFoamCasePlan& plan) {
+  if (plan.domain == OpenFoamDomainKind::kWaveTank) return wave_tank_case_files(plan);
   std::vector<CaseFile> files = {
       {"system/blockMeshDict", block_mesh_dict(plan)},
       {"system/controlDict", control_dict(plan)},
@@ -233,7 +219,7 @@ std::vector<CaseFile> openfoam_case_files(const OpenFoamCasePlan& plan) {
       {"constant/turbulenceProperties", header("dictionary", "turbulenceProperties") +
                                             "simulationType  RAS;\nRAS\n{\n    RASModel        kOmegaSST;\n"
                                             "    turbulence      on;\n    printCoeffs     off;\n}\n"},
-      {"Allrun", allrun(plan)},
+      {"Allrun", allrun_script(plan, {"blockMesh"})},
       {"case.foam", ""},  // ParaView opens the case through this file
   };
   for (auto& field : initial_fields(plan)) files.push_back(std::move(field));

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <deque>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <thread>
 
@@ -202,7 +203,9 @@ std::string default_openfoam_plugin_path() {
 
 Status check_openfoam_installation(const OpenFoamCasePlan& plan) {
   std::vector<std::string> missing;
-  for (const char* program : {"blockMesh", openfoam_solver(plan)})
+  std::vector<std::string> programs = preparation_tools(plan);
+  programs.push_back(openfoam_solver(plan));
+  for (const auto& program : programs)
     if (find_program(program).empty()) missing.push_back(program);
   if (plan.ranks > 1) {
     if (find_program("decomposePar").empty()) missing.push_back("decomposePar");
@@ -227,11 +230,25 @@ Status check_openfoam_installation(const OpenFoamCasePlan& plan) {
 OpenFoamRunner::OpenFoamRunner(std::filesystem::path case_directory, const OpenFoamCasePlan& plan)
     : directory_(std::move(case_directory)), plan_(plan) {}
 
-std::vector<std::filesystem::path> disk_output_files(const std::filesystem::path& case_directory) {
+std::vector<std::string> preparation_tools(const OpenFoamCasePlan& plan) {
+  if (plan.domain == OpenFoamDomainKind::kWaveTank) return {"blockMesh", "setFields"};
+  return {"blockMesh"};
+}
+
+std::unique_ptr<PluginOutputReader> plugin_output_reader(const OpenFoamCasePlan& plan) {
+  if (plan.domain == OpenFoamDomainKind::kWaveTank) return std::make_unique<WaveGaugeReader>(plan.wave_tank.gauge_x_m);
+  return std::make_unique<DiskOutputReader>(plan.ship_speed_mps);
+}
+
+std::vector<std::filesystem::path> plugin_output_files(const std::filesystem::path& case_directory,
+                                                       const OpenFoamCasePlan& plan) {
+  const bool tank = plan.domain == OpenFoamDomainKind::kWaveTank;
+  const char* object = tank ? "waveGauges" : "propeller";
+  const char* file_name = tank ? "waveGauges.dat" : "actuatorDiskPropeller.dat";
   std::vector<std::pair<double, std::filesystem::path>> found;
   std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(case_directory / "postProcessing" / "propeller", ec)) {
-    const auto file = entry.path() / "actuatorDiskPropeller.dat";
+  for (const auto& entry : std::filesystem::directory_iterator(case_directory / "postProcessing" / object, ec)) {
+    const auto file = entry.path() / file_name;
     if (std::filesystem::exists(file, ec)) found.emplace_back(std::strtod(entry.path().filename().c_str(), nullptr), file);
   }
   std::sort(found.begin(), found.end());
@@ -264,9 +281,11 @@ Result<OpenFoamRunResult> OpenFoamRunner::run(const std::function<void(const Ope
     result.failure = status.message();
     return result;
   };
-  on_progress({"blockMesh", 0, plan_.end_time_s});
-  if (Status s = run_tool({find_program("blockMesh")}, directory_, "log.blockMesh", stop_requested); !s.is_ok())
-    return stopped_or(s);
+  for (const auto& tool : preparation_tools(plan_)) {
+    on_progress({tool, 0, plan_.end_time_s});
+    if (Status s = run_tool({find_program(tool)}, directory_, "log." + tool, stop_requested); !s.is_ok())
+      return stopped_or(s);
+  }
   if (plan_.ranks > 1) {
     on_progress({"decomposePar", 0, plan_.end_time_s});
     if (Status s = run_tool({find_program("decomposePar"), "-force"}, directory_, "log.decomposePar", stop_requested);
@@ -281,9 +300,9 @@ Result<OpenFoamRunResult> OpenFoamRunner::run_solver(const std::function<void(co
   const std::string solver = openfoam_solver(plan_);
   const auto log = directory_ / ("log." + solver);
   ASSIGN_OR_RETURN(Child child, spawn(solver_command(plan_), directory_, log));
-  DiskOutputReader reader(plan_.ship_speed_mps);
+  const std::unique_ptr<PluginOutputReader> reader = plugin_output_reader(plan_);
   FileTail log_tail(log);
-  std::optional<FileTail> disk_tail;  // the plugin's file appears with the first solved step
+  std::optional<FileTail> plugin_tail;  // the plugin's file appears with the first solved step
   OpenFoamProgress progress{solver, 0, plan_.end_time_s};
   const auto started = Clock::now();
   auto last_progress = started, stop_sent_at = started;
@@ -291,10 +310,10 @@ Result<OpenFoamRunResult> OpenFoamRunner::run_solver(const std::function<void(co
   int wait_status = 0;
   std::string failure;
   auto read_new_rows = [&] {
-    if (!disk_tail)
-      if (auto files = disk_output_files(directory_); !files.empty()) disk_tail.emplace(files.back());
-    if (!disk_tail) return Status::ok();
-    return reader.add_text(disk_tail->read_new());
+    if (!plugin_tail)
+      if (auto files = plugin_output_files(directory_, plan_); !files.empty()) plugin_tail.emplace(files.back());
+    if (!plugin_tail) return Status::ok();
+    return reader->add_text(plugin_tail->read_new());
   };
   for (;;) {
     reaped = ::waitpid(child.pid, &wait_status, WNOHANG) == child.pid;
@@ -316,13 +335,13 @@ Result<OpenFoamRunResult> OpenFoamRunner::run_solver(const std::function<void(co
       stop_sent_at = Clock::now();
     }
     if (const auto now = Clock::now(); now - last_progress >= kProgressInterval) {
-      const Series& series = reader.series();
+      const Series& series = reader->series();
       progress.steps = static_cast<std::int64_t>(series.rows());
       progress.time_s = series.rows() > 0 ? series.times_s.back() : 0.0;
       const double wall = std::chrono::duration<double>(now - started).count();
       progress.seconds_per_step = progress.steps > 0 ? wall / progress.steps : 0.0;
-      const double steps_left = (plan_.end_time_s - progress.time_s) / plan_.time_step_s;
-      progress.eta_s = std::max(0.0, steps_left) * progress.seconds_per_step;
+      // By solver time: interFoam's adjustable step makes a step count a poor guide.
+      progress.eta_s = progress.time_s > 0 ? std::max(0.0, plan_.end_time_s - progress.time_s) * wall / progress.time_s : 0.0;
       on_progress(progress);
       last_progress = now;
     }
@@ -331,7 +350,7 @@ Result<OpenFoamRunResult> OpenFoamRunner::run_solver(const std::function<void(co
   if (Status s = read_new_rows(); !s.is_ok() && failure.empty()) failure = s.message();
 
   OpenFoamRunResult result;
-  result.series = reader.series();
+  result.series = reader->series();
   result.solver_steps = static_cast<std::int64_t>(result.series.rows());
   result.solver_wall_s = std::chrono::duration<double>(Clock::now() - started).count();
   const double reached = result.series.rows() > 0 ? result.series.times_s.back() : 0.0;

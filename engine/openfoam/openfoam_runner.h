@@ -76,9 +76,15 @@ class OpenFoamRunner {
   const OpenFoamCasePlan& plan_;
 };
 
-// The plugin file(s) of a case directory: postProcessing/propeller/<start>/
-// actuatorDiskPropeller.dat, sorted by start time.
-std::vector<std::filesystem::path> disk_output_files(const std::filesystem::path& case_directory);
+// The tools run before the solver (and decomposePar): blockMesh, and
+// setFields for the wave tank's initial water.
+std::vector<std::string> preparation_tools(const OpenFoamCasePlan& plan);
+
+// The plugin file(s) of a case directory, sorted by start time:
+// postProcessing/propeller/<start>/actuatorDiskPropeller.dat, or for the
+// wave tank postProcessing/waveGauges/<start>/waveGauges.dat.
+std::vector<std::filesystem::path> plugin_output_files(const std::filesystem::path& case_directory,
+                                                       const OpenFoamCasePlan& plan);
 
 // The last `lines` lines of a text file ("" when unreadable).
 std::string last_lines(const std::filesystem::path& file, int lines);

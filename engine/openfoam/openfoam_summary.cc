@@ -44,6 +44,7 @@ std::string backend_settings(const OpenFoamCasePlan& plan, const OpenFoamRunResu
 
 Result<std::string> openfoam_summary_json(const CaseModel& model, const OpenFoamCasePlan& plan,
                                           const OpenFoamRunResult& run) {
+  if (plan.domain == OpenFoamDomainKind::kWaveTank) return wave_tank_summary_json(model, plan, run);
   SummaryCase summary = summary_case(model);
   summary.time_step_s = plan.time_step_s;
   summary.output_every_steps = 1;

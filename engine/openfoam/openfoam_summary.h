@@ -17,4 +17,11 @@ namespace seaprop {
 Result<std::string> openfoam_summary_json(const CaseModel& model, const OpenFoamCasePlan& plan,
                                           const OpenFoamRunResult& run);
 
+// The WAVE_TANK domain's (engine/openfoam/wave_tank_summary.cc): its
+// "wave_tank" block holds the input wave, the first harmonic and period at
+// mid-tank in the incident-only window (and later, with the reflection
+// present), every gauge's first harmonic, and the reflection coefficient.
+Result<std::string> wave_tank_summary_json(const CaseModel& model, const OpenFoamCasePlan& plan,
+                                           const OpenFoamRunResult& run);
+
 }  // namespace seaprop
