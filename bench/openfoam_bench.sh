@@ -34,7 +34,7 @@ summary_value() { grep -m1 "\"$2\":" "$1" | sed 's/.*: *//; s/,$//'; }
 result_of() {
   case "$1" in
     propeller_open_water) grep -A3 '"J": {' "$2" | grep -m1 '"mean"' | sed 's/.*: *//; s/,$//' ;;
-    wave_tank) grep -A5 '"incident": {' "$2" | grep -m1 '"first_harmonic_over_input"' | sed 's/.*: *//; s/,$//' ;;
+    wave_tank) grep -A8 '"incident": {' "$2" | grep -m1 '"first_harmonic_over_input"' | sed 's/.*: *//; s/,$//' ;;
   esac
 }
 

@@ -115,6 +115,27 @@ void render_wave_tank(const nlohmann::ordered_json& tank, std::ostringstream& ou
         << "period " << percent(g["period_error"]) << "\n";
 }
 
+// The openfoam PROPELLER_BELOW_WAVES block: the wave met beside the disk,
+// and the disk's loads beside the built-in engine's on the same case.
+void render_below_waves(const nlohmann::ordered_json& block, std::ostringstream& out) {
+  out << "\nbelow waves: stream " << number(block["stream_mps"]) << " m/s, encounter period "
+      << number(block["wave"]["encounter_period_s"]) << " s, disk centre " << number(block["disk_depth_m"])
+      << " m below the still water\n";
+  for (const auto& g : block["wave_gauges"]) {
+    out << "  wave at x = " << pad(number(g["x_m"]) + " m", 12);
+    if (g.contains("error")) out << g["error"].get<std::string>() << "\n";
+    else out << "a1/(H/2) " << pad(number(g["first_harmonic_over_input"]), 12) << "period " << percent(g["period_error"]) << "\n";
+  }
+  if (!block.contains("comparison")) {
+    if (block.contains("builtin")) out << "  built-in engine: " << block["builtin"]["error"].get<std::string>() << "\n";
+    return;
+  }
+  out << "\n" << pad("", 36) << pad("openfoam", 14) << pad("builtin", 14) << "difference\n";
+  for (auto it = block["comparison"].begin(); it != block["comparison"].end(); ++it)
+    out << "  " << pad(it.key(), 34) << pad(number((*it)["openfoam"]), 14) << pad(number((*it)["builtin"]), 14)
+        << percent((*it)["difference"]) << "\n";
+}
+
 }  // namespace
 
 std::string render_summary_table(const std::string& summary_json) {
@@ -131,6 +152,7 @@ std::string render_summary_table(const std::string& summary_json) {
     render_channels(summary["channels"], out);
     render_factors(summary, out);
     render_motions(summary, out);
+    if (summary.contains("below_waves")) render_below_waves(summary["below_waves"], out);
   }
   if (!summary["events"].empty()) {
     out << "\nevents\n";

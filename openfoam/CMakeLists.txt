@@ -135,13 +135,14 @@ set(_plugin_sources
   actuatorDiskPropeller/actuatorDiskPropeller.C
   actuatorDiskPropeller/actuatorDiskPropellerLoads.C
   actuatorDiskPropeller/actuatorDiskPropellerHullForce.C
-  waveGauges/waveGauges.C)
+  waveGauges/waveGauges.C
+  waveCurrentInlet/waveCurrentInlet.C)
 add_library(seapropActuatorDiskPropeller SHARED ${_plugin_sources})
 set_source_files_properties(${_plugin_sources} PROPERTIES LANGUAGE CXX)
 target_include_directories(seapropActuatorDiskPropeller SYSTEM PRIVATE ${_of_include_dirs})
 target_include_directories(seapropActuatorDiskPropeller PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/actuatorDiskPropeller ${CMAKE_CURRENT_SOURCE_DIR}/waveGauges
-  ${CMAKE_CURRENT_SOURCE_DIR}/common)
+  ${CMAKE_CURRENT_SOURCE_DIR}/waveCurrentInlet ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_compile_definitions(seapropActuatorDiskPropeller PRIVATE
   OPENFOAM=1912 WM_DP WM_LABEL_SIZE=32 NoRepository)
 target_compile_options(seapropActuatorDiskPropeller PRIVATE

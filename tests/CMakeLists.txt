@@ -67,7 +67,8 @@ endif()
 
 # The openfoam backend as a user runs it (`seaprop run --backend openfoam`,
 # tests/openfoam/): the open-water verification (~5 min on 2 cores), the 2-D
-# wave tank (~3.5 min) and the errors of bad input and failing runs. Label openfoam; skipped (77) where
+# wave tank (~4 min), the disk below waves (~10 min) and the errors of bad
+# input and failing runs. Label openfoam; skipped (77) where
 # OpenFOAM or the plugin is absent, except the checks that need neither.
 set(SEAPROP_OPENFOAM_PLUGIN_FILE "${SEAPROP_OPENFOAM_BINARY_DIR}/lib/libseapropActuatorDiskPropeller.so")
 add_test(NAME openfoam_open_water_backend
@@ -76,8 +77,12 @@ add_test(NAME openfoam_open_water_backend
 add_test(NAME openfoam_wave_tank_backend
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/wave_tank_backend_test.sh $<TARGET_FILE:seaprop>
           ${SEAPROP_OPENFOAM_PLUGIN_FILE} ${CMAKE_BINARY_DIR}/openfoam_backend_runs/wave_tank --ranks 2)
+add_test(NAME openfoam_below_waves_backend
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/below_waves_backend_test.sh $<TARGET_FILE:seaprop>
+          ${SEAPROP_OPENFOAM_PLUGIN_FILE} ${CMAKE_BINARY_DIR}/openfoam_backend_runs/below_waves --ranks 2)
 add_test(NAME openfoam_backend_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/backend_errors_test.sh $<TARGET_FILE:seaprop>
           ${SEAPROP_OPENFOAM_PLUGIN_FILE} ${CMAKE_BINARY_DIR}/openfoam_backend_runs/errors)
-set_tests_properties(openfoam_open_water_backend openfoam_wave_tank_backend openfoam_backend_errors PROPERTIES
+set_tests_properties(openfoam_open_water_backend openfoam_wave_tank_backend openfoam_below_waves_backend
+                     openfoam_backend_errors PROPERTIES
   LABELS openfoam SKIP_RETURN_CODE 77 TIMEOUT 1500 RUN_SERIAL ON)

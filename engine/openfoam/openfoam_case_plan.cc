@@ -6,6 +6,7 @@
 #include "engine/common/constants.h"
 #include "engine/openfoam/number_text.h"
 #include "engine/openfoam/plan_rules.h"
+#include "engine/openfoam/below_waves_plan.h"
 #include "engine/openfoam/wave_tank_plan.h"
 #include "engine/propeller/actuator_disk.h"
 
@@ -87,7 +88,7 @@ void refuse_unsupported_environment(const v1::CaseSpec& spec, Refusals& r) {
 Refusals refusals_of(const v1::CaseSpec& spec) {
   Refusals r;
   if (spec.openfoam().domain() == v1::OPENFOAM_DOMAIN_UNSPECIFIED) {
-    r.lines.push_back("openfoam.domain: required by the openfoam backend (PROPELLER_OPEN_WATER or WAVE_TANK)");
+    r.lines.push_back("openfoam.domain: required by the openfoam backend (PROPELLER_OPEN_WATER, WAVE_TANK or PROPELLER_BELOW_WAVES)");
     return r;
   }
   refuse_unsupported_operation(spec, r);
@@ -202,6 +203,37 @@ void add_domain_notes(const CaseModel& model, OpenFoamCasePlan& plan) {
 
 }  // namespace
 
+Status plan_disk(const CaseModel& model, const OpenFoamRunOptions& options, OpenFoamCasePlan& plan) {
+  plan.case_name = model.spec.name();
+  plan.mesh = options.mesh;
+  plan.ranks = options.ranks;
+  plan.plugin_path = options.plugin_path;
+  plan.water_density_kgpm3 = model.fluid.water_density_kgpm3;
+  plan.kinematic_viscosity_m2ps = model.fluid.kinematic_viscosity_m2ps;
+  plan.gravity_mps2 = model.fluid.gravity_mps2;
+  plan.ship_speed_mps = model.speed_mps;
+  plan.inflow_mps = model.speed_mps * (1.0 - model.wake_fraction);
+  plan.turbulence_intensity = kInletTurbulenceIntensity;
+  plan.turbulence_length_m = kInletMixingLengthDiameters * model.geometry.diameter_m;
+
+  plan.diameter_m = model.geometry.diameter_m;
+  plan.hub_diameter_m = model.geometry.diameter_m * model.geometry.hub_diameter_ratio;
+  const v1::ActuatorDiskParameters& a = model.spec.model().actuator_disk();
+  const ActuatorDiskSettings defaults;
+  plan.thickness_m = (a.has_thickness_over_diameter() ? a.thickness_over_diameter() : defaults.thickness_over_diameter) *
+                     plan.diameter_m;
+  plan.right_handed = model.geometry.rotation_sign > 0;
+  plan.rps = model.governor.set_value();  // fixed rps: the refusals leave no other mode
+  plan.suction_correction = !a.has_suction_correction() || a.suction_correction();
+  plan.inflow_sampling = inflow_sampling_keyword(model.spec.openfoam().disk_inflow_sampling());
+  if (a.has_max_corrector_iterations()) plan.max_corrector_iterations = a.max_corrector_iterations();
+  if (a.has_corrector_tolerance()) plan.corrector_tolerance = a.corrector_tolerance();
+  ASSIGN_OR_RETURN(plan.open_water, open_water_rows(model));
+  plan.extrapolate_out_of_range = model.spec.propeller().open_water().table().out_of_range() == v1::OUT_OF_RANGE_LINEAR;
+  plan.open_water_source = model.open_water->source();
+  return Status::ok();
+}
+
 Result<MeshPreset> parse_mesh_preset(std::string_view name) {
   if (name == "coarse") return MeshPreset::kCoarse;
   if (name == "medium") return MeshPreset::kMedium;
@@ -241,7 +273,12 @@ GradedSegment graded_segment(double length_m, double fine_cell_m, double max_gro
 }
 
 long long OpenFoamCasePlan::cell_count() const {
-  return domain == OpenFoamDomainKind::kWaveTank ? wave_tank.cell_count() : box.cell_count();
+  switch (domain) {
+    case OpenFoamDomainKind::kWaveTank: return wave_tank.cell_count();
+    case OpenFoamDomainKind::kPropellerBelowWaves: return below_waves.cell_count();
+    case OpenFoamDomainKind::kPropellerOpenWater: break;
+  }
+  return box.cell_count();
 }
 
 Result<OpenFoamCasePlan> plan_openfoam_case(const CaseModel& model, const OpenFoamRunOptions& options) {
@@ -249,6 +286,7 @@ Result<OpenFoamCasePlan> plan_openfoam_case(const CaseModel& model, const OpenFo
     return Status::invalid_argument("--ranks: " + std::to_string(options.ranks) + " must be 1.." +
                                     std::to_string(kMaxOpenFoamRanks));
   if (model.spec.openfoam().domain() == v1::WAVE_TANK) return plan_wave_tank(model, options);
+  if (model.spec.openfoam().domain() == v1::PROPELLER_BELOW_WAVES) return plan_below_waves(model, options);
   const Refusals refusals = refusals_of(model.spec);
   if (!refusals.lines.empty()) {
     std::string message;
@@ -256,34 +294,9 @@ Result<OpenFoamCasePlan> plan_openfoam_case(const CaseModel& model, const OpenFo
     return Status::invalid_argument(message);
   }
   OpenFoamCasePlan plan;
-  plan.case_name = model.spec.name();
-  plan.mesh = options.mesh;
-  plan.ranks = options.ranks;
-  plan.plugin_path = options.plugin_path;
-  plan.water_density_kgpm3 = model.fluid.water_density_kgpm3;
-  plan.kinematic_viscosity_m2ps = model.fluid.kinematic_viscosity_m2ps;
-  plan.gravity_mps2 = model.fluid.gravity_mps2;
-  plan.ship_speed_mps = model.speed_mps;
-  plan.inflow_mps = model.speed_mps * (1.0 - model.wake_fraction);
-  plan.turbulence_intensity = kInletTurbulenceIntensity;
-  plan.turbulence_length_m = kInletMixingLengthDiameters * model.geometry.diameter_m;
-
-  plan.diameter_m = model.geometry.diameter_m;
-  plan.hub_diameter_m = model.geometry.diameter_m * model.geometry.hub_diameter_ratio;
+  RETURN_IF_ERROR(plan_disk(model, options, plan));
   const v1::ActuatorDiskParameters& a = model.spec.model().actuator_disk();
   const ActuatorDiskSettings defaults;
-  plan.thickness_m = (a.has_thickness_over_diameter() ? a.thickness_over_diameter() : defaults.thickness_over_diameter) *
-                     plan.diameter_m;
-  plan.right_handed = model.geometry.rotation_sign > 0;
-  plan.rps = model.governor.set_value();  // fixed rps: the refusals leave no other mode
-  plan.suction_correction = !a.has_suction_correction() || a.suction_correction();
-  plan.inflow_sampling = inflow_sampling_keyword(model.spec.openfoam().disk_inflow_sampling());
-  if (a.has_max_corrector_iterations()) plan.max_corrector_iterations = a.max_corrector_iterations();
-  if (a.has_corrector_tolerance()) plan.corrector_tolerance = a.corrector_tolerance();
-  ASSIGN_OR_RETURN(plan.open_water, open_water_rows(model));
-  plan.extrapolate_out_of_range = model.spec.propeller().open_water().table().out_of_range() == v1::OUT_OF_RANGE_LINEAR;
-  plan.open_water_source = model.open_water->source();
-
   plan.box = box_mesh(plan.diameter_m, plan.thickness_m, a.has_axial_cells() ? a.axial_cells() : defaults.axial_cells,
                       options.mesh);
   RETURN_IF_ERROR(plan_time(model, plan));

@@ -16,6 +16,7 @@
 //   auto files = openfoam_case_files(plan);   // engine/openfoam/openfoam_dictionaries.h
 #pragma once
 
+#include <array>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -95,11 +96,37 @@ struct WaveTankPlan {
   long long cell_count() const;
 };
 
+// The disk below a regular head wave, no hull (domain PROPELLER_BELOW_WAVES),
+// in the propeller's frame: x along the stream (inlet at −λ/2, the disk at
+// x = 0, the outlet 1.5 λ behind it), y across (symmetry sides), z up with
+// the still water at z = 0. The wave enters at the encounter frequency with
+// the stream (openfoam/waveCurrentInlet).
+struct BelowWavesPlan {
+  int wave_order = 2;                // Stokes order of the inlet (1 or 2)
+  double wave_height_m = 0;
+  double wavelength_m = 0;
+  double depth_m = 0;
+  double intrinsic_period_s = 0;     // relative to the water, the tank's dispersion
+  double encounter_period_s = 0;     // 2π / (ω0 + k U_c)
+  double current_mps = 0;            // U_c: the stream past the disk
+  double ramp_time_s = 0;
+  double disk_depth_m = 0;           // the disk's centre below the still water
+  double x_min_m = 0, y_min_m = 0, z_min_m = 0;
+  std::vector<GradedSegment> x_segments, y_segments, z_segments;
+  double sponge_start_m = 0;         // λ/2 behind the disk, to the outlet
+  double sponge_rate_per_s = 0;      // at the outlet: ω_e
+  std::vector<double> gauge_x_m;     // −λ/4, 0 (the disk's plane), +λ/4
+  double gauge_y_m = 0;              // beside the disk, outside its slipstream
+  int disk_gauge = 1;
+  double max_time_step_s = 0;
+  long long cell_count() const;
+};
+
 struct OpenWaterRow {
   double advance_ratio = 0, kt = 0, kq = 0;
 };
 
-enum class OpenFoamDomainKind { kPropellerOpenWater, kWaveTank };
+enum class OpenFoamDomainKind { kPropellerOpenWater, kWaveTank, kPropellerBelowWaves };
 
 struct OpenFoamCasePlan {
   OpenFoamDomainKind domain = OpenFoamDomainKind::kPropellerOpenWater;
@@ -118,6 +145,7 @@ struct OpenFoamCasePlan {
   double turbulence_length_m = 0;    // inlet ω = √k / (Cμ^¼ ℓ)
 
   // Propeller (the plugin's dictionary)
+  std::array<double, 3> disk_origin_m = {0, 0, 0};  // the disk's centre in the CFD frame
   double diameter_m = 0;
   double hub_diameter_m = 0;
   double thickness_m = 0;
@@ -144,6 +172,8 @@ struct OpenFoamCasePlan {
 
   // WAVE_TANK only (the propeller fields above are unused there)
   WaveTankPlan wave_tank;
+  // PROPELLER_BELOW_WAVES only (with the propeller fields; box unused)
+  BelowWavesPlan below_waves;
 
   // What the domain leaves out of the case, for the summary's notes.
   std::vector<std::string> notes;

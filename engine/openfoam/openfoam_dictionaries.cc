@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "engine/openfoam/below_waves_dictionaries.h"
 #include "engine/openfoam/foam_text.h"
 #include "engine/openfoam/number_text.h"
 #include "engine/openfoam/wave_tank_dictionaries.h"
@@ -82,6 +83,8 @@ std::string fv_solution() {
          "    nNonOrthogonalCorrectors 0;\n}\n";
 }
 
+}  // namespace
+
 std::string open_water_table(const OpenFoamCasePlan& plan) {
   std::string text = "openWaterTable\n(\n    // J KT KQ: " + plan.open_water_source + "\n";
   for (const auto& row : plan.open_water)
@@ -89,11 +92,15 @@ std::string open_water_table(const OpenFoamCasePlan& plan) {
   return text + ");\n";
 }
 
-std::string fv_options(const OpenFoamCasePlan& plan) {
-  return header("dictionary", "fvOptions") +
-         "// The thesis's actuator disk (Section 3.1, Algorithm 1): openfoam/actuatorDiskPropeller.H.\n"
+namespace {
+
+}  // namespace
+
+std::string disk_fv_option(const OpenFoamCasePlan& plan) {
+  return "// The thesis's actuator disk (Section 3.1, Algorithm 1): openfoam/actuatorDiskPropeller.H.\n"
          "propeller\n{\n    type            actuatorDiskPropeller;\n    active          yes;\n"
-         "    actuatorDiskPropellerCoeffs\n    {\n        fields          (U);\n        origin          (0 0 0);\n"
+         "    actuatorDiskPropellerCoeffs\n    {\n        fields          (U);\n        origin          " +
+         vertex(plan.disk_origin_m[0], plan.disk_origin_m[1], plan.disk_origin_m[2]) + ";\n"
          "        axis            (-1 0 0);   // thrust upstream: the stream is along +x\n"
          "        diameter        " + number_text(plan.diameter_m) + ";\n        hubDiameter     " + number_text(plan.hub_diameter_m) +
          ";\n        thickness       " + number_text(plan.thickness_m) + ";\n        rhoInf          " +
@@ -106,6 +113,10 @@ std::string fv_options(const OpenFoamCasePlan& plan) {
          std::to_string(plan.max_corrector_iterations) + ";\n        outOfRange      " +
          (plan.extrapolate_out_of_range ? "linear" : "error") + ";\n        #include        \"openWaterTable\"\n    }\n}\n";
 }
+
+namespace {
+
+std::string fv_options(const OpenFoamCasePlan& plan) { return header("dictionary", "fvOptions") + disk_fv_option(plan); }
 
 struct Inlet {
   double k, omega;
@@ -160,7 +171,7 @@ std::string decompose_par_dict(const OpenFoamCasePlan& plan) {
 }  // namespace
 
 const char* openfoam_solver(const OpenFoamCasePlan& plan) {
-  return plan.domain == OpenFoamDomainKind::kWaveTank ? "interFoam" : "pimpleFoam";
+  return plan.domain == OpenFoamDomainKind::kPropellerOpenWater ? "pimpleFoam" : "interFoam";
 }
 
 std::string allrun_script(const OpenFoamCasePlan& plan, const std::vector<std::string>& preparation_tools) {
@@ -205,6 +216,7 @@ std::array<int, 3> hierarchical_split(int ranks, const BoxMesh& box) {
 
 std::vector<CaseFile> openfoam_case_files(const OpenFoamCasePlan& plan) {
   if (plan.domain == OpenFoamDomainKind::kWaveTank) return wave_tank_case_files(plan);
+  if (plan.domain == OpenFoamDomainKind::kPropellerBelowWaves) return below_waves_case_files(plan);
   std::vector<CaseFile> files = {
       {"system/blockMeshDict", block_mesh_dict(plan)},
       {"system/controlDict", control_dict(plan)},

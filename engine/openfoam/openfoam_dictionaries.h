@@ -35,6 +35,11 @@ Status write_case_files(const std::filesystem::path& directory, const std::vecto
 // The solver the plan's case runs (controlDict's application).
 const char* openfoam_solver(const OpenFoamCasePlan& plan);
 
+// The plugin's fvOptions entry for the plan's disk (at plan.disk_origin_m,
+// axis −x) and its open-water table file (constant/openWaterTable).
+std::string disk_fv_option(const OpenFoamCasePlan& plan);
+std::string open_water_table(const OpenFoamCasePlan& plan);
+
 // The case's Allrun: `preparation_tools` in order (blockMesh, setFields...),
 // decomposePar when ranks > 1, then the solver (mpirun -np ranks -parallel).
 std::string allrun_script(const OpenFoamCasePlan& plan, const std::vector<std::string>& preparation_tools);

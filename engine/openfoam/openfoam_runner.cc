@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <deque>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <thread>
@@ -231,8 +232,8 @@ OpenFoamRunner::OpenFoamRunner(std::filesystem::path case_directory, const OpenF
     : directory_(std::move(case_directory)), plan_(plan) {}
 
 std::vector<std::string> preparation_tools(const OpenFoamCasePlan& plan) {
-  if (plan.domain == OpenFoamDomainKind::kWaveTank) return {"blockMesh", "setFields"};
-  return {"blockMesh"};
+  if (plan.domain == OpenFoamDomainKind::kPropellerOpenWater) return {"blockMesh"};
+  return {"blockMesh", "setFields"};
 }
 
 std::unique_ptr<PluginOutputReader> plugin_output_reader(const OpenFoamCasePlan& plan) {
@@ -242,7 +243,10 @@ std::unique_ptr<PluginOutputReader> plugin_output_reader(const OpenFoamCasePlan&
 
 std::vector<std::filesystem::path> plugin_output_files(const std::filesystem::path& case_directory,
                                                        const OpenFoamCasePlan& plan) {
-  const bool tank = plan.domain == OpenFoamDomainKind::kWaveTank;
+  return plugin_output_files(case_directory, plan.domain == OpenFoamDomainKind::kWaveTank);
+}
+
+std::vector<std::filesystem::path> plugin_output_files(const std::filesystem::path& case_directory, bool tank) {
   const char* object = tank ? "waveGauges" : "propeller";
   const char* file_name = tank ? "waveGauges.dat" : "actuatorDiskPropeller.dat";
   std::vector<std::pair<double, std::filesystem::path>> found;
@@ -293,6 +297,17 @@ Result<OpenFoamRunResult> OpenFoamRunner::run(const std::function<void(const Ope
       return stopped_or(s);
   }
   return run_solver(on_progress, stop_requested);
+}
+
+Status OpenFoamRunner::read_wave_gauges(const std::vector<double>& gauge_x_m, Series& gauges) const {
+  WaveGaugeReader reader(gauge_x_m);
+  for (const auto& file : plugin_output_files(directory_, /*tank=*/true)) {
+    std::ifstream in(file, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    RETURN_IF_ERROR(reader.add_text(text));
+  }
+  gauges = reader.series();
+  return Status::ok();
 }
 
 Result<OpenFoamRunResult> OpenFoamRunner::run_solver(const std::function<void(const OpenFoamProgress&)>& on_progress,
@@ -351,6 +366,10 @@ Result<OpenFoamRunResult> OpenFoamRunner::run_solver(const std::function<void(co
 
   OpenFoamRunResult result;
   result.series = reader->series();
+  if (plan_.domain == OpenFoamDomainKind::kPropellerBelowWaves) {
+    if (Status s = read_wave_gauges(plan_.below_waves.gauge_x_m, result.wave_gauges); !s.is_ok() && failure.empty())
+      failure = s.message();
+  }
   result.solver_steps = static_cast<std::int64_t>(result.series.rows());
   result.solver_wall_s = std::chrono::duration<double>(Clock::now() - started).count();
   const double reached = result.series.rows() > 0 ? result.series.times_s.back() : 0.0;

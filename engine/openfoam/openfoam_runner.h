@@ -47,6 +47,7 @@ struct OpenFoamRunResult {
   OpenFoamOutcome outcome = OpenFoamOutcome::kCompleted;
   std::string failure;        // kFailed: what happened, with the log's last lines
   Series series;              // every step the plugin wrote (also after a failure or stop)
+  Series wave_gauges;         // PROPELLER_BELOW_WAVES: the waveGauges file, read at the end
   double solver_wall_s = 0;
   std::int64_t solver_steps = 0;
 };
@@ -71,6 +72,7 @@ class OpenFoamRunner {
  private:
   Result<OpenFoamRunResult> run_solver(const std::function<void(const OpenFoamProgress&)>& on_progress,
                                        const std::function<bool()>& stop_requested);
+  Status read_wave_gauges(const std::vector<double>& gauge_x_m, Series& gauges) const;
 
   std::filesystem::path directory_;
   const OpenFoamCasePlan& plan_;
@@ -82,9 +84,12 @@ std::vector<std::string> preparation_tools(const OpenFoamCasePlan& plan);
 
 // The plugin file(s) of a case directory, sorted by start time:
 // postProcessing/propeller/<start>/actuatorDiskPropeller.dat, or for the
-// wave tank postProcessing/waveGauges/<start>/waveGauges.dat.
+// wave tank postProcessing/waveGauges/<start>/waveGauges.dat (below waves:
+// the disk's; its gauges are read at the end into wave_gauges).
 std::vector<std::filesystem::path> plugin_output_files(const std::filesystem::path& case_directory,
                                                        const OpenFoamCasePlan& plan);
+// The same by kind: the wave gauges' files (tank), else the disk's.
+std::vector<std::filesystem::path> plugin_output_files(const std::filesystem::path& case_directory, bool tank);
 
 // The last `lines` lines of a text file ("" when unreadable).
 std::string last_lines(const std::filesystem::path& file, int lines);

@@ -18,13 +18,14 @@ bool used_by_open_water_domain(const EstimatedInput& estimate) {
 }
 
 std::string backend_settings(const OpenFoamCasePlan& plan, const OpenFoamRunResult& run) {
+  const bool below_waves = plan.domain == OpenFoamDomainKind::kPropellerBelowWaves;
   nlohmann::ordered_json settings = {
-      {"domain", "PROPELLER_OPEN_WATER"},
+      {"domain", below_waves ? "PROPELLER_BELOW_WAVES" : "PROPELLER_OPEN_WATER"},
       {"solver", openfoam_solver(plan)},
-      {"turbulence", "kOmegaSST"},
+      {"turbulence", below_waves ? "laminar" : "kOmegaSST"},
       {"mesh", mesh_preset_name(plan.mesh)},
       {"mesh_refinement_ratio", kMeshRefinementRatio},
-      {"cells", plan.box.cell_count()},
+      {"cells", plan.cell_count()},
       {"ranks", plan.ranks},
       {"time_step_s", plan.time_step_s},
       {"max_courant", plan.max_courant},
@@ -69,11 +70,21 @@ Result<std::string> openfoam_summary_json(const CaseModel& model, const OpenFoam
   inputs.model_notes = plan.notes;
   inputs.backend = "openfoam";
   inputs.backend_settings_json = backend_settings(plan, run);
+  const std::string disk = "the disk's loads are the thesis's AD (Algorithm 1, Eq. 44 " +
+                           std::string(plan.suction_correction ? "on" : "off") + ") on the " +
+                           mesh_preset_name(plan.mesh) + " mesh";
+  if (plan.domain == OpenFoamDomainKind::kPropellerBelowWaves) {
+    inputs.backend_limits =
+        "openfoam backend, PROPELLER_BELOW_WAVES: laminar VOF (interFoam) of the actuator disk alone below the "
+        "regular wave, in a uniform stream; no hull, so no wake field, no shielding of the wave by the hull and no "
+        "motions; " + disk;
+    ASSIGN_OR_RETURN(std::string summary, run_summary_json(inputs));
+    return below_waves_summary_json(model, plan, run, summary);
+  }
   inputs.backend_limits =
       "openfoam backend, PROPELLER_OPEN_WATER: RANS (pimpleFoam, k-omega SST) of the actuator disk alone in a "
-      "uniform stream; no hull and no free surface, so no wake field, no hull-propeller interaction and no waves; "
-      "the disk's loads are the thesis's AD (Algorithm 1, Eq. 44 " +
-      std::string(plan.suction_correction ? "on" : "off") + ") on the " + mesh_preset_name(plan.mesh) + " mesh";
+      "uniform stream; no hull and no free surface, so no wake field, no hull-propeller interaction and no waves; " +
+      disk;
   return run_summary_json(inputs);
 }
 

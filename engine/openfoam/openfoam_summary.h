@@ -24,4 +24,12 @@ Result<std::string> openfoam_summary_json(const CaseModel& model, const OpenFoam
 Result<std::string> wave_tank_summary_json(const CaseModel& model, const OpenFoamCasePlan& plan,
                                            const OpenFoamRunResult& run);
 
+// The PROPELLER_BELOW_WAVES domain's (engine/openfoam/below_waves_summary.cc):
+// `disk_summary` (the disk's, as for open water) with a "below_waves" block:
+// the wave measured beside the disk and the disk's KT, KQ, J, thrust and
+// torque (mean, first harmonic at the encounter frequency) beside the
+// built-in engine's on the same case.
+Result<std::string> below_waves_summary_json(const CaseModel& model, const OpenFoamCasePlan& plan,
+                                             const OpenFoamRunResult& run, const std::string& disk_summary);
+
 }  // namespace seaprop

@@ -33,3 +33,12 @@ inline double round_down_2_digits(double value) {
 }
 
 }  // namespace seaprop::openfoam_plan
+
+namespace seaprop {
+
+// The disk's part of a plan, shared by the domains with a propeller: fluid,
+// the stream V(1 − w), the disk's geometry, rpm, Eq. 44 and sampling
+// settings, and the open-water table (openfoam_case_plan.cc).
+Status plan_disk(const CaseModel& model, const OpenFoamRunOptions& options, OpenFoamCasePlan& plan);
+
+}  // namespace seaprop

@@ -71,32 +71,6 @@ std::string control_dict(const OpenFoamCasePlan& plan) {
          ";\n        gaugeX          " + gauge_list(t) + ";\n    }\n}\n";
 }
 
-// Crank–Nicolson 0.9 keeps the first harmonic within 3 % of H/2 at mid-tank
-// where Euler loses 15 % on the same mesh (the study's v14 vs v11).
-std::string fv_schemes() {
-  return header("dictionary", "fvSchemes") +
-         "ddtSchemes      { default CrankNicolson 0.9; }\ngradSchemes     { default Gauss linear; }\n"
-         "divSchemes\n{\n    div(rhoPhi,U)   Gauss linearUpwind grad(U);\n    div(phi,alpha)  Gauss vanLeer;\n"
-         "    div(phirb,alpha) Gauss linear;\n    div(((rho*nuEff)*dev2(T(grad(U))))) Gauss linear;\n}\n"
-         "laplacianSchemes { default Gauss linear corrected; }\ninterpolationSchemes { default linear; }\n"
-         "snGradSchemes   { default corrected; }\n";
-}
-
-// interFoam refuses Crank–Nicolson with alpha sub-cycles: nAlphaSubCycles 1.
-std::string fv_solution() {
-  return header("dictionary", "fvSolution") +
-         "solvers\n{\n    \"alpha.water.*\"\n    {\n        nAlphaCorr      1;\n        nAlphaSubCycles 1;\n"
-         "        cAlpha          1;\n        MULESCorr       no;\n        nLimiterIter    5;\n"
-         "        solver          smoothSolver;\n        smoother        symGaussSeidel;\n"
-         "        tolerance       1e-8;\n        relTol          0;\n    }\n"
-         "    \"pcorr.*\"    { solver PCG; preconditioner DIC; tolerance 1e-6; relTol 0; }\n"
-         "    p_rgh        { solver PCG; preconditioner DIC; tolerance 1e-7; relTol 0.05; }\n"
-         "    p_rghFinal   { solver PCG; preconditioner DIC; tolerance 1e-7; relTol 0; }\n"
-         "    \"(U|UFinal)\" { solver PBiCGStab; preconditioner DILU; tolerance 1e-7; relTol 0; }\n}\n\n"
-         "PIMPLE\n{\n    momentumPredictor no;\n    nOuterCorrectors 1;\n    nCorrectors     2;\n"
-         "    nNonOrthogonalCorrectors 0;\n}\n\nrelaxationFactors { equations { \".*\" 1; } }\n";
-}
-
 std::string wave_properties(const OpenFoamCasePlan& plan) {
   const WaveTankPlan& t = plan.wave_tank;
   return header("dictionary", "waveProperties") + "inlet\n{\n    alpha           alpha.water;\n    waveModel       " +
@@ -122,38 +96,24 @@ std::string fv_options(const OpenFoamCasePlan& plan) {
          ";\n        w               1;\n    }\n}\n";
 }
 
-std::string field(const char* cls, const char* name, const char* dimensions, const std::string& internal,
-                  const std::string& boundary) {
-  return header(cls, name) + "dimensions      " + dimensions + ";\ninternalField   " + internal +
-         ";\nboundaryField\n{\n" + boundary + "    sides  { type empty; }\n}\n";
-}
-
 std::vector<CaseFile> initial_fields() {
   const char* velocity = "[0 1 -1 0 0 0 0]";
   return {
-      {"0/U", field("volVectorField", "U", velocity, "uniform (0 0 0)",
+      {"0/U", vof_field_file("volVectorField", "U", velocity, "uniform (0 0 0)",
                     "    inlet  { type waveVelocity; value uniform (0 0 0); }\n"
                     "    outlet { type fixedValue; value uniform (0 0 0); }\n"
                     "    ground { type fixedValue; value uniform (0 0 0); }\n"
                     "    top    { type pressureInletOutletVelocity; value uniform (0 0 0); }\n")},
-      {"0/URef", field("volVectorField", "URef", velocity, "uniform (0 0 0)",
+      {"0/URef", vof_field_file("volVectorField", "URef", velocity, "uniform (0 0 0)",
                        "    \"(inlet|outlet|ground|top)\" { type calculated; value uniform (0 0 0); }\n")},
-      {"0/alpha.water", field("volScalarField", "alpha.water", "[0 0 0 0 0 0 0]", "uniform 0",
+      {"0/alpha.water", vof_field_file("volScalarField", "alpha.water", "[0 0 0 0 0 0 0]", "uniform 0",
                               "    inlet  { type waveAlpha; value uniform 0; }\n"
                               "    outlet { type zeroGradient; }\n    ground { type zeroGradient; }\n"
                               "    top    { type inletOutlet; inletValue uniform 0; value uniform 0; }\n")},
-      {"0/p_rgh", field("volScalarField", "p_rgh", "[1 -1 -2 0 0 0 0]", "uniform 0",
+      {"0/p_rgh", vof_field_file("volScalarField", "p_rgh", "[1 -1 -2 0 0 0 0]", "uniform 0",
                         "    \"(inlet|outlet|ground)\" { type fixedFluxPressure; value uniform 0; }\n"
                         "    top    { type totalPressure; p0 uniform 0; value uniform 0; }\n")},
   };
-}
-
-std::string transport_properties(const OpenFoamCasePlan& plan) {
-  return header("dictionary", "transportProperties") + "phases (water air);\nwater\n{\n    transportModel  Newtonian;\n"
-         "    nu              " + number_text(plan.kinematic_viscosity_m2ps) + ";\n    rho             " +
-         number_text(plan.water_density_kgpm3) + ";\n}\nair\n{\n    transportModel  Newtonian;\n    nu              " +
-         number_text(kAirKinematicViscosity) + ";\n    rho             " + number_text(kAirDensity) +
-         ";\n}\nsigma           " + number_text(kSurfaceTension) + ";\n";
 }
 
 std::string set_fields_dict(const OpenFoamCasePlan& plan) {
@@ -174,19 +134,59 @@ std::string decompose_par_dict(const OpenFoamCasePlan& plan) {
 
 }  // namespace
 
+// Crank–Nicolson 0.9 keeps the first harmonic within 3 % of H/2 at mid-tank
+// where Euler loses 15 % on the same mesh (the study's v14 vs v11).
+std::string vof_fv_schemes() {
+  return header("dictionary", "fvSchemes") +
+         "ddtSchemes      { default CrankNicolson 0.9; }\ngradSchemes     { default Gauss linear; }\n"
+         "divSchemes\n{\n    div(rhoPhi,U)   Gauss linearUpwind grad(U);\n    div(phi,alpha)  Gauss vanLeer;\n"
+         "    div(phirb,alpha) Gauss linear;\n    div(((rho*nuEff)*dev2(T(grad(U))))) Gauss linear;\n}\n"
+         "laplacianSchemes { default Gauss linear corrected; }\ninterpolationSchemes { default linear; }\n"
+         "snGradSchemes   { default corrected; }\n";
+}
+
+// interFoam refuses Crank–Nicolson with alpha sub-cycles: nAlphaSubCycles 1.
+std::string vof_fv_solution() {
+  return header("dictionary", "fvSolution") +
+         "solvers\n{\n    \"alpha.water.*\"\n    {\n        nAlphaCorr      1;\n        nAlphaSubCycles 1;\n"
+         "        cAlpha          1;\n        MULESCorr       no;\n        nLimiterIter    5;\n"
+         "        solver          smoothSolver;\n        smoother        symGaussSeidel;\n"
+         "        tolerance       1e-8;\n        relTol          0;\n    }\n"
+         "    \"pcorr.*\"    { solver PCG; preconditioner DIC; tolerance 1e-6; relTol 0; }\n"
+         "    p_rgh        { solver PCG; preconditioner DIC; tolerance 1e-7; relTol 0.05; }\n"
+         "    p_rghFinal   { solver PCG; preconditioner DIC; tolerance 1e-7; relTol 0; }\n"
+         "    \"(U|UFinal)\" { solver PBiCGStab; preconditioner DILU; tolerance 1e-7; relTol 0; }\n}\n\n"
+         "PIMPLE\n{\n    momentumPredictor no;\n    nOuterCorrectors 1;\n    nCorrectors     2;\n"
+         "    nNonOrthogonalCorrectors 0;\n}\n\nrelaxationFactors { equations { \".*\" 1; } }\n";
+}
+
+std::string vof_transport_properties(const OpenFoamCasePlan& plan) {
+  return header("dictionary", "transportProperties") + "phases (water air);\nwater\n{\n    transportModel  Newtonian;\n"
+         "    nu              " + number_text(plan.kinematic_viscosity_m2ps) + ";\n    rho             " +
+         number_text(plan.water_density_kgpm3) + ";\n}\nair\n{\n    transportModel  Newtonian;\n    nu              " +
+         number_text(kAirKinematicViscosity) + ";\n    rho             " + number_text(kAirDensity) +
+         ";\n}\nsigma           " + number_text(kSurfaceTension) + ";\n";
+}
+
+std::string vof_field_file(const char* cls, const char* name, const char* dimensions, const std::string& internal,
+                           const std::string& boundary, const char* sides_type) {
+  return header(cls, name) + "dimensions      " + dimensions + ";\ninternalField   " + internal +
+         ";\nboundaryField\n{\n" + boundary + "    sides  { type " + sides_type + "; }\n}\n";
+}
+
 std::vector<CaseFile> wave_tank_case_files(const OpenFoamCasePlan& plan) {
   std::vector<CaseFile> files = {
       {"system/blockMeshDict", block_mesh_dict(plan)},
       {"system/controlDict", control_dict(plan)},
-      {"system/fvSchemes", fv_schemes()},
-      {"system/fvSolution", fv_solution()},
+      {"system/fvSchemes", vof_fv_schemes()},
+      {"system/fvSolution", vof_fv_solution()},
       {"system/setFieldsDict", set_fields_dict(plan)},
       {"system/decomposeParDict", decompose_par_dict(plan)},
       {"constant/waveProperties", wave_properties(plan)},
       {"constant/fvOptions", fv_options(plan)},
       {"constant/g", header("uniformDimensionedVectorField", "g") + "dimensions      [0 1 -2 0 0 0 0];\nvalue           (0 0 " +
                          number_text(-plan.gravity_mps2) + ");\n"},
-      {"constant/transportProperties", transport_properties(plan)},
+      {"constant/transportProperties", vof_transport_properties(plan)},
       {"constant/turbulenceProperties", header("dictionary", "turbulenceProperties") + "simulationType  laminar;\n"},
       {"Allrun", allrun_script(plan, {"blockMesh", "setFields"})},
       {"case.foam", ""},  // ParaView opens the case through this file

@@ -14,4 +14,13 @@ namespace seaprop {
 
 std::vector<CaseFile> wave_tank_case_files(const OpenFoamCasePlan& plan);
 
+// What the VOF domains share (WAVE_TANK, PROPELLER_BELOW_WAVES): the wave
+// tank study's schemes and solver settings, the two phases' properties, and
+// a field file whose boundaryField ends with the empty/symmetry `sides`.
+std::string vof_fv_schemes();
+std::string vof_fv_solution();
+std::string vof_transport_properties(const OpenFoamCasePlan& plan);
+std::string vof_field_file(const char* cls, const char* name, const char* dimensions, const std::string& internal,
+                           const std::string& boundary, const char* sides_type = "empty");
+
 }  // namespace seaprop

@@ -34,26 +34,10 @@ done
 export SEAPROP_OPENFOAM_PLUGIN="$plugin"
 mkdir -p "$work"
 
-# json_value FILE a.b.c: the scalar at that path of seaprop's summary.json
-# (nlohmann's dump(2): one key per line, objects opened by `"key": {`).
-json_value() {
-  awk -v want="$2" '
-    function path(   i, p) { p = key[1]; for (i = 2; i <= depth; i++) p = p "." key[i]; return p }
-    NR == 1 { next }  # the top-level brace
-    /"[^"]*": \{$/ { match($0, /"[^"]*"/); key[++depth] = substr($0, RSTART + 1, RLENGTH - 2); next }
-    /"[^"]*": \[$/ { match($0, /"[^"]*"/); key[++depth] = substr($0, RSTART + 1, RLENGTH - 2); next }
-    /^ *[\{\[],?$/ { key[++depth] = "[]"; next }
-    /^ *[\}\]],?$/ { depth--; next }
-    /"[^"]*": / { match($0, /"[^"]*"/); k = substr($0, RSTART + 1, RLENGTH - 2); v = substr($0, RSTART + RLENGTH + 2)
-                  sub(/,$/, "", v); gsub(/"/, "", v); key[depth + 1] = k; depth++; if (path() == want) print v; depth-- }
-  ' "$1" | head -1
-}
+source "$here/summary_json.sh"
 
 failures=0
 fail() { echo "  FAIL $*"; failures=$((failures + 1)); }
-within() {  # within VALUE LIMIT: |VALUE| <= LIMIT
-  awk -v v="$1" -v l="$2" 'BEGIN { exit !(v != "" && (v < 0 ? -v : v) <= l) }'
-}
 
 out="$work/tank_ranks$ranks"
 start="$(date +%s.%N)"
