@@ -4,22 +4,28 @@
 # wall time per step and in all, serial and on 2 ranks, each run as a user
 # runs it (`seaprop run CASE --backend openfoam`). Not a test: figures only.
 #
-#   bench/openfoam_bench.sh [BUILD_DIR] [--mesh coarse|medium|fine]...
+#   bench/openfoam_bench.sh [BUILD_DIR] [--mesh coarse|medium|fine]... [--case EXAMPLE]... [--ranks N]...
 #
 # BUILD_DIR (default build/) holds cli/seaprop and openfoam/lib/ with the
-# plugin. Each case runs once per preset given (default coarse) and per rank
-# count 1 and 2.
+# plugin. Each case (default: propeller_open_water, wave_tank and
+# propeller_below_waves, the examples/ of the three verification cases) runs
+# once per preset given (default coarse) and per rank count given (default 1
+# and 2). The disk below waves takes ~30 min of the ~45.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 build="$root/build"
-meshes=()
+meshes=() cases=() rank_counts=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --mesh) meshes+=("$2"); shift 2 ;;
+    --case) cases+=("$2"); shift 2 ;;
+    --ranks) rank_counts+=("$2"); shift 2 ;;
     *) build="$(cd "$1" && pwd)"; shift ;;
   esac
 done
 [ ${#meshes[@]} -gt 0 ] || meshes=(coarse)
+[ ${#cases[@]} -gt 0 ] || cases=(propeller_open_water wave_tank propeller_below_waves)
+[ ${#rank_counts[@]} -gt 0 ] || rank_counts=(1 2)
 seaprop="$build/cli/seaprop"
 export SEAPROP_OPENFOAM_PLUGIN="${SEAPROP_OPENFOAM_PLUGIN:-$build/openfoam/lib/libseapropActuatorDiskPropeller.so}"
 command -v pimpleFoam >/dev/null || { echo "openfoam_bench: OpenFOAM is not installed (deploy/install-openfoam.sh)"; exit 1; }
@@ -29,19 +35,19 @@ trap 'rm -rf "$work"' EXIT
 # summary_value FILE KEY: a number from the summary's engine block
 summary_value() { grep -m1 "\"$2\":" "$1" | sed 's/.*: *//; s/,$//'; }
 
-# The result column: the open-water disk's mean J_AD; the wave tank's
-# first harmonic at mid-tank over H/2 (incident wave only).
+# The result column: the disks' mean J_AD; the wave tank's first harmonic
+# at mid-tank over H/2 (incident wave only).
 result_of() {
   case "$1" in
-    propeller_open_water) grep -A3 '"J": {' "$2" | grep -m1 '"mean"' | sed 's/.*: *//; s/,$//' ;;
+    propeller_open_water|propeller_below_waves) grep -A3 '"J": {' "$2" | grep -m1 '"mean"' | sed 's/.*: *//; s/,$//' ;;
     wave_tank) grep -A8 '"incident": {' "$2" | grep -m1 '"first_harmonic_over_input"' | sed 's/.*: *//; s/,$//' ;;
   esac
 }
 
 printf '%-22s %-7s %-6s %-8s %-7s %-10s %-9s %s\n' case mesh ranks cells steps "s/step" "wall s" "J_AD | a1/(H/2)"
-for example in propeller_open_water wave_tank; do
+for example in "${cases[@]}"; do
   for mesh in "${meshes[@]}"; do
-    for ranks in 1 2; do
+    for ranks in "${rank_counts[@]}"; do
       out="$work/${example}_${mesh}_$ranks"
       start="$(date +%s.%N)"
       "$seaprop" run "$root/examples/$example.yaml" --backend openfoam --mesh "$mesh" --ranks "$ranks" \
@@ -54,4 +60,4 @@ for example in propeller_open_water wave_tank; do
     done
   done
 done
-echo "(\$ bench/openfoam_bench.sh ${meshes[*]/#/--mesh }; $(nproc) cores, $(date -u +%Y-%m-%d))"
+echo "(\$ bench/openfoam_bench.sh ${meshes[*]/#/--mesh } ${cases[*]/#/--case } ${rank_counts[*]/#/--ranks }; $(nproc) cores, $(date -u +%Y-%m-%d))"
