@@ -80,9 +80,11 @@ add_test(NAME openfoam_wave_tank_backend
 add_test(NAME openfoam_below_waves_backend
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/below_waves_backend_test.sh $<TARGET_FILE:seaprop>
           ${SEAPROP_OPENFOAM_PLUGIN_FILE} ${CMAKE_BINARY_DIR}/openfoam_backend_runs/below_waves --ranks 2)
+add_test(NAME openfoam_plugin_symbols
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/plugin_symbols_test.sh ${SEAPROP_OPENFOAM_PLUGIN_FILE})
 add_test(NAME openfoam_backend_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/backend_errors_test.sh $<TARGET_FILE:seaprop>
           ${SEAPROP_OPENFOAM_PLUGIN_FILE} ${CMAKE_BINARY_DIR}/openfoam_backend_runs/errors)
 set_tests_properties(openfoam_open_water_backend openfoam_wave_tank_backend openfoam_below_waves_backend
-                     openfoam_backend_errors PROPERTIES
+                     openfoam_plugin_symbols openfoam_backend_errors PROPERTIES
   LABELS openfoam SKIP_RETURN_CODE 77 TIMEOUT 1500 RUN_SERIAL ON)
