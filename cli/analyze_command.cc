@@ -24,6 +24,7 @@
 #include "engine/analysis/harmonic_series.h"
 #include "engine/analysis/harmonics.h"
 #include "engine/analysis/savitzky_golay.h"
+#include "engine/analysis/uniform_resample.h"
 #include "engine/analysis/verification.h"
 #include "engine/analysis/welch_psd.h"
 #include "engine/analysis/zero_crossing.h"
@@ -82,12 +83,20 @@ ordered_json analyze_gci(const AnalyzeOptions& o) {
 
 ordered_json analyze_channel(const Series& s, std::size_t c, std::size_t first, double omega, const AnalyzeOptions& o,
                              const std::string& dir) {
-  const auto values = s.column(c, first);
-  const std::vector<double> times(s.times_s.begin() + static_cast<std::ptrdiff_t>(first), s.times_s.end());
-  const double dt = times.size() > 1 ? times[1] - times[0] : 0;
+  auto values = s.column(c, first);
+  std::vector<double> times(s.times_s.begin() + static_cast<std::ptrdiff_t>(first), s.times_s.end());
+  // Statistics of the samples as written; the spectral analyses need a
+  // constant interval, which an adjustable-step solver (interFoam) lacks.
   const SignalStatistics st = signal_statistics(values);
   ordered_json j = {{"unit", s.channels[c].unit}, {"mean", st.mean}, {"std", st.standard_deviation},
                     {"min", st.min}, {"max", st.max}, {"p2p", st.peak_to_peak}};
+  if (!is_uniformly_sampled(times)) {
+    UniformRecord uniform = resampled_uniform(times, values);
+    times = std::move(uniform.times_s);
+    values = std::move(uniform.values);
+    j["resampled_uniform_dt_s"] = uniform.dt_s;  // the analyses below are of this linear resampling
+  }
+  const double dt = times.size() > 1 ? times[1] - times[0] : 0;
   if (omega > 0) {
     auto h = harmonic_series(times, values, omega, o.harmonics);
     if (h.is_ok()) {
@@ -219,8 +228,14 @@ int analyze(const AnalyzeOptions& o) {
   }
   const std::size_t first = series.first_row_at(std::max(from, 0.0) - 1e-9);
   ordered_json out = {{"run_dir", o.run_dir}, {"window_start_s", first < series.rows() ? series.times_s[first] : 0.0}};
+  // Default: the propeller's thrust, torque and power; a series without them
+  // (the openfoam wave tank's gauges) every channel.
   std::vector<std::string> names = o.channels;
-  if (names.empty()) names = {"thrust", "torque", "power"};
+  if (names.empty())
+    for (const char* name : {"thrust", "torque", "power"})
+      if (series.channel_index(name)) names.push_back(name);
+  if (names.empty())
+    for (const auto& channel : series.channels) names.push_back(channel.name);
   for (const auto& name : names) {
     auto c = series.channel_index(name);
     if (!c) {
@@ -242,7 +257,8 @@ const bool registered = CommandRegistry::add("analyze", [](CLI::App& app) {
 #if defined(SEAPROP_WITH_CLIENT)
   add_remote_options(*cmd, o->remote, false);
 #endif
-  cmd->add_option("--channels", o->channels, "channels to analyse (default thrust,torque,power)")->delimiter(',');
+  cmd->add_option("--channels", o->channels, "channels to analyse (default thrust,torque,power; without them every channel)")
+      ->delimiter(',');
   cmd->add_option("--omega", o->omega_radps, "fundamental for the harmonics, rad/s (default: encounter frequency)");
   cmd->add_option("--harmonics", o->harmonics, "number of harmonics")->capture_default_str();
   cmd->add_option("--from", o->from_s, "window start, s (default: the summary's analysis window)");

@@ -27,7 +27,7 @@ target_include_directories(seaprop_common PRIVATE ${CMAKE_BINARY_DIR}/generated)
 
 seaprop_engine_module(analysis
   SOURCES fft.cc harmonic_series.cc harmonics.cc record_statistics.cc savitzky_golay.cc verification.cc
-          wave_reflection.cc welch_psd.cc zero_crossing.cc
+          uniform_resample.cc wave_reflection.cc welch_psd.cc zero_crossing.cc
   DEPENDS common)
 
 seaprop_engine_module(case

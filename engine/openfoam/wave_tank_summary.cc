@@ -183,8 +183,10 @@ Result<std::string> wave_tank_summary_json(const CaseModel& model, const OpenFoa
       {"mid_tank", mid_tank_json(t, series, end_s)},
       {"gauges", gauges_json(t, series, end_s)},
       {"reflection", reflection_json(t, series, end_s)}};
+  // omega_e_radps: the frequency a gauge fixed in the tank sees (what
+  // `seaprop analyze` takes its harmonics at).
   j["environment"] = {{"kind", "regular"}, {"height_m", t.wave_height_m}, {"period_s", t.wave_period_s},
-                      {"wavelength_m", t.wavelength_m}};
+                      {"wavelength_m", t.wavelength_m}, {"omega_e_radps", kTwoPi / t.wave_period_s}};
   j["events"] = ordered_json::array();
   j["inputs_estimated"] = ordered_json::array();
   ordered_json notes = plan.notes;

@@ -2,6 +2,7 @@
 // them: files written, exit codes, errors on stderr naming the field.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -79,6 +80,26 @@ TEST_F(CliFixture, AnalyzeReportsTheFirstHarmonicAndTheGci) {
   const auto gci = seaprop("analyze --gci 0.1708,0.1743,0.18257 --ratio 1.4142135623730951");
   ASSERT_EQ(gci.exit_code, 0) << gci.output;
   EXPECT_NEAR(double(nlohmann::json::parse(gci.output)["asymptotic_ratio_eq54"]), 0.979, 0.005);
+}
+
+TEST_F(CliFixture, AnalyzeResamplesAnUnevenlySampledSeries) {
+  // A series as an adjustable-step solver writes it (the openfoam backend's
+  // interFoam domains): Δt wandering between 2 and 3 ms, a gauge channel
+  // only. analyze takes every channel, says it resampled, and finds the
+  // 0.06 m first harmonic at the summary's 5 rad/s.
+  const fs::path run = dir / "uneven";
+  fs::create_directories(run);
+  std::ofstream csv(run / "series.csv");
+  csv << "t_s,eta_01_m\n";
+  for (double t = 0; t < 12.0; t += 0.0025 + 0.0005 * std::sin(3.0 * t)) csv << t << "," << 0.06 * std::cos(5.0 * t) << "\n";
+  csv.close();
+  std::ofstream(run / "summary.json") << R"({"environment": {"omega_e_radps": 5.0}, "numerics": {"analysis_start_s": 2.0}})";
+  const auto out = seaprop("analyze " + run.string());
+  ASSERT_EQ(out.exit_code, 0) << out.output;
+  const auto j = nlohmann::json::parse(out.output.substr(out.output.find('{')));
+  const auto& eta = j["channels"]["eta_01"];
+  EXPECT_TRUE(eta.contains("resampled_uniform_dt_s")) << eta.dump();
+  EXPECT_NEAR(double(eta["harmonics"]["components"][0]["amplitude"]), 0.06, 1e-4) << eta.dump();
 }
 
 }  // namespace
