@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "cli/command_registry.h"
 #include "cli/report_files.h"
@@ -20,6 +22,7 @@ struct ReportArgs {
   std::string examples_dir = "examples";
   int threads = 0;
   bool check = false;
+  std::vector<std::string> openfoam_runs;
 };
 
 // First line of a shell command's output ("" when it fails).
@@ -51,6 +54,8 @@ int run_report(const ReportArgs& args) {
   if (args.out_dir != "docs/validation") options.command += " --out " + args.out_dir;
   if (args.examples_dir != "examples") options.command += " --examples " + args.examples_dir;
   if (args.check) options.command += " --check";
+  for (const auto& dir : args.openfoam_runs) options.command += " --openfoam-run " + dir;
+  options.openfoam_runs = args.openfoam_runs;
   options.commit = describe_commit(args.examples_dir);
   std::cerr << "seaprop report: running the validation cases...\n";
   auto r = report::build_validation_report(options);
@@ -85,6 +90,9 @@ const bool registered = CommandRegistry::add("report", [](CLI::App& app) {
   cmd->add_option("--examples", args->examples_dir, "directory of the example case files")->capture_default_str();
   cmd->add_option("--threads", args->threads, "parallel runs (default: the number of cores)");
   cmd->add_flag("--check", args->check, "exit 1 when a tolerance stated in the report is exceeded");
+  cmd->add_option("--openfoam-run", args->openfoam_runs,
+                  "an openfoam PROPELLER_BELOW_WAVES run directory (seaprop run --backend openfoam --out DIR): "
+                  "its table against the built-in engine becomes a section (repeatable)");
   cmd->callback([args] { set_exit_code(run_report(*args)); });
 });
 

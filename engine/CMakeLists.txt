@@ -100,7 +100,7 @@ target_link_libraries(seaprop_engine INTERFACE
 # The validation report (`seaprop report`): its own library, linked by the
 # CLI and the report test only, not by the server or the worker.
 seaprop_engine_module(report
-  SOURCES case_runner.cc dtc_sections.cc dtc_trends.cc report_internal.cc report_markdown.cc teu_sections.cc
-          validation_report.cc verification_section.cc
+  SOURCES case_runner.cc dtc_sections.cc dtc_trends.cc openfoam_section.cc report_internal.cc report_markdown.cc
+          teu_sections.cc validation_report.cc verification_section.cc
   DEPENDS analysis case common simulation summary
   LINKS nlohmann_json::nlohmann_json)

@@ -22,6 +22,7 @@ foreach(module analysis case common hull propeller resistance seakeeping simulat
   seaprop_add_tests(engine/${module} unit seaprop_engine)
 endforeach()
 seaprop_add_tests(engine/openfoam unit seaprop_engine seaprop_openfoam)
+seaprop_add_tests(engine/report unit seaprop_engine seaprop_report)
 seaprop_add_tests(validation validation seaprop_engine)
 # The report test writes the report's files as `seaprop report` does.
 target_link_libraries(validation_report_test PRIVATE seaprop_cli)

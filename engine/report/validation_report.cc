@@ -5,13 +5,17 @@
 
 #include "engine/common/constants.h"
 #include "engine/report/case_runner.h"
+#include "engine/common/file_reader.h"
 #include "engine/report/dtc_sections.h"
+#include "engine/report/openfoam_section.h"
 #include "engine/report/teu_sections.h"
 #include "engine/report/verification_section.h"
 #include "engine/simulation/case_model.h"
 
 namespace seaprop::report {
 namespace {
+
+constexpr std::size_t kMaxOpenFoamSummaryBytes = 16 << 20;  // a summary is ~10 kB
 
 using internal::DtcRuns;
 using internal::kWaveCases;
@@ -167,6 +171,11 @@ Result<ValidationReport> build_validation_report(const ReportOptions& options) {
     report.run_times.emplace_back(r.label, r.seconds);
   }
   assemble(planner, at, runs, report);
+  for (const auto& dir : options.openfoam_runs) {
+    ASSIGN_OR_RETURN(std::string text, read_file(dir + "/summary.json", kMaxOpenFoamSummaryBytes));
+    ASSIGN_OR_RETURN(ReportSection section, openfoam_below_waves_section(text, dir));
+    report.sections.push_back(std::move(section));
+  }
   return report;
 }
 

@@ -18,6 +18,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "engine/common/status.h"
 #include "engine/report/report_model.h"
@@ -29,6 +30,9 @@ struct ReportOptions {
   int threads = 0;                        // <= 0: hardware concurrency
   std::string command;                    // written into the header
   std::string commit;                     // written into the header
+  // openfoam PROPELLER_BELOW_WAVES run directories (summary.json): a section
+  // with their side-by-side tables (engine/report/openfoam_section.h).
+  std::vector<std::string> openfoam_runs;
 };
 
 // Runs the cases and assembles the report. Errors: a case file that does not
