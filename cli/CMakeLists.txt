@@ -6,6 +6,7 @@
 add_library(seaprop_cli OBJECT
   analyze_command.cc
   cancel_command.cc
+  logs_command.cc
   case_command.cc
   case_input.cc
   command_registry.cc

@@ -17,14 +17,23 @@ namespace seaprop::cli {
 struct RunRequestArgs {
   RemoteOptions remote;
   std::string which, model = "ad", name, sweep;
+  std::string backend = "builtin", mesh;  // mesh: openfoam only ("" = the server's default, coarse)
+  int ranks = 0;                          // openfoam: MPI ranks (0 = 1)
   std::vector<std::string> overrides, labels, models;
   int priority = 0, max_attempts = 0;
   bool watch = false, plain = false;
 };
 
-// Adds the case argument and --model, --set, --label, --priority,
-// --max-attempts and the remote options.
+// Adds the case argument and --model, --backend, --mesh, --ranks, --set,
+// --label, --priority, --max-attempts and the remote options.
 void add_run_request_options(CLI::App& command, RunRequestArgs& args);
+
+// The request's backend choice from --backend, --mesh and --ranks (the
+// server checks them and names the field it refuses).
+v1::BackendChoice backend_choice(const RunRequestArgs& args);
+
+// "openfoam (mesh coarse, 2 ranks)", "builtin": a run's backend for people.
+std::string backend_text(const v1::BackendChoice& backend);
 
 // "ad" or "blade" (the names of engine/case/model_names.h) as the API's
 // ModelKind; nullopt after printing the rule for `option` (exit code 2).

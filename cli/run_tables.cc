@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cli/remote_common.h"
+#include "cli/run_request_options.h"
 
 namespace seaprop::cli {
 
@@ -14,8 +15,10 @@ void print_run_line(const v1::Run& run) {
   std::snprintf(progress, sizeof progress, "%lld steps, t=%.3g s", static_cast<long long>(run.stored_steps()),
                 run.last_time_s());
   std::cout << run.id() << "\t" << state_name(run.state()) << "\tcase " << run.case_id() << " r" << run.case_revision()
-            << "\t" << run.model() << "\tattempt " << run.attempt() << "\t" << progress << "\t"
-            << format_time(run.created_at()) << "\n";
+            << "\t" << run.model() << "\t" << backend_text(run.backend()) << "\tattempt " << run.attempt() << "\t"
+            << progress << "\t" << format_time(run.created_at());
+  if (!run.waiting_for().empty()) std::cout << "\twaiting for " << run.waiting_for();
+  std::cout << "\n";
 }
 
 void print_metric_table(const v1::MetricTable& table) {

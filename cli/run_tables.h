@@ -7,7 +7,8 @@
 
 namespace seaprop::cli {
 
-// One line per run: id, state, case and revision, model, attempt, progress, created.
+// One line per run: id, state, case and revision, model, backend, attempt,
+// progress, created, and for a QUEUED run no worker can take, what it waits for.
 void print_run_line(const v1::Run& run);
 
 // Metric table (study or comparison) as aligned text: one row per run.

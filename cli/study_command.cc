@@ -29,6 +29,7 @@ void study(RunRequestArgs& args) {
   if (!parse_labels(args.labels, request.mutable_labels())) return;
   request.set_priority(args.priority);
   request.set_max_attempts(args.max_attempts);
+  *request.mutable_backend() = backend_choice(args);
   if (!models.empty()) {
     for (const auto m : models) request.mutable_models()->add_models(m);
   } else {
@@ -37,7 +38,9 @@ void study(RunRequestArgs& args) {
       std::cerr << "seaprop study: --sweep: must be field.path=v1,v2,..., got \"" << args.sweep << "\"\n";
       return set_exit_code(kExitUsage);
     }
-    request.mutable_field()->set_field_path(args.sweep.substr(0, eq));
+    // "mesh": the openfoam backend's mesh preset, the API's backend.mesh.
+    const std::string path = args.sweep.substr(0, eq);
+    request.mutable_field()->set_field_path(path == "mesh" ? "backend.mesh" : path);
     std::string values = args.sweep.substr(eq + 1);
     for (std::size_t start = 0; start <= values.size();) {
       const auto comma = std::min(values.find(',', start), values.size());
@@ -60,7 +63,8 @@ void add_study_command(CLI::App& app) {
   add_run_request_options(*study_cmd, *args);
   study_cmd->add_option("--name", args->name, "study name");
   auto* sweep = study_cmd->add_option("--sweep", args->sweep,
-                                      "field.path=v1,v2,... e.g. environment.regular.wavelength_over_lpp=0.187,0.303,0.451");
+                                      "field.path=v1,v2,... e.g. environment.regular.wavelength_over_lpp=0.187,0.303,0.451; "
+                                      "with --backend openfoam also mesh=coarse,medium,fine (a refinement study: GCI in compare --study)");
   auto* models = study_cmd->add_option("--models", args->models, "sweep over models instead, e.g. ad,blade")
                      ->delimiter(',');
   sweep->excludes(models);

@@ -23,12 +23,14 @@ void submit(RunRequestArgs& args) {
   if (!parse_labels(args.labels, request.mutable_labels())) return;
   request.set_priority(args.priority);
   request.set_max_attempts(args.max_attempts);
+  *request.mutable_backend() = backend_choice(args);
   v1::Run run;
   if (auto status = client->submit_run(request, &run); !status.ok()) return report_failure("submit", status, true);
   if (args.remote.json) std::cout << to_json(run) << "\n";
   else std::cout << run.id() << "\n";
   std::cerr << "run " << run.id() << " queued (case " << run.case_id() << " revision " << run.case_revision() << ", "
-            << run.model() << ")\n";
+            << run.model() << ", " << backend_text(run.backend()) << ")\n";
+  if (!run.waiting_for().empty()) std::cerr << "waiting for " << run.waiting_for() << "\n";
   if (args.watch) follow_run(*client, run.id(), {0, args.plain});
 }
 

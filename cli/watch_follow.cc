@@ -11,6 +11,7 @@
 
 #include "cli/command_registry.h"
 #include "cli/remote_common.h"
+#include "cli/run_request_options.h"
 #include "cli/watch_view.h"
 #include "client/grpc_channel.h"
 
@@ -63,7 +64,9 @@ void follow_run(client::SeapropClient& client, std::int64_t run_id, const Follow
   handler.on_header = [&](const v1::Run& run) {
     if (!have_header) {
       view.set_run(run.id(), "case " + std::to_string(run.case_id()) + " r" + std::to_string(run.case_revision()),
-                   run.model());
+                   run.model() + (run.backend().name().empty() || run.backend().name() == "builtin"
+                                      ? ""
+                                      : " on " + backend_text(run.backend())));
       view.set_duration(run_duration_s(client, run));
       std::vector<std::string> names, units;
       for (const auto& channel : run.channels()) {

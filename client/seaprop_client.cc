@@ -97,6 +97,10 @@ grpc::Status SeapropClient::get_summary(std::int64_t run_id, v1::GetSummaryRespo
   return call(SEAPROP_BIND(runs_, GetSummary), request, out, true);
 }
 
+grpc::Status SeapropClient::get_log(const v1::GetLogRequest& request, v1::GetLogResponse* out) {
+  return call(SEAPROP_BIND(runs_, GetLog), request, out, true);
+}
+
 grpc::Status SeapropClient::compare_runs(const v1::CompareRunsRequest& request, v1::CompareRunsResponse* out) {
   return call(SEAPROP_BIND(runs_, CompareRuns), request, out, true);
 }

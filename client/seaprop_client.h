@@ -63,6 +63,7 @@ class SeapropClient {
   grpc::Status list_runs(const v1::ListRunsRequest& request, v1::ListRunsResponse* out);
   grpc::Status cancel_run(std::int64_t run_id, v1::Run* out);
   grpc::Status get_summary(std::int64_t run_id, v1::GetSummaryResponse* out);
+  grpc::Status get_log(const v1::GetLogRequest& request, v1::GetLogResponse* out);
   grpc::Status compare_runs(const v1::CompareRunsRequest& request, v1::CompareRunsResponse* out);
   grpc::Status get_study(std::int64_t study_id, v1::GetStudyResponse* out);
 

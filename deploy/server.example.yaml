@@ -35,3 +35,5 @@ limits:                      # exceeding one gives RESOURCE_EXHAUSTED naming lim
   table_metrics: 500         # columns of a study / compare table
   overrides: 64              # per run
   labels: 32                 # per run
+  log_bytes: 1048576         # kept of each attempt's solver log (its last bytes; seaprop logs)
+  log_chunk_bytes: 262144    # per AppendLog from a worker

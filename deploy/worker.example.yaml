@@ -10,6 +10,7 @@ tls: false                          # true when the server has tls.cert/tls.key
 name: ""                            # worker id on runs; default hostname-pid
 concurrency: 2                      # runs at the same time (one engine thread each)
 models: []                          # empty = every model a backend runs (ad, blade)
+backends: []                        # builtin, openfoam; empty = builtin, and openfoam when OpenFOAM is found
 
 batch_samples: 1000                 # send a batch at this many samples ...
 batch_max_ms: 200                   # ... or when its oldest sample is this old
@@ -27,3 +28,19 @@ log_level: info
 # Hull STLs fetched from the server, kept by sha256 (checked on every use);
 # default $TMPDIR/seaprop-worker-artifacts.
 artifact_cache_dir: /var/cache/seaprop-worker
+
+# The openfoam backend (README "Running CFD jobs"): runs submitted with
+# --backend openfoam go only to workers that offer it with enough ranks.
+openfoam_dir: ""                    # WM_PROJECT_DIR; "" = the environment's, else /usr/share/openfoam
+openfoam_max_ranks: 1               # MPI ranks one run may use (mpirun -np); the queue holds bigger runs back
+openfoam_mpirun_args: []            # after `mpirun -np N`, e.g. [--hostfile, /etc/seaprop/hosts]
+openfoam_scratch_dir: /var/lib/seaprop-worker/cases  # each attempt's case: run-<id>-attempt-<n>
+openfoam_keep_cases: false          # keep finished case directories (else removed at the attempt's end)
+openfoam_plugin: ""                 # the actuatorDiskPropeller .so; "" = the built or installed one
+# A run's restart state (its latest written time, compressed) is a checkpoint
+# on the server up to this size (keep it below the server's
+# limits.checkpoint_bytes); larger ones go to openfoam_checkpoint_dir, which
+# every worker must read (NFS, ...). With neither, a run taken over by another
+# worker starts again from step 0.
+openfoam_checkpoint_max_bytes: 15728640
+openfoam_checkpoint_dir: ""

@@ -85,7 +85,8 @@ seaprop_engine_module(simulation
 # The openfoam backend: the CFD case of a CaseSpec, running it, its summary
 # (docs/openfoam_backend.md). Needs no OpenFOAM to build or to unit-test.
 seaprop_engine_module(openfoam
-  SOURCES disk_output.cc openfoam_case_plan.cc openfoam_dictionaries.cc openfoam_runner.cc openfoam_summary.cc
+  SOURCES disk_output.cc openfoam_case_plan.cc openfoam_case_state.cc openfoam_dictionaries.cc openfoam_runner.cc
+          openfoam_summary.cc
           below_waves_dictionaries.cc below_waves_plan.cc below_waves_summary.cc wave_tank_dictionaries.cc
           wave_tank_plan.cc wave_tank_summary.cc
   DEPENDS analysis common propeller simulation summary waves

@@ -21,6 +21,7 @@ add_library(seaprop_server_lib STATIC
   fanout/sample_fanout.cc
   queue/job_queue.cc
   queue/lease_reaper.cc
+  queue/worker_roster.cc
   series/min_max_decimator.cc
   series/series_query.cc
   service/case_service_impl.cc
@@ -33,12 +34,13 @@ add_library(seaprop_server_lib STATIC
   service/worker_service_impl.cc
   storage/case_store.cc
   storage/database.cc
+  storage/log_store.cc
   storage/migrations.cc
   storage/run_store.cc
   storage/sample_store.cc
   ${embedded_migrations})
 target_link_libraries(seaprop_server_lib PUBLIC
-  seaprop_engine seaprop_api_proto SQLite::SQLite3 OpenSSL::Crypto spdlog::spdlog
+  seaprop_engine seaprop_openfoam seaprop_api_proto SQLite::SQLite3 OpenSSL::Crypto spdlog::spdlog
   nlohmann_json::nlohmann_json gRPC::grpc++ gRPC::grpc++_reflection yaml-cpp CLI11::CLI11)
 
 add_executable(seaprop-server main.cc)

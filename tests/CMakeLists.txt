@@ -86,6 +86,15 @@ add_test(NAME openfoam_plugin_symbols
 add_test(NAME openfoam_backend_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/backend_errors_test.sh $<TARGET_FILE:seaprop>
           ${SEAPROP_OPENFOAM_PLUGIN_FILE} ${CMAKE_BINARY_DIR}/openfoam_backend_runs/errors)
+# The openfoam backend through the service: server, worker and CLI as
+# processes (~2 min; tests/openfoam/service_backend_test.sh).
+if(SEAPROP_BUILD_SERVICE)
+  add_test(NAME openfoam_service_backend
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/openfoam/service_backend_test.sh ${CMAKE_BINARY_DIR}
+            ${SEAPROP_OPENFOAM_PLUGIN_FILE} ${CMAKE_BINARY_DIR}/openfoam_backend_runs/service)
+  set_tests_properties(openfoam_service_backend PROPERTIES
+    LABELS openfoam SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL ON)
+endif()
 set_tests_properties(openfoam_open_water_backend openfoam_wave_tank_backend openfoam_below_waves_backend
                      openfoam_plugin_symbols openfoam_backend_errors PROPERTIES
   LABELS openfoam SKIP_RETURN_CODE 77 TIMEOUT 1500 RUN_SERIAL ON)

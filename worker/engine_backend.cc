@@ -32,21 +32,41 @@ bool EngineBackendRegistry::add(Entry entry) {
   return true;
 }
 
-Result<std::unique_ptr<EngineBackend>> EngineBackendRegistry::create_for_model(const std::string& model,
-                                                                               const v1::CaseSpec& spec) {
-  Factory factory;
+void EngineBackendRegistry::set(Entry entry) {
+  std::lock_guard lock(registry().mutex);
+  for (auto& existing : registry().entries)
+    if (existing.name == entry.name) {
+      existing = std::move(entry);
+      return;
+    }
+  registry().entries.push_back(std::move(entry));
+}
+
+Result<std::unique_ptr<EngineBackend>> EngineBackendRegistry::create(const BackendJob& job) {
+  Factory factory, stand_in;
+  std::string known;
   {
     std::lock_guard lock(registry().mutex);
     for (const auto& entry : registry().entries) {
-      if (std::find(entry.models.begin(), entry.models.end(), model) != entry.models.end()) {
-        factory = entry.factory;
-        break;
-      }
+      known += (known.empty() ? "" : "; ") + entry.name + " (" + join(entry.models) + ")";
+      if (std::find(entry.models.begin(), entry.models.end(), job.model) == entry.models.end()) continue;
+      if (entry.name == job.backend && !factory) factory = entry.factory;
+      if (!stand_in) stand_in = entry.factory;
     }
   }
+  if (!factory && job.backend == "builtin") factory = stand_in;
   if (!factory)
-    return Status::not_found("model: no engine backend runs \"" + model + "\" (known: " + join(models()) + ")");
-  return factory(model, spec);
+    return Status::not_found("backend: this worker has no backend \"" + job.backend + "\" running model \"" +
+                             job.model + "\" (it has: " + known + ")");
+  return factory(job);
+}
+
+Result<std::unique_ptr<EngineBackend>> EngineBackendRegistry::create_for_model(const std::string& model,
+                                                                               const v1::CaseSpec& spec) {
+  BackendJob job;
+  job.model = model;
+  job.spec = spec;
+  return create(job);
 }
 
 std::vector<std::string> EngineBackendRegistry::models() {

@@ -99,9 +99,11 @@ void EnginePump::maybe_checkpoint(bool force) {
   const bool by_time = now - last_checkpoint_ >= std::chrono::duration<double>(config_.checkpoint_interval_s);
   const bool by_samples = config_.checkpoint_samples > 0 && step - last_checkpoint_step_ >= config_.checkpoint_samples;
   if (!(force || by_time || by_samples) || step == last_checkpoint_step_) return;
-  PendingCheckpoint checkpoint{step, backend_.checkpoint()};
+  std::string blob = backend_.checkpoint();
   last_checkpoint_ = now;
   last_checkpoint_step_ = step;
+  if (blob.empty()) return;  // the backend has none (or none newer) to give now
+  PendingCheckpoint checkpoint{backend_.checkpoint_step(), std::move(blob)};
   std::lock_guard lock(state_.mutex);
   state_.checkpoint = std::move(checkpoint);
   state_.cv.notify_all();
@@ -139,12 +141,22 @@ void EnginePump::run() {
     }
     throttle(backend_.next_output_step() - first_step);
   }
-  close_batch(builder);
   StopReason stop;
   {
     std::lock_guard lock(state_.mutex);
     stop = state_.stop;
   }
+  // An external solver writes its state and ends before the attempt is
+  // reported; the rows it produced meanwhile are sent too (samples kept on
+  // cancel; a shutdown checkpoint may need them).
+  if (stop != StopReason::kNone && error.is_ok() && !backend_.finished() && backend_.stop() &&
+      stop != StopReason::kLeaseLost) {
+    for (int rows = -1; rows != builder.rows() && builder.rows() < config_.batch_samples;) {
+      rows = builder.rows();
+      if (!backend_.advance(static_cast<std::size_t>(config_.batch_samples - rows), builder).is_ok()) break;
+    }
+  }
+  close_batch(builder);
   if (stop == StopReason::kShutdown) maybe_checkpoint(true);
   std::lock_guard lock(state_.mutex);
   if (!error.is_ok()) state_.request_stop(StopReason::kEngineError, error);

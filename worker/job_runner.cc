@@ -18,6 +18,12 @@ namespace {
 constexpr auto kShutdownGrace = std::chrono::seconds(10);
 // How long final calls (complete, fail) are retried while the server is down.
 constexpr auto kFinalCallWindow = std::chrono::seconds(120);
+// The solver log: shipped about once a second in chunks of this size (below
+// the server's limits.log_chunk_bytes), and at most this many chunks more
+// when the attempt ends.
+constexpr auto kLogInterval = std::chrono::seconds(1);
+constexpr std::size_t kLogChunkBytes = 64 << 10;
+constexpr int kFinalLogChunks = 16;
 }  // namespace
 
 JobRunner::JobRunner(const WorkerConfig& config, const std::string& token, v1::WorkerService::Stub& stub,
@@ -68,6 +74,40 @@ void JobRunner::heartbeat_loop(JobState& state, const v1::Lease& lease, const st
   }
 }
 
+bool JobRunner::ship_log(const v1::Lease& lease, const EngineBackend& engine, std::int64_t* offset) {
+  v1::AppendLogRequest request;
+  request.set_text(engine.log_since(*offset, kLogChunkBytes));
+  if (request.text().empty()) return false;
+  request.set_run_id(lease.run_id());
+  request.set_lease_id(lease.lease_id());
+  request.set_offset(*offset);
+  grpc::ClientContext context;
+  client::prepare_context(context, token_, 10000);
+  v1::AppendLogResponse response;
+  const grpc::Status status = stub_.AppendLog(&context, request, &response);
+  if (!status.ok()) {
+    spdlog::warn("event=append_log_failed run={} offset={} error=\"{}\"", lease.run_id(), *offset, client::describe(status));
+    return false;
+  }
+  *offset = response.total_bytes();
+  return true;
+}
+
+void JobRunner::log_loop(JobState& state, const v1::Lease& lease, const EngineBackend& engine,
+                         const std::atomic<bool>& done) {
+  std::int64_t offset = 0;
+  {
+    std::unique_lock lock(state.mutex);
+    while (!done) {
+      state.cv.wait_for(lock, kLogInterval, [&] { return done.load(); });
+      lock.unlock();
+      while (ship_log(lease, engine, &offset)) {}
+      lock.lock();
+    }
+  }
+  for (int chunk = 0; chunk < kFinalLogChunks && ship_log(lease, engine, &offset); ++chunk) {}
+}
+
 void JobRunner::fail(const v1::Lease& lease, const std::string& reason, bool retryable) {
   v1::FailJobRequest request;
   request.set_run_id(lease.run_id());
@@ -109,7 +149,15 @@ Result<std::unique_ptr<EngineBackend>> JobRunner::create_backend(const v1::Acqui
                        return Result<std::string>(Status::not_found("GetArtifact: " + client::describe(status)));
                      return Result<std::string>(std::move(*artifact.mutable_content()));
                    }));
-  ASSIGN_OR_RETURN(std::unique_ptr<EngineBackend> backend, EngineBackendRegistry::create_for_model(model, spec));
+  BackendJob backend_job;
+  backend_job.backend = job.backend().name().empty() ? "builtin" : job.backend().name();
+  backend_job.model = model;
+  backend_job.spec = spec;
+  backend_job.mesh = job.backend().mesh();
+  backend_job.ranks = std::max(1, job.backend().ranks());
+  backend_job.run_id = lease.run_id();
+  backend_job.attempt = lease.attempt();
+  ASSIGN_OR_RETURN(std::unique_ptr<EngineBackend> backend, EngineBackendRegistry::create(backend_job));
   if (!job.has_checkpoint()) return backend;
   const Status restored = backend->restore(job.checkpoint().blob());
   if (restored.is_ok() && backend->next_output_step() == job.checkpoint().step()) {
@@ -121,7 +169,8 @@ Result<std::unique_ptr<EngineBackend>> JobRunner::create_backend(const v1::Acqui
   // (JobQueue::restart_if_other_physics), so what it still stores is this
   // physics version's and the recomputed steps arrive as duplicates of it.
   spdlog::warn("event=checkpoint_rejected run={} error=\"{}\"", lease.run_id(), restored.message());
-  return EngineBackendRegistry::create_for_model(model, spec);
+  backend.reset();  // before its successor: both may use the same scratch directory
+  return EngineBackendRegistry::create(backend_job);
 }
 
 JobOutcome JobRunner::run(const v1::AcquireJobResponse& job) {
@@ -145,6 +194,7 @@ JobOutcome JobRunner::run(const v1::AcquireJobResponse& job) {
   state.durable_steps = job.stored_steps();
   std::atomic<bool> done{false};
   std::thread heartbeat([&] { heartbeat_loop(state, lease, done); });
+  std::thread log_shipper([&] { log_loop(state, lease, engine, done); });
   EnginePump pump(config_, engine, state, lease.run_id(), lease.lease_id(), lease.attempt());
   SampleUploader uploader(config_, token_, stub_, state, lease.run_id(), lease.lease_id(), channels);
   pump.start();
@@ -168,6 +218,7 @@ JobOutcome JobRunner::run(const v1::AcquireJobResponse& job) {
     state.cv.notify_all();
   }
   heartbeat.join();
+  log_shipper.join();
   watch_shutdown.join();
   return end_attempt(state, lease, engine);
 }

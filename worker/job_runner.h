@@ -3,7 +3,8 @@
 // It creates the run's engine backend by model name, restores the lease's
 // checkpoint when there is one, and runs three threads until the job ends:
 // the EnginePump (engine → batches), the SampleUploader (batches → server,
-// durable acks) and a heartbeat (renews the lease, learns of cancellation).
+// durable acks) and a heartbeat (renews the lease, learns of cancellation),
+// and a fourth that ships the solver's log (openfoam runs).
 // Endings:
 //   finished        → CompleteJob(summary, final_steps) → SUCCEEDED
 //   cancelled       → FailJob(not retryable); the server ends it CANCELLED
@@ -43,6 +44,11 @@ class JobRunner {
   // Reports how the attempt ended (complete or fail) and logs it.
   JobOutcome end_attempt(JobState& state, const v1::Lease& lease, EngineBackend& engine);
   void heartbeat_loop(JobState& state, const v1::Lease& lease, const std::atomic<bool>& done);
+  // Ships the engine's solver log (AppendLog) about once a second until
+  // `done`, then what is left (bounded).
+  void log_loop(JobState& state, const v1::Lease& lease, const EngineBackend& engine, const std::atomic<bool>& done);
+  // One AppendLog of what the log gained since *offset; false when nothing was new or it failed.
+  bool ship_log(const v1::Lease& lease, const EngineBackend& engine, std::int64_t* offset);
   void finish(JobState& state, const v1::Lease& lease, const std::string& summary_json, std::int64_t final_steps);
   void fail(const v1::Lease& lease, const std::string& reason, bool retryable);
   template <typename Call>

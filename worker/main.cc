@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "engine/common/version.h"
+#include "worker/engine_backend.h"
 #include "worker/worker.h"
 
 namespace {
@@ -45,6 +46,18 @@ void add_flags(CLI::App& app, seaprop::worker::WorkerConfig& c) {
   app.add_option("--max-samples-per-s", c.max_samples_per_s, "throttle the engine (demos, tests); 0 = off");
   app.add_option("--log-level", c.log_level, "trace|debug|info|warn|error");
   app.add_option("--artifact-cache-dir", c.artifact_cache_dir, "fetched hull STLs, by sha256 (default $TMPDIR/seaprop-worker-artifacts)");
+  app.add_option("--backends", c.backends, "backends to offer: builtin,openfoam (default: builtin, and openfoam when found)")
+      ->delimiter(',');
+  app.add_option("--openfoam-dir", c.openfoam_dir, "WM_PROJECT_DIR for the solvers (default: the environment's, else /usr/share/openfoam)");
+  app.add_option("--openfoam-max-ranks", c.openfoam_max_ranks, "MPI ranks one openfoam run may use (1..1024)");
+  app.add_option("--openfoam-mpirun-args", c.openfoam_mpirun_args, "arguments after mpirun -np N (comma-separated)")
+      ->delimiter(',');
+  app.add_option("--openfoam-scratch-dir", c.openfoam_scratch_dir, "case directories (default $TMPDIR/seaprop-worker-cases)");
+  app.add_flag("--openfoam-keep-cases", c.openfoam_keep_cases, "keep each attempt's case directory");
+  app.add_option("--openfoam-plugin", c.openfoam_plugin, "the actuatorDiskPropeller .so (default: the built or installed one)");
+  app.add_option("--openfoam-checkpoint-max-bytes", c.openfoam_checkpoint_max_bytes,
+                 "restart states up to this size go to the server (keep below its limits.checkpoint_bytes)");
+  app.add_option("--openfoam-checkpoint-dir", c.openfoam_checkpoint_dir, "larger ones go to this directory, shared by the workers");
   app.add_option("--run-model-as", c.run_model_as,
                  "served=runs_as, e.g. ad=synthetic: benchmarks/tests of the service only")->delimiter(',');
 }
@@ -90,7 +103,12 @@ int main(int argc, char** argv) {
   }
   spdlog::set_level(spdlog::level::from_str(config.log_level));
 
-  seaprop::worker::Worker worker(config);
+  auto offers = seaprop::worker::configure_backends(config);
+  if (!offers.is_ok()) {
+    std::cerr << "seaprop-worker: " << offers.status().message() << "\n";
+    return 2;
+  }
+  seaprop::worker::Worker worker(config, std::move(*offers));
   g_shutdown = &worker.shutdown_flag();
   std::signal(SIGTERM, on_signal);
   std::signal(SIGINT, on_signal);

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <thread>
 
 #include "client/backoff.h"
@@ -12,9 +13,11 @@
 
 namespace seaprop::worker {
 
-Worker::Worker(WorkerConfig config) : config_(std::move(config)) {
-  register_builtin_backends();
-  models_ = config_.models.empty() ? EngineBackendRegistry::models() : config_.models;
+Worker::Worker(WorkerConfig config, std::vector<v1::BackendOffer> offers)
+    : config_(std::move(config)), offers_(std::move(offers)) {
+  for (const auto& offer : offers_)
+    for (const auto& model : offer.models())
+      if (std::find(models_.begin(), models_.end(), model) == models_.end()) models_.push_back(model);
   client::ClientConfig channel_config;
   channel_config.server = config_.server;
   channel_config.tls = config_.tls;
@@ -35,6 +38,7 @@ bool Worker::acquire(v1::AcquireJobResponse* job) {
   v1::AcquireJobRequest request;
   request.set_worker_id(config_.name);
   for (const auto& model : models_) request.add_models(model);
+  for (const auto& offer : offers_) *request.add_backends() = offer;
   request.set_engine_version(advertised_engine_version(config_));
   request.set_physics_version(kPhysicsVersion);
   request.set_concurrency(config_.concurrency);
@@ -76,18 +80,22 @@ void Worker::slot_loop(int slot) {
   while (!shutdown_) {
     v1::AcquireJobResponse job;
     if (!acquire(&job)) break;
-    spdlog::info("event=leased worker={} slot={} run={} attempt={} model={} checkpoint_step={}", config_.name, slot,
-                 job.lease().run_id(), job.lease().attempt(), job.model(),
+    spdlog::info("event=leased worker={} slot={} run={} attempt={} backend={} model={} checkpoint_step={}",
+                 config_.name, slot, job.lease().run_id(), job.lease().attempt(), job.backend().name(), job.model(),
                  job.has_checkpoint() ? job.checkpoint().step() : 0);
     runner.run(job);
   }
 }
 
 int Worker::run() {
-  std::string models;
-  for (const auto& m : models_) models += (models.empty() ? "" : ",") + m;
-  spdlog::info("event=start worker={} server={} concurrency={} models={} engine_version={}", config_.name,
-               config_.server, config_.concurrency, models, advertised_engine_version(config_));
+  std::string backends;
+  for (const auto& offer : offers_) {
+    std::string models;
+    for (const auto& m : offer.models()) models += (models.empty() ? "" : ",") + m;
+    backends += (backends.empty() ? "" : " ") + offer.name() + ":" + models + ":" + std::to_string(offer.max_ranks());
+  }
+  spdlog::info("event=start worker={} server={} concurrency={} backends={} engine_version={}", config_.name,
+               config_.server, config_.concurrency, backends, advertised_engine_version(config_));
   std::vector<std::thread> slots;
   for (int i = 0; i < config_.concurrency; ++i) slots.emplace_back([this, i] { slot_loop(i); });
   for (auto& slot : slots) slot.join();

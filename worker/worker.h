@@ -1,7 +1,8 @@
 // Worker: the seaprop-worker daemon's main loop.
 //
-// `concurrency` slots each long-poll AcquireJob (advertising the models of
-// the registered backends, the engine version and the concurrency), run the
+// `concurrency` slots each long-poll AcquireJob (advertising the backends it
+// offers with their models and ranks, the engine version and the
+// concurrency; configure_backends() in worker/engine_backend.h), run the
 // leased job with a JobRunner and poll again. While the server is down the
 // slots back off exponentially (backoff_initial_ms doubling up to
 // backoff_max_ms). request_shutdown() (SIGTERM) stops acquiring, lets the
@@ -24,7 +25,8 @@ namespace seaprop::worker {
 
 class Worker {
  public:
-  explicit Worker(WorkerConfig config);
+  // `offers`: configure_backends(config).
+  Worker(WorkerConfig config, std::vector<v1::BackendOffer> offers);
 
   // Runs the slots until request_shutdown(); returns the process exit code.
   int run();
@@ -40,7 +42,8 @@ class Worker {
   bool acquire(v1::AcquireJobResponse* job);
 
   WorkerConfig config_;
-  std::vector<std::string> models_;
+  std::vector<v1::BackendOffer> offers_;
+  std::vector<std::string> models_;  // every offered model (the request's models, for older servers)
   std::unique_ptr<v1::WorkerService::Stub> stub_;
   std::unique_ptr<v1::CaseService::Stub> cases_;  // artifacts
   std::atomic<bool> shutdown_{false};

@@ -42,6 +42,15 @@ const std::map<std::string, Setter>& setters() {
       {"log_level", set(&WorkerConfig::log_level)},
       {"artifact_cache_dir", set(&WorkerConfig::artifact_cache_dir)},
       {"run_model_as", set(&WorkerConfig::run_model_as)},
+      {"backends", set(&WorkerConfig::backends)},
+      {"openfoam_dir", set(&WorkerConfig::openfoam_dir)},
+      {"openfoam_max_ranks", set(&WorkerConfig::openfoam_max_ranks)},
+      {"openfoam_mpirun_args", set(&WorkerConfig::openfoam_mpirun_args)},
+      {"openfoam_scratch_dir", set(&WorkerConfig::openfoam_scratch_dir)},
+      {"openfoam_keep_cases", set(&WorkerConfig::openfoam_keep_cases)},
+      {"openfoam_plugin", set(&WorkerConfig::openfoam_plugin)},
+      {"openfoam_checkpoint_max_bytes", set(&WorkerConfig::openfoam_checkpoint_max_bytes)},
+      {"openfoam_checkpoint_dir", set(&WorkerConfig::openfoam_checkpoint_dir)},
   };
   return table;
 }
@@ -104,6 +113,13 @@ Status validate_worker_config(const WorkerConfig& c) {
                              [](const std::string& p) { return p.find('=') != std::string::npos; }),
                  "run_model_as", "(see config)", "entries must be served=runs_as"),
            check(c.max_samples_per_s >= 0, "max_samples_per_s", std::to_string(c.max_samples_per_s), "must be >= 0"),
+           check(std::all_of(c.backends.begin(), c.backends.end(),
+                             [](const std::string& b) { return b == "builtin" || b == "openfoam"; }),
+                 "backends", "(see config)", "entries must be builtin or openfoam"),
+           check(c.openfoam_max_ranks >= 1 && c.openfoam_max_ranks <= 1024, "openfoam_max_ranks",
+                 std::to_string(c.openfoam_max_ranks), "must be 1..1024"),
+           check(c.openfoam_checkpoint_max_bytes >= 0, "openfoam_checkpoint_max_bytes",
+                 std::to_string(c.openfoam_checkpoint_max_bytes), "must be >= 0 (0: never sent to the server)"),
        })
     if (!s.is_ok()) return s;
   return Status::ok();

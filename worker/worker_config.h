@@ -37,6 +37,19 @@ struct WorkerConfig {
   // Where fetched artifacts (hull STL) are kept, by sha256; default
   // $TMPDIR/seaprop-worker-artifacts (or /tmp/...).
   std::string artifact_cache_dir;
+
+  // Backends offered to the queue: "builtin", "openfoam". Empty: builtin,
+  // plus openfoam when OpenFOAM and the plugin are found (said at start-up).
+  std::vector<std::string> backends;
+  // The openfoam backend (README "Running CFD jobs"):
+  std::string openfoam_dir;               // WM_PROJECT_DIR for the solvers; "" = the environment's, else /usr/share/openfoam
+  int openfoam_max_ranks = 1;             // MPI ranks one run may use (1..1024)
+  std::vector<std::string> openfoam_mpirun_args;  // after `mpirun -np N`, e.g. --hostfile, --bind-to
+  std::string openfoam_scratch_dir;       // case directories; default $TMPDIR/seaprop-worker-cases (or /tmp/...)
+  bool openfoam_keep_cases = false;       // keep each attempt's case directory (else removed at its end)
+  std::string openfoam_plugin;            // the actuatorDiskPropeller .so; "" = the built or installed one
+  long openfoam_checkpoint_max_bytes = 15 << 20;  // a run's restart state sent to the server up to this size
+  std::string openfoam_checkpoint_dir;    // larger ones go to this directory, shared by the workers ("" = none)
 };
 
 // Reads `path` (YAML, keys as the struct's fields); unknown keys and wrong

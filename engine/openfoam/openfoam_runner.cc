@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <deque>
 #include <fstream>
@@ -120,9 +121,14 @@ double last_max_courant(const std::string& text) {
 }
 
 bool mentions_floating_point_exception(const std::string& text) {
-  // Not "sigFpe" alone: every solver's banner says "sigFpe : Enabling floating point exception trapping".
-  return text.find("Floating point exception") != std::string::npos ||
-         text.find("sigFpe::sigHandler") != std::string::npos;
+  // Not "sigFpe" alone, nor every "Floating point exception": the banners say
+  // "sigFpe : Enabling floating point exception trapping" (parallel) and
+  // "trapFpe: Floating point exception trapping enabled" (serial).
+  if (text.find("sigFpe::sigHandler") != std::string::npos) return true;
+  const std::string phrase = "Floating point exception";
+  for (std::size_t at = text.find(phrase); at != std::string::npos; at = text.find(phrase, at + 1))
+    if (text.compare(at + phrase.size(), 9, " trapping") != 0) return true;
+  return false;
 }
 
 // controlDict's stopAt set to writeNow: the solver, re-reading it at run
@@ -181,11 +187,12 @@ Status run_tool(const std::vector<std::string>& argv, const std::filesystem::pat
                           (directory / log_name).string() + " ends:\n" + last_lines(directory / log_name, kFailureLogLines));
 }
 
-std::vector<std::string> solver_command(const OpenFoamCasePlan& plan) {
+std::vector<std::string> solver_command(const OpenFoamCasePlan& plan, const std::vector<std::string>& mpirun_arguments) {
   const std::string solver = find_program(openfoam_solver(plan));
   if (plan.ranks == 1) return {solver};
   std::vector<std::string> argv = {find_program("mpirun"), "-np", std::to_string(plan.ranks)};
   if (::geteuid() == 0) argv.push_back("--allow-run-as-root");
+  argv.insert(argv.end(), mpirun_arguments.begin(), mpirun_arguments.end());
   argv.insert(argv.end(), {solver, "-parallel"});
   return argv;
 }
@@ -202,16 +209,16 @@ std::string default_openfoam_plugin_path() {
   return kInstalledPluginPath;
 }
 
-Status check_openfoam_installation(const OpenFoamCasePlan& plan) {
+namespace {
+
+// Unavailable naming what is missing: `programs` (and decomposePar and
+// mpirun when ranks > 1) on PATH, the plugin file.
+Status check_programs_and_plugin(std::vector<std::string> programs, int ranks, const std::string& plugin_path) {
+  if (ranks > 1) programs.insert(programs.end(), {"decomposePar", "mpirun"});
   std::vector<std::string> missing;
-  std::vector<std::string> programs = preparation_tools(plan);
-  programs.push_back(openfoam_solver(plan));
   for (const auto& program : programs)
-    if (find_program(program).empty()) missing.push_back(program);
-  if (plan.ranks > 1) {
-    if (find_program("decomposePar").empty()) missing.push_back("decomposePar");
-    if (find_program("mpirun").empty()) missing.push_back("mpirun (openmpi-bin)");
-  }
+    if (find_program(program).empty() && std::find(missing.begin(), missing.end(), program) == missing.end())
+      missing.push_back(program == "mpirun" ? "mpirun (openmpi-bin)" : program);
   if (!missing.empty()) {
     std::string list;
     for (const auto& m : missing) list += (list.empty() ? "" : ", ") + m;
@@ -220,12 +227,24 @@ Status check_openfoam_installation(const OpenFoamCasePlan& plan) {
                                "openfoam and libopenfoam)");
   }
   std::error_code ec;
-  if (plan.plugin_path.empty() || !std::filesystem::is_regular_file(plan.plugin_path, ec))
+  if (plugin_path.empty() || !std::filesystem::is_regular_file(plugin_path, ec))
     return Status::unavailable("the actuatorDiskPropeller plugin is not built: " +
-                               (plan.plugin_path.empty() ? std::string("no path") : plan.plugin_path) +
+                               (plugin_path.empty() ? std::string("no path") : plugin_path) +
                                " does not exist (build it with scripts/test.sh or cmake -S openfoam; or set "
                                "SEAPROP_OPENFOAM_PLUGIN to its .so)");
   return Status::ok();
+}
+
+}  // namespace
+
+Status check_openfoam_installation(const OpenFoamCasePlan& plan) {
+  std::vector<std::string> programs = preparation_tools(plan);
+  programs.push_back(openfoam_solver(plan));
+  return check_programs_and_plugin(programs, plan.ranks, plan.plugin_path);
+}
+
+Status check_openfoam_backend(int max_ranks, const std::string& plugin_path) {
+  return check_programs_and_plugin({"blockMesh", "setFields", "pimpleFoam", "interFoam"}, max_ranks, plugin_path);
 }
 
 OpenFoamRunner::OpenFoamRunner(std::filesystem::path case_directory, const OpenFoamCasePlan& plan)
@@ -285,6 +304,7 @@ Result<OpenFoamRunResult> OpenFoamRunner::run(const std::function<void(const Ope
     result.failure = status.message();
     return result;
   };
+  if (restart_time_s_) return run_solver(on_progress, stop_requested);  // meshed and decomposed already
   for (const auto& tool : preparation_tools(plan_)) {
     on_progress({tool, 0, plan_.end_time_s});
     if (Status s = run_tool({find_program(tool)}, directory_, "log." + tool, stop_requested); !s.is_ok())
@@ -297,6 +317,21 @@ Result<OpenFoamRunResult> OpenFoamRunner::run(const std::function<void(const Ope
       return stopped_or(s);
   }
   return run_solver(on_progress, stop_requested);
+}
+
+bool OpenFoamRunner::written_by_this_solver(const std::filesystem::path& file) const {
+  if (!restart_time_s_) return true;
+  // A restarted solver's file is postProcessing/<object>/<restart time>/...
+  const double start = std::strtod(file.parent_path().filename().c_str(), nullptr);
+  return start >= *restart_time_s_ - 1e-9 * std::max(1.0, std::abs(*restart_time_s_));
+}
+
+void OpenFoamRunner::update_progress(OpenFoamProgress& progress, const Series& series, double wall_s) const {
+  progress.steps = static_cast<std::int64_t>(series.rows());
+  progress.time_s = series.rows() > 0 ? series.times_s.back() : 0.0;
+  progress.seconds_per_step = progress.steps > 0 ? wall_s / progress.steps : 0.0;
+  // By solver time: interFoam's adjustable step makes a step count a poor guide.
+  progress.eta_s = progress.time_s > 0 ? std::max(0.0, plan_.end_time_s - progress.time_s) * wall_s / progress.time_s : 0.0;
 }
 
 Status OpenFoamRunner::read_wave_gauges(const std::vector<double>& gauge_x_m, Series& gauges) const {
@@ -314,7 +349,7 @@ Result<OpenFoamRunResult> OpenFoamRunner::run_solver(const std::function<void(co
                                                      const std::function<bool()>& stop_requested) {
   const std::string solver = openfoam_solver(plan_);
   const auto log = directory_ / ("log." + solver);
-  ASSIGN_OR_RETURN(Child child, spawn(solver_command(plan_), directory_, log));
+  ASSIGN_OR_RETURN(Child child, spawn(solver_command(plan_, mpirun_arguments_), directory_, log));
   const std::unique_ptr<PluginOutputReader> reader = plugin_output_reader(plan_);
   FileTail log_tail(log);
   std::optional<FileTail> plugin_tail;  // the plugin's file appears with the first solved step
@@ -324,11 +359,18 @@ Result<OpenFoamRunResult> OpenFoamRunner::run_solver(const std::function<void(co
   bool stop_sent = false, reaped = false, fpe = false;
   int wait_status = 0;
   std::string failure;
+  std::size_t rows_reported = 0;
   auto read_new_rows = [&] {
     if (!plugin_tail)
-      if (auto files = plugin_output_files(directory_, plan_); !files.empty()) plugin_tail.emplace(files.back());
+      if (auto files = plugin_output_files(directory_, plan_); !files.empty() && written_by_this_solver(files.back()))
+        plugin_tail.emplace(files.back());
     if (!plugin_tail) return Status::ok();
-    return reader->add_text(plugin_tail->read_new());
+    Status read = reader->add_text(plugin_tail->read_new());
+    if (on_rows_ && reader->series().rows() != rows_reported) {
+      rows_reported = reader->series().rows();
+      on_rows_(reader->series());
+    }
+    return read;
   };
   for (;;) {
     reaped = ::waitpid(child.pid, &wait_status, WNOHANG) == child.pid;
@@ -350,13 +392,7 @@ Result<OpenFoamRunResult> OpenFoamRunner::run_solver(const std::function<void(co
       stop_sent_at = Clock::now();
     }
     if (const auto now = Clock::now(); now - last_progress >= kProgressInterval) {
-      const Series& series = reader->series();
-      progress.steps = static_cast<std::int64_t>(series.rows());
-      progress.time_s = series.rows() > 0 ? series.times_s.back() : 0.0;
-      const double wall = std::chrono::duration<double>(now - started).count();
-      progress.seconds_per_step = progress.steps > 0 ? wall / progress.steps : 0.0;
-      // By solver time: interFoam's adjustable step makes a step count a poor guide.
-      progress.eta_s = progress.time_s > 0 ? std::max(0.0, plan_.end_time_s - progress.time_s) * wall / progress.time_s : 0.0;
+      update_progress(progress, reader->series(), std::chrono::duration<double>(now - started).count());
       on_progress(progress);
       last_progress = now;
     }
@@ -366,29 +402,32 @@ Result<OpenFoamRunResult> OpenFoamRunner::run_solver(const std::function<void(co
 
   OpenFoamRunResult result;
   result.series = reader->series();
+  if (on_rows_) on_rows_(result.series);
   if (plan_.domain == OpenFoamDomainKind::kPropellerBelowWaves) {
     if (Status s = read_wave_gauges(plan_.below_waves.gauge_x_m, result.wave_gauges); !s.is_ok() && failure.empty())
       failure = s.message();
   }
   result.solver_steps = static_cast<std::int64_t>(result.series.rows());
   result.solver_wall_s = std::chrono::duration<double>(Clock::now() - started).count();
-  const double reached = result.series.rows() > 0 ? result.series.times_s.back() : 0.0;
-  const bool exited_ok = reaped && WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 0;
   if (failure.empty() && stop_sent) {
     result.outcome = OpenFoamOutcome::kStopped;
     return result;
   }
-  if (failure.empty() && !exited_ok)
+  if (failure.empty() && !(reaped && WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 0))
     failure = solver + " " + exit_description(wait_status) + (fpe ? " (floating-point exception: the solution diverged)" : "");
-  if (failure.empty() && reached < plan_.end_time_s - 0.5 * plan_.time_step_s)
-    failure = solver + " ended at t = " + number_text(reached) + " s, before the end time " +
-              number_text(plan_.end_time_s) + " s";
-  if (!failure.empty()) {
-    result.outcome = OpenFoamOutcome::kFailed;
-    result.failure = failure + " at t = " + number_text(reached) + " s; " + log.string() + " ends:\n" +
-                     last_lines(log, kFailureLogLines);
-  }
+  set_failure(result, failure, log);
   return result;
+}
+
+void OpenFoamRunner::set_failure(OpenFoamRunResult& result, std::string failure, const std::filesystem::path& log) const {
+  const double reached = result.series.rows() > 0 ? result.series.times_s.back() : 0.0;
+  if (failure.empty() && reached < plan_.end_time_s - 0.5 * plan_.time_step_s)
+    failure = openfoam_solver(plan_) + std::string(" ended at t = ") + number_text(reached) +
+              " s, before the end time " + number_text(plan_.end_time_s) + " s";
+  if (failure.empty()) return;
+  result.outcome = OpenFoamOutcome::kFailed;
+  result.failure = failure + " at t = " + number_text(reached) + " s; " + log.string() + " ends:\n" +
+                   last_lines(log, kFailureLogLines);
 }
 
 }  // namespace seaprop

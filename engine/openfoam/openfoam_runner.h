@@ -19,10 +19,13 @@
 
 #include <filesystem>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "engine/common/status.h"
+#include "engine/openfoam/disk_output.h"
 #include "engine/openfoam/openfoam_case_plan.h"
 #include "engine/summary/series.h"
 
@@ -59,6 +62,10 @@ std::string default_openfoam_plugin_path();
 // Unavailable naming what is missing: the OpenFOAM programs the plan runs
 // (with how to install them), mpirun for ranks > 1, the plugin file.
 Status check_openfoam_installation(const OpenFoamCasePlan& plan);
+// The same for every domain the backend runs (a worker's start-up check):
+// blockMesh, setFields, pimpleFoam, interFoam, and for max_ranks > 1
+// decomposePar and mpirun; the plugin.
+Status check_openfoam_backend(int max_ranks, const std::string& plugin_path);
 
 class OpenFoamRunner {
  public:
@@ -69,13 +76,35 @@ class OpenFoamRunner {
   Result<OpenFoamRunResult> run(const std::function<void(const OpenFoamProgress&)>& on_progress,
                                 const std::function<bool()>& stop_requested);
 
+  // Called from run()'s thread with every row read so far each time the
+  // plugin's file gained rows (within one poll, 0.2 s, of their being
+  // written), and once more after the solver ended. The last row may still be
+  // replaced (a step written twice keeps its last row) until a later one
+  // exists or run() returned.
+  void set_row_listener(std::function<void(const Series&)> on_rows) { on_rows_ = std::move(on_rows); }
+  // The case holds a restart state at `time_s` (engine/openfoam/openfoam_case_state.h):
+  // run() skips the mesh tools and decomposePar, the solver starts there
+  // (startFrom latestTime), and only the plugin's file begun there is read
+  // into the series (the earlier files hold the rows before it).
+  void set_restart_time(double time_s) { restart_time_s_ = time_s; }
+  // Arguments put after `mpirun -np N` (hosts, bindings), from the worker's settings.
+  void set_mpirun_arguments(std::vector<std::string> arguments) { mpirun_arguments_ = std::move(arguments); }
+
  private:
   Result<OpenFoamRunResult> run_solver(const std::function<void(const OpenFoamProgress&)>& on_progress,
                                        const std::function<bool()>& stop_requested);
   Status read_wave_gauges(const std::vector<double>& gauge_x_m, Series& gauges) const;
+  // False for a plugin file an earlier solver began (before the restart time).
+  bool written_by_this_solver(const std::filesystem::path& file) const;
+  void update_progress(OpenFoamProgress& progress, const Series& series, double wall_s) const;
+  // kFailed with `failure` (or an end before the end time) and the log's last lines; else unchanged.
+  void set_failure(OpenFoamRunResult& result, std::string failure, const std::filesystem::path& log) const;
 
   std::filesystem::path directory_;
   const OpenFoamCasePlan& plan_;
+  std::function<void(const Series&)> on_rows_;
+  std::vector<std::string> mpirun_arguments_;
+  std::optional<double> restart_time_s_;
 };
 
 // The tools run before the solver (and decomposePar): blockMesh, and
@@ -90,6 +119,10 @@ std::vector<std::filesystem::path> plugin_output_files(const std::filesystem::pa
                                                        const OpenFoamCasePlan& plan);
 // The same by kind: the wave gauges' files (tank), else the disk's.
 std::vector<std::filesystem::path> plugin_output_files(const std::filesystem::path& case_directory, bool tank);
+
+// The reader of the plan's per-step file (the disk's, or the tank's wave
+// gauges'); its series() has the channels before any row is read.
+std::unique_ptr<PluginOutputReader> plugin_output_reader(const OpenFoamCasePlan& plan);
 
 // The last `lines` lines of a text file ("" when unreadable).
 std::string last_lines(const std::filesystem::path& file, int lines);

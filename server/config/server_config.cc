@@ -55,6 +55,8 @@ std::map<std::string, Setter> setters(ServerConfig* c) {
   add("limits.table_metrics", &l->table_metrics);
   add("limits.overrides", &l->overrides);
   add("limits.labels", &l->labels);
+  add("limits.log_bytes", &l->log_bytes);
+  add("limits.log_chunk_bytes", &l->log_chunk_bytes);
   return m;
 }
 

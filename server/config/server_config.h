@@ -30,6 +30,8 @@ struct Limits {
   int table_metrics = 500;                 // columns of a MetricTable
   int overrides = 64;                      // per run
   int labels = 32;                         // per run
+  int64_t log_bytes = 1 << 20;             // kept of each attempt's solver log (the last ones)
+  int64_t log_chunk_bytes = 256 << 10;     // per AppendLog
 };
 
 struct ServerConfig {

@@ -2,6 +2,8 @@
 
 #include <openssl/rand.h>
 
+#include <algorithm>
+
 #include <chrono>
 
 #include "server/storage/run_store.h"
@@ -39,16 +41,56 @@ void JobQueue::notify_queued() {
   wait_cv_.notify_all();
 }
 
+std::vector<BackendOffering> WorkerOffer::offerings() const {
+  if (!backends.empty()) return backends;
+  return {{"builtin", models, 1}};
+}
+
+bool WorkerOffer::can_run(const RunBackend& backend, const std::string& model) const {
+  for (const auto& o : offerings())
+    if (o.name == backend.name && backend.ranks <= o.max_ranks &&
+        std::find(o.models.begin(), o.models.end(), model) != o.models.end())
+      return true;
+  return false;
+}
+
+namespace {
+
+// A bound parameter of offer_condition: text, or an integer (ranks <= '4'
+// would compare as text).
+struct SqlParam {
+  std::string text;
+  std::optional<int64_t> integer;
+};
+
+// The SQL condition "a run this worker can take": (backend = ? AND ranks <= ?
+// AND model IN (?, ...)) OR ... per offering with models, its parameters in
+// `params` in order; "" when it offers nothing.
+std::string offer_condition(const WorkerOffer& offer, std::vector<SqlParam>& params) {
+  std::string condition;
+  for (const auto& o : offer.offerings()) {
+    if (o.models.empty()) continue;
+    std::string in = "?";
+    for (size_t i = 1; i < o.models.size(); ++i) in += ", ?";
+    condition += (condition.empty() ? "(" : " OR (") + std::string("backend = ? AND ranks <= ? AND model IN (") + in + "))";
+    params.push_back({o.name, std::nullopt});
+    params.push_back({"", int64_t{o.max_ranks}});
+    for (const auto& m : o.models) params.push_back({m, std::nullopt});
+  }
+  return condition;
+}
+
+}  // namespace
+
 Result<std::optional<LeaseGrant>> JobQueue::try_acquire(const WorkerOffer& offer) {
-  const std::vector<std::string>& models = offer.models;
-  if (models.empty()) return std::optional<LeaseGrant>();
-  std::string in = "?";
-  for (size_t i = 1; i < models.size(); ++i) in += ", ?";
+  std::vector<SqlParam> params;
+  const std::string can_take = offer_condition(offer, params);
+  if (can_take.empty()) return std::optional<LeaseGrant>();
   const std::string sql =
       "UPDATE runs SET state = " + state_sql(RunState::kRunning) +
       ", attempt = attempt + 1, lease_id = ?1, lease_owner = ?2, lease_expires_ms = ?3, "
       "started_ms = COALESCE(started_ms, ?4) "
-      "WHERE id = (SELECT id FROM runs WHERE state = " + state_sql(RunState::kQueued) + " AND model IN (" + in +
+      "WHERE id = (SELECT id FROM runs WHERE state = " + state_sql(RunState::kQueued) + " AND (" + can_take +
       ") ORDER BY priority DESC, id LIMIT 1) RETURNING id";
   std::optional<LeaseGrant> grant;
   std::optional<EventRecord> restarted;
@@ -58,7 +100,11 @@ Result<std::optional<LeaseGrant>> JobQueue::try_acquire(const WorkerOffer& offer
     ASSIGN_OR_RETURN(auto st, c.prepare(sql));
     Statement& q = *st;
     q.bind_text(1, lease_id).bind_text(2, offer.worker_id).bind(3, now + options_.lease_ms).bind(4, now);
-    for (size_t i = 0; i < models.size(); ++i) q.bind_text(static_cast<int>(5 + i), models[i]);
+    for (size_t i = 0; i < params.size(); ++i) {
+      const int index = static_cast<int>(5 + i);
+      if (params[i].integer) q.bind(index, *params[i].integer);
+      else q.bind_text(index, params[i].text);
+    }
     ASSIGN_OR_RETURN(auto row, q.step());
     if (!row) return Status::ok();
     const int64_t run_id = q.column_int(0);
@@ -128,9 +174,10 @@ Result<HeartbeatResult> JobQueue::heartbeat(int64_t run_id, const std::string& l
   const int64_t now = clock_();
   Status s = db_.write([&](Connection& c) {
     RETURN_IF_ERROR(server::check_lease(c, run_id, lease_id));
-    ASSIGN_OR_RETURN(auto st, c.prepare("UPDATE runs SET lease_expires_ms = ? WHERE id = ? RETURNING cancel_requested"));
+    ASSIGN_OR_RETURN(auto st, c.prepare("UPDATE runs SET lease_expires_ms = ? WHERE id = ? RETURNING cancel_requested, lease_owner"));
     RETURN_IF_ERROR(st->bind(1, now + options_.lease_ms).bind(2, run_id).step());
     out.cancel_requested = st->column_int(0) != 0;
+    out.lease_owner = st->column_text(1);
     out.expires_ms = now + options_.lease_ms;
     return Status::ok();
   });

@@ -2,7 +2,8 @@
 //
 // Acquiring is one write transaction (UPDATE ... RETURNING) picking the
 // QUEUED run with the highest priority, FIFO within a priority, among the
-// models the worker supports; two workers never get the same run. A lease
+// runs whose backend, model and ranks the worker offers; two workers never
+// get the same run. A lease
 // expires lease_ms after acquisition or the last heartbeat; reap_expired()
 // (called by LeaseReaper) re-queues expired runs for another attempt, up to
 // max_attempts, then ends them FAILED with the reason. Cancellation of a
@@ -35,12 +36,26 @@ struct QueueOptions {
   int heartbeat_interval_ms = 3000;
 };
 
+// One backend a worker can run: runs of `name` with one of `models` and
+// asking for at most `max_ranks` ranks.
+struct BackendOffering {
+  std::string name;
+  std::vector<std::string> models;
+  int max_ranks = 1;
+};
+
 // What a worker offers when it asks for a job.
 struct WorkerOffer {
   std::string worker_id;
-  std::vector<std::string> models;  // it runs only runs of these models
+  std::vector<std::string> models;  // without `backends`: builtin runs of these models, 1 rank
   std::string engine_version;       // recorded on the run
   int physics_version = 0;          // >= 1; decides whether earlier attempts' output is kept
+  std::vector<BackendOffering> backends;  // empty: {"builtin", models, 1}
+
+  // `backends`, or the builtin offering of `models` when it is empty.
+  std::vector<BackendOffering> offerings() const;
+  // Whether this worker can take a run needing `backend` with `model`.
+  bool can_run(const RunBackend& backend, const std::string& model) const;
 };
 
 struct LeaseGrant {
@@ -52,6 +67,7 @@ struct LeaseGrant {
 struct HeartbeatResult {
   bool cancel_requested = false;
   int64_t expires_ms = 0;
+  std::string lease_owner;  // the worker holding the lease
 };
 
 class JobQueue {

@@ -46,6 +46,14 @@ void to_proto(const RunRecord& r, v1::Run* out) {
   out->set_has_summary(r.has_summary);
   out->set_engine_version(r.engine_version);
   out->set_physics_version(r.physics_version);
+  out->mutable_backend()->set_name(r.backend.name);
+  out->mutable_backend()->set_mesh(r.backend.mesh);
+  out->mutable_backend()->set_ranks(r.backend.ranks);
+}
+
+void to_proto(const RunRecord& r, const WorkerRoster& roster, v1::Run* out) {
+  to_proto(r, out);
+  out->set_waiting_for(roster.waiting_for(r));
 }
 
 void to_proto(const EventRecord& e, v1::RunEvent* out) {

@@ -8,6 +8,7 @@
 
 #include "seaprop/v1/case_service.pb.h"
 #include "seaprop/v1/runs.pb.h"
+#include "server/queue/worker_roster.h"
 #include "server/storage/records.h"
 
 namespace seaprop::server {
@@ -15,6 +16,8 @@ namespace seaprop::server {
 void to_timestamp(int64_t ms, google::protobuf::Timestamp* out);
 int64_t from_timestamp(const google::protobuf::Timestamp& ts);  // ms
 void to_proto(const RunRecord& run, v1::Run* out);
+// The same with waiting_for: what a QUEUED run waits for, from the roster.
+void to_proto(const RunRecord& run, const WorkerRoster& roster, v1::Run* out);
 void to_proto(const EventRecord& e, v1::RunEvent* out);
 void to_proto(const CaseRecord& c, v1::Case* out);
 void to_proto(const SampleRows& rows, int64_t run_id, v1::SampleBatch* out);

@@ -5,6 +5,7 @@
 #include "server/service/run_submission.h"
 #include "server/service/study_verification.h"
 #include "server/storage/case_store.h"
+#include "server/storage/log_store.h"
 #include "server/storage/run_store.h"
 
 namespace seaprop::server {
@@ -33,19 +34,13 @@ Result<std::vector<Planned>> plan_runs(Connection& c, const v1::SubmitStudyReque
   } else {
     for (const auto& v : req.field().values()) {
       auto o = base;
-      o.push_back(req.field().field_path() + "=" + v);
+      if (req.field().field_path() != kMeshSweepField) o.push_back(req.field().field_path() + "=" + v);
       variants.push_back({req.model(), o});
       labels.push_back(v);
     }
   }
   std::vector<Planned> out;
   for (size_t i = 0; i < variants.size(); ++i) {
-    auto spec = resolve_spec(rev.spec, variants[i].first, variants[i].second);
-    if (!spec.is_ok()) {
-      return Status(spec.status().code() == StatusCode::kInvalidArgument
-                        ? Status::invalid_argument("run " + std::to_string(i) + " (" + labels[i] + "): " + spec.status().message())
-                        : spec.status());
-    }
     NewRun r;
     r.case_id = rev.id;
     r.case_revision = rev.revision;
@@ -54,8 +49,14 @@ Result<std::vector<Planned>> plan_runs(Connection& c, const v1::SubmitStudyReque
     r.labels.insert(req.labels().begin(), req.labels().end());
     r.priority = req.priority();
     r.max_attempts = req.max_attempts() > 0 ? req.max_attempts() : cfg.default_max_attempts;
-    r.resolved_spec = *spec;
     r.study_value = labels[i];
+    v1::BackendChoice backend = req.backend();
+    if (req.has_field() && req.field().field_path() == kMeshSweepField) backend.set_mesh(labels[i]);
+    if (Status s = resolve_run(rev.spec, variants[i].first, backend, r); !s.is_ok()) {
+      return Status(s.code() == StatusCode::kInvalidArgument
+                        ? Status::invalid_argument("run " + std::to_string(i) + " (" + labels[i] + "): " + s.message())
+                        : s);
+    }
     out.push_back({std::move(r), labels[i]});
   }
   return out;
@@ -91,8 +92,7 @@ grpc::Status RunServiceImpl::SubmitRun(grpc::ServerContext* ctx, const v1::Submi
     r.labels.insert(req->labels().begin(), req->labels().end());
     r.priority = req->priority();
     r.max_attempts = req->max_attempts() > 0 ? req->max_attempts() : state_.config.default_max_attempts;
-    ASSIGN_OR_RETURN(auto spec, resolve_spec(rev.spec, req->model(), r.overrides));
-    r.resolved_spec = spec;
+    RETURN_IF_ERROR(resolve_run(rev.spec, req->model(), req->backend(), r));
     ASSIGN_OR_RETURN(auto id, insert_run(c, r, now_ms()));
     ASSIGN_OR_RETURN(auto run, load_run(c, id));
     created = run;
@@ -100,7 +100,7 @@ grpc::Status RunServiceImpl::SubmitRun(grpc::ServerContext* ctx, const v1::Submi
   });
   if (!s.is_ok()) return to_grpc(s);
   state_.queue->notify_queued();
-  to_proto(created, resp);
+  to_proto(created, *state_.roster, resp);
   return grpc::Status::OK;
 }
 
@@ -141,7 +141,7 @@ grpc::Status RunServiceImpl::SubmitStudy(grpc::ServerContext* ctx, const v1::Sub
   if (!s.is_ok()) return to_grpc(s);
   state_.queue->notify_queued();
   to_proto(study, resp->mutable_study());
-  for (const auto& r : runs) to_proto(r, resp->add_runs());
+  for (const auto& r : runs) to_proto(r, *state_.roster, resp->add_runs());
   return grpc::Status::OK;
 }
 
@@ -149,7 +149,7 @@ grpc::Status RunServiceImpl::GetRun(grpc::ServerContext* ctx, const v1::GetRunRe
   if (auto a = check_role(ctx, *state_.db, {Role::kUser}); !a.ok()) return a;
   auto r = load(req->run_id());
   if (!r.is_ok()) return to_grpc(r.status());
-  to_proto(*r, resp);
+  to_proto(*r, *state_.roster, resp);
   return grpc::Status::OK;
 }
 
@@ -176,7 +176,7 @@ grpc::Status RunServiceImpl::ListRuns(grpc::ServerContext* ctx, const v1::ListRu
   f.limit = limit + 1;
   Status s = state_.db->read([&](Connection& c) {
     ASSIGN_OR_RETURN(auto r, list_runs(c, f));
-    for (size_t i = 0; i < r.size() && static_cast<int>(i) < limit; ++i) to_proto(r[i], resp->add_runs());
+    for (size_t i = 0; i < r.size() && static_cast<int>(i) < limit; ++i) to_proto(r[i], *state_.roster, resp->add_runs());
     if (static_cast<int>(r.size()) > limit) resp->set_next_page_token(std::to_string(r[limit - 1].id));
     return Status::ok();
   });
@@ -187,7 +187,7 @@ grpc::Status RunServiceImpl::CancelRun(grpc::ServerContext* ctx, const v1::Cance
   if (auto a = check_role(ctx, *state_.db, {Role::kUser}); !a.ok()) return a;
   auto r = state_.queue->cancel(req->run_id());
   if (!r.is_ok()) return to_grpc(r.status());
-  to_proto(*r, resp);
+  to_proto(*r, *state_.roster, resp);
   return grpc::Status::OK;
 }
 
@@ -200,6 +200,25 @@ grpc::Status RunServiceImpl::GetSummary(grpc::ServerContext* ctx, const v1::GetS
     resp->set_run_id(run.id);
     resp->set_state(static_cast<v1::RunState>(static_cast<int>(run.state)));
     resp->set_summary_json(sum);
+    return Status::ok();
+  });
+  return to_grpc(s);
+}
+
+grpc::Status RunServiceImpl::GetLog(grpc::ServerContext* ctx, const v1::GetLogRequest* req, v1::GetLogResponse* resp) {
+  if (auto a = check_role(ctx, *state_.db, {Role::kUser}); !a.ok()) return a;
+  const int64_t limit = state_.config.limits.log_bytes;
+  const int64_t max_bytes = req->max_bytes() > 0 ? std::min<int64_t>(req->max_bytes(), limit) : limit;
+  Status s = state_.db->read([&](Connection& c) {
+    ASSIGN_OR_RETURN(auto run, load_run(c, req->run_id()));
+    ASSIGN_OR_RETURN(auto log, read_log(c, run.id, req->attempt(), req->from_offset(), max_bytes));
+    resp->set_run_id(run.id);
+    resp->set_attempt(log.attempt);
+    resp->set_offset(log.offset);
+    resp->set_next_offset(log.offset + static_cast<int64_t>(log.text.size()));
+    resp->set_total_bytes(log.total_bytes);
+    resp->set_text(std::move(log.text));
+    resp->set_state(static_cast<v1::RunState>(static_cast<int>(run.state)));
     return Status::ok();
   });
   return to_grpc(s);
@@ -218,7 +237,7 @@ grpc::Status RunServiceImpl::CompareRuns(grpc::ServerContext* ctx, const v1::Com
       auto run = load_run(c, id);
       if (!run.is_ok()) return run.status();
       ASSIGN_OR_RETURN(auto sum, load_summary(c, id));
-      to_proto(*run, resp->add_runs());
+      to_proto(*run, *state_.roster, resp->add_runs());
       rows.push_back({id, "run " + std::to_string(id) + " (" + run->model + ")", run->state, sum});
     }
     return Status::ok();
@@ -240,7 +259,7 @@ grpc::Status RunServiceImpl::GetStudy(grpc::ServerContext* ctx, const v1::GetStu
     for (size_t i = 0; i < study.run_ids.size(); ++i) {
       ASSIGN_OR_RETURN(auto run, load_run(c, study.run_ids[i]));
       ASSIGN_OR_RETURN(auto sum, load_summary(c, run.id));
-      to_proto(run, resp->add_runs());
+      to_proto(run, *state_.roster, resp->add_runs());
       rows.push_back({run.id, study.values[i], run.state, sum});
     }
     return Status::ok();

@@ -21,6 +21,7 @@ class RunServiceImpl final : public v1::RunService::Service {
                         grpc::ServerWriter<v1::WatchRunResponse>*) override;
   grpc::Status GetSeries(grpc::ServerContext*, const v1::GetSeriesRequest*, v1::GetSeriesResponse*) override;
   grpc::Status GetSummary(grpc::ServerContext*, const v1::GetSummaryRequest*, v1::GetSummaryResponse*) override;
+  grpc::Status GetLog(grpc::ServerContext*, const v1::GetLogRequest*, v1::GetLogResponse*) override;
   grpc::Status CompareRuns(grpc::ServerContext*, const v1::CompareRunsRequest*, v1::CompareRunsResponse*) override;
   grpc::Status GetStudy(grpc::ServerContext*, const v1::GetStudyRequest*, v1::GetStudyResponse*) override;
 

@@ -20,7 +20,7 @@ grpc::Status RunServiceImpl::WatchRun(grpc::ServerContext* ctx, const v1::WatchR
     auto fresh = load(req->run_id());
     if (!fresh.is_ok()) return false;
     v1::WatchRunResponse msg;
-    to_proto(*fresh, msg.mutable_header());
+    to_proto(*fresh, *state_.roster, msg.mutable_header());
     header_sent = true;
     return writer->Write(msg);
   };

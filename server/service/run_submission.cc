@@ -3,6 +3,7 @@
 #include "engine/case/case_overrides.h"
 #include "engine/case/case_validation.h"
 #include "engine/case/model_names.h"
+#include "engine/openfoam/openfoam_case_plan.h"
 
 namespace seaprop::server {
 
@@ -27,6 +28,45 @@ Result<std::string> resolve_spec(const std::string& revision_spec, v1::ModelKind
   std::vector<FieldError> errors = validate_case(spec);
   if (!errors.empty()) return Status::invalid_argument(join_errors(errors));
   return spec.SerializeAsString();
+}
+
+Result<RunBackend> resolve_backend(const v1::BackendChoice& choice, v1::ModelKind model, const v1::CaseSpec& spec,
+                                   const std::string& field) {
+  RunBackend backend{choice.name().empty() ? "builtin" : choice.name(), choice.mesh(), std::max(1, choice.ranks())};
+  if (choice.ranks() < 0)
+    return Status::invalid_argument(field + ".ranks: must be >= 0 (0 = 1), got " + std::to_string(choice.ranks()));
+  if (backend.name == "builtin") {
+    if (!choice.mesh().empty())
+      return Status::invalid_argument(field + ".mesh: the builtin backend has no mesh; set it only with backend openfoam");
+    if (choice.ranks() > 1)
+      return Status::invalid_argument(field + ".ranks: the builtin backend runs on one rank, got " +
+                                      std::to_string(choice.ranks()));
+    return backend;
+  }
+  if (backend.name != "openfoam")
+    return Status::invalid_argument(field + ".name: must be builtin or openfoam, got '" + choice.name() + "'");
+  if (backend.mesh.empty()) backend.mesh = "coarse";
+  if (!parse_mesh_preset(backend.mesh).is_ok())
+    return Status::invalid_argument(field + ".mesh: must be coarse, medium or fine, got '" + backend.mesh + "'");
+  if (backend.ranks > kMaxOpenFoamRanks)
+    return Status::invalid_argument(field + ".ranks: must be 1.." + std::to_string(kMaxOpenFoamRanks) + ", got " +
+                                    std::to_string(choice.ranks()));
+  if (model == v1::MODEL_KIND_BLADE_RESOLVED)
+    return Status::invalid_argument(field + ".name: the openfoam backend runs the actuator disk only "
+                                    "(model MODEL_KIND_ACTUATOR_DISK), not the blade-resolved model");
+  if (spec.openfoam().domain() == v1::OPENFOAM_DOMAIN_UNSPECIFIED)
+    return Status::invalid_argument("openfoam.domain: required by the openfoam backend (PROPELLER_OPEN_WATER, "
+                                    "WAVE_TANK or PROPELLER_BELOW_WAVES; docs/openfoam_backend.md)");
+  return backend;
+}
+
+Status resolve_run(const std::string& revision_spec, v1::ModelKind model, const v1::BackendChoice& choice,
+                   NewRun& run) {
+  ASSIGN_OR_RETURN(run.resolved_spec, resolve_spec(revision_spec, model, run.overrides));
+  v1::CaseSpec spec;
+  spec.ParseFromString(run.resolved_spec);
+  ASSIGN_OR_RETURN(run.backend, resolve_backend(choice, model, spec));
+  return Status::ok();
 }
 
 Status check_run_options(const google::protobuf::Map<std::string, std::string>& labels,

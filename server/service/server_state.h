@@ -5,11 +5,13 @@
 #include <grpcpp/grpcpp.h>
 
 #include <initializer_list>
+#include <memory>
 
 #include "server/auth/token_store.h"
 #include "server/config/server_config.h"
 #include "server/fanout/sample_fanout.h"
 #include "server/queue/job_queue.h"
+#include "server/queue/worker_roster.h"
 #include "server/storage/database.h"
 
 namespace seaprop::server {
@@ -30,6 +32,8 @@ struct ServerState {
   Database* db = nullptr;
   JobQueue* queue = nullptr;
   SampleFanout* fanout = nullptr;
+  // Shared by the services (copies of this state): who offered what lately.
+  std::shared_ptr<WorkerRoster> roster = std::make_shared<WorkerRoster>();
 };
 
 // seaprop::Status -> grpc::Status with the matching code and the message.

@@ -3,20 +3,39 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <optional>
 #include <nlohmann/json.hpp>
 
 #include "engine/analysis/verification.h"
+#include "engine/openfoam/openfoam_case_plan.h"
 
 namespace seaprop::server {
 namespace {
 
 // Fields whose value is a spacing (smaller is finer) and counts (larger is finer).
-const std::vector<std::string> kSpacingFields = {"numerics.time_step_s", "numerics.angle_increment_deg"};
+const std::vector<std::string> kSpacingFields = {"numerics.time_step_s", "numerics.angle_increment_deg", "backend.mesh"};
 const std::vector<std::string> kCountFields = {"model.actuator_disk.radial_cells",
                                                "model.actuator_disk.circumferential_cells",
                                                "model.blade_resolved.strips_per_blade",
                                                "environment.irregular.component_count"};
 constexpr double kRatioTolerance = 0.01;  // r21 and r32 equal within 1 %
+// The openfoam mesh presets (engine/openfoam/openfoam_case_plan.h): each
+// preset's cells are kMeshRefinementRatio times smaller per direction.
+constexpr const char* kMeshField = "backend.mesh";
+
+// A swept value as a number: the value, or a mesh preset's relative cell size
+// (coarse 1, medium 1/r, fine 1/r²); nullopt when it is neither.
+std::optional<double> swept_number(const std::string& field, const std::string& value) {
+  if (field == kMeshField) {
+    auto preset = parse_mesh_preset(value);
+    if (!preset.is_ok()) return std::nullopt;
+    return std::pow(kMeshRefinementRatio, -static_cast<int>(*preset));
+  }
+  double v = 0;
+  const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+  if (ec != std::errc() || end != value.data() + value.size() || !(v > 0)) return std::nullopt;
+  return v;
+}
 
 bool contains(const std::vector<std::string>& list, const std::string& s) {
   return std::find(list.begin(), list.end(), s) != list.end();
@@ -45,9 +64,9 @@ std::vector<Point> finest_first(const std::string& field, const std::vector<Stud
   std::vector<Point> points;
   for (const auto& r : runs) {
     if (!r.succeeded || r.summary_json.empty()) continue;
-    double v = 0;
-    const auto [end, ec] = std::from_chars(r.value.data(), r.value.data() + r.value.size(), v);
-    if (ec != std::errc() || end != r.value.data() + r.value.size() || !(v > 0)) continue;
+    const std::optional<double> number = swept_number(field, r.value);
+    if (!number) continue;
+    const double v = *number;
     auto summary = nlohmann::json::parse(r.summary_json, nullptr, false);
     if (summary.is_discarded()) continue;
     points.push_back({&r, v, contains(kCountFields, field) ? 1.0 / v : v, std::move(summary)});

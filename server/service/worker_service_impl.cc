@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "server/service/proto_convert.h"
+#include "server/storage/log_store.h"
 #include "server/storage/run_store.h"
 #include "server/storage/sample_store.h"
 
@@ -35,6 +36,42 @@ Status check_batch(const v1::SampleBatch& b, const Limits& limits) {
   return Status::ok();
 }
 
+namespace {
+
+// Bounds of a worker's offer (AcquireJobRequest): names per list, ranks.
+constexpr std::size_t kMaxOfferedNames = 32;
+constexpr int kMaxOfferedRanks = 1 << 20;
+
+// The request's offer, every list and name bounded.
+Result<WorkerOffer> worker_offer(const v1::AcquireJobRequest& req) {
+  auto check_names = [](const auto& names, const std::string& field) {
+    if (static_cast<std::size_t>(names.size()) > kMaxOfferedNames)
+      return Status::invalid_argument(field + ": at most " + std::to_string(kMaxOfferedNames) + " entries, got " +
+                                      std::to_string(names.size()));
+    for (const auto& name : names)
+      if (name.empty() || name.size() > 64) return Status::invalid_argument(field + ": each must be 1..64 characters");
+    return Status::ok();
+  };
+  RETURN_IF_ERROR(check_names(req.models(), "models"));
+  if (req.backends_size() > static_cast<int>(kMaxOfferedNames))
+    return Status::invalid_argument("backends: at most " + std::to_string(kMaxOfferedNames) + " entries");
+  WorkerOffer offer{req.worker_id(), {req.models().begin(), req.models().end()}, req.engine_version(),
+                    req.physics_version(), {}};
+  for (int i = 0; i < req.backends_size(); ++i) {
+    const v1::BackendOffer& b = req.backends(i);
+    const std::string field = "backends[" + std::to_string(i) + "]";
+    if (b.name().empty() || b.name().size() > 64) return Status::invalid_argument(field + ".name: must be 1..64 characters");
+    RETURN_IF_ERROR(check_names(b.models(), field + ".models"));
+    if (b.max_ranks() < 1 || b.max_ranks() > kMaxOfferedRanks)
+      return Status::invalid_argument(field + ".max_ranks: must be 1.." + std::to_string(kMaxOfferedRanks) + ", got " +
+                                      std::to_string(b.max_ranks()));
+    offer.backends.push_back({b.name(), {b.models().begin(), b.models().end()}, b.max_ranks()});
+  }
+  return offer;
+}
+
+}  // namespace
+
 grpc::Status WorkerServiceImpl::AcquireJob(grpc::ServerContext* ctx, const v1::AcquireJobRequest* req,
                                            v1::AcquireJobResponse* resp) {
   if (auto a = check_role(ctx, *state_.db, {Role::kWorker}); !a.ok()) return a;
@@ -48,10 +85,11 @@ grpc::Status WorkerServiceImpl::AcquireJob(grpc::ServerContext* ctx, const v1::A
     return to_grpc(Status::invalid_argument("physics_version: must be >= 1 (the worker engine's physics version), got " +
                                             std::to_string(req->physics_version())));
   }
-  WorkerOffer offer{req->worker_id(), {req->models().begin(), req->models().end()}, req->engine_version(),
-                    req->physics_version()};
+  auto offer = worker_offer(*req);
+  if (!offer.is_ok()) return to_grpc(offer.status());
+  state_.roster->saw(*offer);
   const int wait = std::clamp(req->wait_ms(), 0, state_.config.limits.acquire_wait_ms);
-  auto grant = state_.queue->acquire(offer, wait);
+  auto grant = state_.queue->acquire(*offer, wait);
   if (!grant.is_ok()) return to_grpc(grant.status());
   if (!grant->has_value()) {
     resp->set_has_job(false);
@@ -68,6 +106,9 @@ grpc::Status WorkerServiceImpl::AcquireJob(grpc::ServerContext* ctx, const v1::A
   lease->set_heartbeat_interval_ms(state_.queue->options().heartbeat_interval_ms);
   resp->mutable_spec()->ParseFromString(g.resolved_spec);
   resp->set_model(g.run.model);
+  resp->mutable_backend()->set_name(g.run.backend.name);
+  resp->mutable_backend()->set_mesh(g.run.backend.mesh);
+  resp->mutable_backend()->set_ranks(g.run.backend.ranks);
   resp->set_case_id(g.run.case_id);
   resp->set_case_revision(g.run.case_revision);
   if (g.checkpoint) {
@@ -87,6 +128,7 @@ grpc::Status WorkerServiceImpl::Heartbeat(grpc::ServerContext* ctx, const v1::He
   if (auto a = check_role(ctx, *state_.db, {Role::kWorker}); !a.ok()) return a;
   auto r = state_.queue->heartbeat(req->run_id(), req->lease_id());
   if (!r.is_ok()) return to_grpc(r.status());
+  state_.roster->touch(r->lease_owner);
   resp->set_cancel_requested(r->cancel_requested);
   to_timestamp(r->expires_ms, resp->mutable_expires_at());
   return grpc::Status::OK;
@@ -162,6 +204,26 @@ grpc::Status WorkerServiceImpl::SaveCheckpoint(grpc::ServerContext* ctx, const v
   });
   if (!s.is_ok()) return to_grpc(s);
   resp->set_step(req->checkpoint().step());
+  return grpc::Status::OK;
+}
+
+grpc::Status WorkerServiceImpl::AppendLog(grpc::ServerContext* ctx, const v1::AppendLogRequest* req,
+                                          v1::AppendLogResponse* resp) {
+  if (auto a = check_role(ctx, *state_.db, {Role::kWorker}); !a.ok()) return a;
+  const Limits& limits = state_.config.limits;
+  if (static_cast<int64_t>(req->text().size()) > limits.log_chunk_bytes)
+    return to_grpc(Status::resource_exhausted("limits.log_chunk_bytes: the chunk is " + std::to_string(req->text().size()) +
+                                              " bytes, limit " + std::to_string(limits.log_chunk_bytes)));
+  if (req->offset() < 0) return to_grpc(Status::invalid_argument("offset: must be >= 0"));
+  int64_t total = 0;
+  Status s = state_.db->write([&](Connection& c) {
+    RETURN_IF_ERROR(check_lease(c, req->run_id(), req->lease_id()));
+    ASSIGN_OR_RETURN(auto run, load_run(c, req->run_id()));
+    ASSIGN_OR_RETURN(total, append_log(c, run.id, run.attempt, req->offset(), req->text(), limits.log_bytes));
+    return Status::ok();
+  });
+  if (!s.is_ok()) return to_grpc(s);
+  resp->set_total_bytes(total);
   return grpc::Status::OK;
 }
 

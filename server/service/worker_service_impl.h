@@ -17,6 +17,7 @@ class WorkerServiceImpl final : public v1::WorkerService::Service {
   grpc::Status PushSamples(grpc::ServerContext*,
                            grpc::ServerReaderWriter<v1::PushSamplesResponse, v1::PushSamplesRequest>*) override;
   grpc::Status SaveCheckpoint(grpc::ServerContext*, const v1::SaveCheckpointRequest*, v1::SaveCheckpointResponse*) override;
+  grpc::Status AppendLog(grpc::ServerContext*, const v1::AppendLogRequest*, v1::AppendLogResponse*) override;
   grpc::Status CompleteJob(grpc::ServerContext*, const v1::CompleteJobRequest*, v1::Run*) override;
   grpc::Status FailJob(grpc::ServerContext*, const v1::FailJobRequest*, v1::Run*) override;
 

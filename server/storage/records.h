@@ -31,6 +31,14 @@ struct ChannelInfo {
   bool operator==(const ChannelInfo&) const = default;
 };
 
+// The engine a run needs and its resources (migrations/0004).
+struct RunBackend {
+  std::string name = "builtin";  // "builtin", "openfoam"
+  std::string mesh;              // openfoam: coarse, medium, fine; builtin: ""
+  int ranks = 1;                 // >= 1
+  bool operator==(const RunBackend&) const = default;
+};
+
 struct RunRecord {
   int64_t id = 0;
   int64_t case_id = 0;
@@ -58,6 +66,7 @@ struct RunRecord {
   bool has_summary = false;
   std::string engine_version;  // of the latest attempt's worker: "<build> physics <N>"
   int physics_version = 0;     // of the latest attempt's worker; 0 = unknown (before migration 0003)
+  RunBackend backend;
 };
 
 // A run to insert: everything the submitter decides.
@@ -72,6 +81,7 @@ struct NewRun {
   std::string resolved_spec;  // serialized CaseSpec, validated
   int64_t study_id = 0;
   std::string study_value;
+  RunBackend backend;
 };
 
 struct EventRecord {

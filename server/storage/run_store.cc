@@ -21,7 +21,7 @@ const char* const kRunColumns =
     "id, case_id, case_revision, model, overrides, labels, priority, state, attempt, max_attempts, "
     "cancel_requested, error, created_ms, started_ms, finished_ms, study_id, study_value, channels, "
     "stored_steps, last_time_s, lease_id, lease_owner, lease_expires_ms, summary_json IS NOT NULL, "
-    "engine_version, physics_version";
+    "engine_version, physics_version, backend, mesh, ranks";
 
 std::string channels_to_json(const std::vector<ChannelInfo>& channels) {
   json arr = json::array();
@@ -70,13 +70,14 @@ RunRecord read_run_row(const Statement& st) {
   r.has_summary = st.column_int(23) != 0;
   r.engine_version = st.column_text(24);
   r.physics_version = static_cast<int>(st.column_int(25));
+  r.backend = {st.column_text(26), st.column_text(27), static_cast<int>(st.column_int(28))};
   return r;
 }
 
 Result<int64_t> insert_run(Connection& c, const NewRun& run, int64_t now) {
   auto st = c.prepare(
       "INSERT INTO runs(case_id, case_revision, model, overrides, spec, state, max_attempts, priority, labels, "
-      "created_ms, study_id, study_value) VALUES(?, ?, ?, ?, ?, 1, ?, ?, ?, ?, ?, ?)");
+      "created_ms, study_id, study_value, backend, mesh, ranks) VALUES(?, ?, ?, ?, ?, 1, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   if (!st.is_ok()) return st.status();
   json labels = json::object();
   for (const auto& [k, v] : run.labels) labels[k] = v;
@@ -85,7 +86,8 @@ Result<int64_t> insert_run(Connection& c, const NewRun& run, int64_t now) {
   s.bind_blob(5, run.resolved_spec.data(), run.resolved_spec.size()).bind(6, int64_t{run.max_attempts});
   s.bind(7, int64_t{run.priority}).bind_text(8, labels.dump()).bind(9, now);
   if (run.study_id > 0) s.bind(10, run.study_id); else s.bind_null(10);
-  s.bind_text(11, run.study_value);
+  s.bind_text(11, run.study_value).bind_text(12, run.backend.name).bind_text(13, run.backend.mesh);
+  s.bind(14, int64_t{run.backend.ranks});
   Status r = s.run();
   if (!r.is_ok()) return r;
   const int64_t id = c.last_insert_rowid();

@@ -49,8 +49,10 @@ class TempDatabase {
     return id;
   }
 
-  int64_t make_run(int64_t case_id, const std::string& model = "ad", int priority = 0, int max_attempts = 3) {
+  int64_t make_run(int64_t case_id, const std::string& model = "ad", int priority = 0, int max_attempts = 3,
+                   RunBackend backend = {}) {
     NewRun r;
+    r.backend = std::move(backend);
     r.case_id = case_id;
     r.case_revision = 1;
     r.model = model;

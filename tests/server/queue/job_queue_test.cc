@@ -14,7 +14,7 @@ namespace {
 
 // A worker offering the "ad" model at physics version `physics`.
 WorkerOffer offer(const std::string& worker_id, int physics = 1) {
-  return WorkerOffer{worker_id, {"ad"}, "test-build physics " + std::to_string(physics), physics};
+  return WorkerOffer{worker_id, {"ad"}, "test-build physics " + std::to_string(physics), physics, {}};
 }
 
 struct FakeClock {
@@ -264,6 +264,52 @@ TEST(JobQueue, CheckpointOfAnotherPhysicsVersionIsRefusedAndTheRunRestartsFromZe
     EXPECT_EQ(appended->accepted_rows, 1);
     return Status::ok();
   }).is_ok());
+}
+
+// A worker offering builtin "ad" and openfoam "ad" on up to `ranks` ranks.
+WorkerOffer cfd_offer(const std::string& worker_id, int ranks) {
+  WorkerOffer o = offer(worker_id);
+  o.backends = {{"builtin", {"ad", "blade"}, 1}, {"openfoam", {"ad"}, ranks}};
+  return o;
+}
+
+TEST(JobQueue, ARunGoesOnlyToAWorkerOfferingItsBackendModelAndRanks) {
+  testing::TempDatabase t;
+  const int64_t c = t.make_case();
+  const int64_t cfd4 = t.make_run(c, "ad", 10, 3, {"openfoam", "coarse", 4});
+  const int64_t cfd1 = t.make_run(c, "ad", 5, 3, {"openfoam", "medium", 1});
+  const int64_t builtin = t.make_run(c, "ad", 0);
+  JobQueue q(t.db(), QueueOptions{});
+
+  // A worker from before backends (models only) is a builtin worker on one rank.
+  auto legacy = q.try_acquire(offer("old"));
+  ASSERT_TRUE(legacy.is_ok() && legacy->has_value());
+  EXPECT_EQ((*legacy)->run.id, builtin);
+
+  // Two ranks: the 1-rank CFD run (lower priority than the 4-rank one, which waits).
+  auto two = q.try_acquire(cfd_offer("cfd2", 2));
+  ASSERT_TRUE(two.is_ok() && two->has_value());
+  EXPECT_EQ((*two)->run.id, cfd1);
+  EXPECT_EQ((*two)->run.backend, (RunBackend{"openfoam", "medium", 1}));
+  auto none = q.try_acquire(cfd_offer("cfd2", 2));
+  ASSERT_TRUE(none.is_ok());
+  EXPECT_FALSE(none->has_value());
+  EXPECT_EQ(t.run(cfd4).state, RunState::kQueued);
+
+  // Ranks compare as numbers: 16 >= 4 (as text "16" < "4").
+  auto sixteen = q.try_acquire(cfd_offer("cfd16", 16));
+  ASSERT_TRUE(sixteen.is_ok() && sixteen->has_value());
+  EXPECT_EQ((*sixteen)->run.id, cfd4);
+}
+
+TEST(JobQueue, AnOfferDecidesWhatItCanRunByBackendModelAndRanks) {
+  const WorkerOffer w = cfd_offer("w", 2);
+  EXPECT_TRUE(w.can_run({"openfoam", "coarse", 2}, "ad"));
+  EXPECT_FALSE(w.can_run({"openfoam", "coarse", 3}, "ad"));
+  EXPECT_FALSE(w.can_run({"openfoam", "coarse", 1}, "blade"));  // openfoam offered for ad only
+  EXPECT_TRUE(w.can_run({"builtin", "", 1}, "blade"));
+  EXPECT_FALSE(offer("old").can_run({"openfoam", "coarse", 1}, "ad"));
+  EXPECT_TRUE(offer("old").can_run({"builtin", "", 1}, "ad"));
 }
 
 }  // namespace

@@ -353,7 +353,7 @@ class RefusingBackend final : public worker::EngineBackend {
 TEST_F(Services, WorkerFailsTheAttemptWhenItCannotRecreateTheBackendAfterARejectedCheckpoint) {
   static int creations = 0;
   worker::EngineBackendRegistry::add(
-      {"refusing", {"refusing"}, [](const std::string&, const v1::CaseSpec&) -> Result<std::unique_ptr<worker::EngineBackend>> {
+      {"refusing", {"refusing"}, [](const worker::BackendJob&) -> Result<std::unique_ptr<worker::EngineBackend>> {
          if (creations++ == 0) return std::unique_ptr<worker::EngineBackend>(std::make_unique<RefusingBackend>());
          return Status::internal("refusing backend: gone");
        }});

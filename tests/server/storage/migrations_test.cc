@@ -65,5 +65,35 @@ TEST(Migrations, NewerDatabaseThanServerIsRefused) {
   EXPECT_NE(v.status().message().find("newer"), std::string::npos);
 }
 
+TEST(Migrations, RunsStoredBeforeBackendsAreBuiltinRunsOnOneRank) {
+  char tmpl[] = "/tmp/seaprop_migration_test_XXXXXX";
+  const std::string dir = mkdtemp(tmpl);
+  DatabaseOptions options;
+  options.path = dir + "/old.db";
+  auto db = Database::open(options);
+  ASSERT_TRUE(db.is_ok()) << db.status().message();
+  std::vector<Migration> before;  // the schema of a server from before migrations/0004
+  for (const auto& m : builtin_migrations())
+    if (m.version < 4) before.push_back(m);
+  ASSERT_TRUE(apply_migrations(**db, before).is_ok());
+  ASSERT_TRUE((*db)->write([](Connection& c) {
+    RETURN_IF_ERROR(c.exec("INSERT INTO cases(id, name, created_ms) VALUES (1, 'c', 1)"));
+    RETURN_IF_ERROR(c.exec("INSERT INTO case_revisions(case_id, revision, spec, spec_json, created_ms) "
+                           "VALUES (1, 1, x'00', '{}', 1)"));
+    return c.exec("INSERT INTO runs(case_id, case_revision, model, overrides, spec, state, max_attempts, priority, "
+                  "labels, created_ms) VALUES (1, 1, 'ad', '[]', x'00', 1, 3, 0, '{}', 1)");
+  }).is_ok());
+  auto v = apply_migrations(**db, builtin_migrations());
+  ASSERT_TRUE(v.is_ok()) << v.status().message();
+  RunRecord run;
+  ASSERT_TRUE((*db)->read([&](Connection& c) {
+    ASSIGN_OR_RETURN(run, load_run(c, 1));
+    return Status::ok();
+  }).is_ok());
+  EXPECT_EQ(run.backend, (RunBackend{"builtin", "", 1}));
+  db->reset();
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace seaprop::server
