@@ -68,6 +68,7 @@ void follow_run(client::SeapropClient& client, std::int64_t run_id, const Follow
                                       ? ""
                                       : " on " + backend_text(run.backend())));
       view.set_duration(run_duration_s(client, run));
+      if (run.stored_steps() > 0) view.set_history_end(run.last_time_s());
       std::vector<std::string> names, units;
       for (const auto& channel : run.channels()) {
         names.push_back(channel.name());

@@ -95,9 +95,10 @@ void WatchView::add_samples(std::int64_t first_step, const std::vector<double>& 
                             const std::vector<double>& values, double wall_s) {
   const std::size_t n = names_.size();
   if (times_s.empty() || n == 0 || values.size() != times_s.size() * n) return;
-  if (first_wall_s_ < 0) {
+  if (first_wall_s_ < 0 && times_s.back() > history_end_s_) {
     first_wall_s_ = wall_s;
-    first_time_s_ = times_s.front();
+    first_time_s_ = times_s.back();
+    first_step_ = first_step + static_cast<std::int64_t>(times_s.size());
   }
   last_wall_s_ = wall_s;
   for (std::size_t row = 0; row < times_s.size(); ++row)
@@ -118,6 +119,12 @@ double WatchView::eta_s(double wall_s) const {
   return std::max(0.0, duration_s_ - time_s_) * elapsed / simulated;
 }
 
+double WatchView::seconds_per_step() const {
+  const std::int64_t steps = next_step_ - first_step_;
+  if (first_wall_s_ < 0 || steps <= 0 || last_wall_s_ <= first_wall_s_) return -1;
+  return (last_wall_s_ - first_wall_s_) / static_cast<double>(steps);
+}
+
 std::string WatchView::paint(const std::string& text, const char* ansi) const {
   return options_.color ? std::string(ansi) + text + "\033[0m" : text;
 }
@@ -130,6 +137,8 @@ std::string WatchView::header_line(double wall_s) const {
   if (attempt_ > 1) line += " (attempt " + std::to_string(attempt_) + ")";
   line += "  t = " + format("%.2f", time_s_) + (duration_s_ > 0 ? " / " + format("%.2f", duration_s_) : "") + " s";
   if (state_ == "RUNNING") line += "  ETA " + duration_text(eta_s(wall_s));
+  // Slow steps (a CFD solver's): their pace is worth a glance.
+  if (state_ == "RUNNING" && seconds_per_step() >= 0.01) line += "  " + format("%.3g", seconds_per_step()) + " s/step";
   return line;
 }
 
@@ -180,6 +189,7 @@ std::string WatchView::plain_line(double wall_s) const {
                      " step=" + std::to_string(next_step_) + " t_s=" + format("%.6g", time_s_);
   if (duration_s_ > 0) line += " progress=" + format("%.1f", 100 * std::clamp(time_s_ / duration_s_, 0.0, 1.0)) + "%";
   if (state_ == "RUNNING" && eta_s(wall_s) >= 0) line += " eta_s=" + format("%.0f", eta_s(wall_s));
+  if (state_ == "RUNNING" && seconds_per_step() >= 0) line += " s_per_step=" + format("%.3g", seconds_per_step());
   for (const auto& chart : charts_) line += " " + names_[chart.channel] + "=" + format("%.6g", latest_[chart.channel]);
   if (!message_.empty()) line += " message=\"" + message_ + "\"";
   return line + "\n";

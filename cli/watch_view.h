@@ -30,6 +30,10 @@ class WatchView {
   void set_run(std::int64_t run_id, std::string case_name, std::string model);
   void set_channels(std::vector<std::string> names, std::vector<std::string> units);
   void set_duration(double duration_s) { duration_s_ = duration_s; }
+  // Samples up to this simulated time were stored before the watch began
+  // (the header's last_time_s): they arrive in a burst, so the ETA and the
+  // s/step are measured from the first sample after them.
+  void set_history_end(double time_s) { history_end_s_ = time_s; }
   void set_state(std::string state, int attempt, std::string message = "");
   // One block of rows (row-major values), received at wall time `wall_s`.
   void add_samples(std::int64_t first_step, const std::vector<double>& times_s, const std::vector<double>& values,
@@ -42,6 +46,8 @@ class WatchView {
   double time_s() const { return time_s_; }
   // Estimated wall seconds to the end; negative when unknown.
   double eta_s(double wall_s) const;
+  // Wall seconds per output step while watching (a CFD solver's s/step); negative when unknown.
+  double seconds_per_step() const;
 
  private:
   struct Chart {
@@ -63,7 +69,10 @@ class WatchView {
   std::vector<Chart> charts_;
   double duration_s_ = 0, time_s_ = 0;
   std::int64_t next_step_ = 0;
+  // The rate's reference: the first block after the history, when it arrived.
   double first_wall_s_ = -1, first_time_s_ = 0, last_wall_s_ = 0;
+  std::int64_t first_step_ = 0;
+  double history_end_s_ = -1e300;
 };
 
 // Renders the last values of a series as a chart `rows` high and `width`

@@ -177,7 +177,8 @@ JobOutcome JobRunner::run(const v1::AcquireJobResponse& job) {
   const v1::Lease& lease = job.lease();
   auto created = create_backend(job);
   if (!created.is_ok()) {  // end the attempt now rather than when the lease expires
-    fail(lease, created.status().message(), false);
+    // Unavailable (e.g. this worker's OpenFOAM is broken): another attempt, perhaps elsewhere, may succeed.
+    fail(lease, created.status().message(), created.status().code() == StatusCode::kUnavailable);
     return {StopReason::kEngineError, created.status().message()};
   }
   EngineBackend& engine = **created;
@@ -237,7 +238,10 @@ JobOutcome JobRunner::end_attempt(JobState& state, const v1::Lease& lease, Engin
     }
     case StopReason::kCancelled: fail(lease, "cancelled by user", false); break;
     case StopReason::kShutdown: fail(lease, "released: worker shutting down", true); break;
-    case StopReason::kEngineError: fail(lease, outcome.message, false); break;
+    // Unavailable: a failure that need not recur (a solver killed by a signal); the attempt limit decides.
+    case StopReason::kEngineError:
+      fail(lease, outcome.message, state.error.code() == StatusCode::kUnavailable);
+      break;
     case StopReason::kServerRejected: fail(lease, "server rejected samples: " + outcome.message, false); break;
     case StopReason::kLeaseLost:
     case StopReason::kNone: break;

@@ -8,7 +8,8 @@
 // Endings:
 //   finished        → CompleteJob(summary, final_steps) → SUCCEEDED
 //   cancelled       → FailJob(not retryable); the server ends it CANCELLED
-//   engine error    → FailJob(not retryable, the engine's message) → FAILED
+//   engine error    → FailJob(the engine's message) → FAILED; retryable (QUEUED
+//                     again while attempts remain) when the error is Unavailable
 //   worker shutdown → last batch + checkpoint, FailJob(retryable, "released")
 //   lease lost      → nothing more is sent (another attempt owns the run)
 #pragma once

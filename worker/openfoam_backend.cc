@@ -127,7 +127,9 @@ Status OpenFoamBackend::advance(std::size_t max_samples, SampleSink& sink) {
     if (count == 0) {
       if (!solver_ended_) return Status::ok();
       if (!result_->is_ok()) return result_->status();
-      if ((*result_)->outcome == OpenFoamOutcome::kFailed) return Status::internal((*result_)->failure);
+      if ((*result_)->outcome == OpenFoamOutcome::kFailed)  // Unavailable: retried while attempts remain
+        return (*result_)->may_pass_on_retry ? Status::unavailable((*result_)->failure)
+                                             : Status::internal((*result_)->failure);
       if ((*result_)->outcome == OpenFoamOutcome::kStopped)
         return Status::aborted("openfoam: the solver was stopped at t = " +
                                std::to_string(final_rows_.rows() ? final_rows_.times_s.back() : 0.0) + " s");

@@ -413,8 +413,10 @@ Result<OpenFoamRunResult> OpenFoamRunner::run_solver(const std::function<void(co
     result.outcome = OpenFoamOutcome::kStopped;
     return result;
   }
-  if (failure.empty() && !(reaped && WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 0))
+  if (failure.empty() && !(reaped && WIFEXITED(wait_status) && WEXITSTATUS(wait_status) == 0)) {
     failure = solver + " " + exit_description(wait_status) + (fpe ? " (floating-point exception: the solution diverged)" : "");
+    result.may_pass_on_retry = reaped && WIFSIGNALED(wait_status) && WTERMSIG(wait_status) != SIGFPE && !fpe;
+  }
   set_failure(result, failure, log);
   return result;
 }

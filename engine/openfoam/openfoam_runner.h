@@ -49,6 +49,10 @@ enum class OpenFoamOutcome { kCompleted, kStopped, kFailed };
 struct OpenFoamRunResult {
   OpenFoamOutcome outcome = OpenFoamOutcome::kCompleted;
   std::string failure;        // kFailed: what happened, with the log's last lines
+  // kFailed by a signal that was not a floating-point exception (a crash, an
+  // OOM kill, a node lost under mpirun): another attempt need not fail so;
+  // a divergence, an exit code or an early end would.
+  bool may_pass_on_retry = false;
   Series series;              // every step the plugin wrote (also after a failure or stop)
   Series wave_gauges;         // PROPELLER_BELOW_WAVES: the waveGauges file, read at the end
   double solver_wall_s = 0;

@@ -15,18 +15,22 @@
 #     (postProcessing/propeller/0/actuatorDiskPropeller.dat of the kept
 #     case): the same steps, times and thrust, torque, J; `seaprop logs` is
 #     the case's log.pimpleFoam, its --tail 3 ends with the solver's "End";
-#  5. kill -9 of the worker running it after a write: the other worker
+#  3. kill -9 of the worker running it after a write: the other worker
 #     takes the run over from the checkpoint (attempt 2, resumed at a step >
 #     0), every step stored once (as many, in time order, as the
 #     uninterrupted run), the mean thrust and torque within 0.5 % of it;
-#  6. SIGTERM of the worker running it: the lease released, the run resumed
-#     by the other worker the same way;
-#  3. cancel while the solver runs: no solver process left within 10 s, the
+#  4. SIGTERM of the worker running it: the lease released, the run resumed
+#     by the other worker the same way, the restart state this time through
+#     the shared openfoam_checkpoint_dir (workers limited to 100 kB inline);
+#  5. cancel while the solver runs: no solver process left within 10 s, the
 #     run CANCELLED with its samples kept, and the solver's last time written
 #     (a time directory beyond 0 in the case); `seaprop logs --follow`
 #     printed the solver's steps and ended with the run;
-#  4. a solver that crashes (SIGSEGV sent to it): the run FAILED, its error
-#     naming the signal and quoting the solver log's last lines.
+#  6. a solver that crashes (SIGSEGV sent to it): with one attempt the run
+#     FAILED, its error naming the signal and quoting the solver log's last
+#     lines; with two, it is run again and SUCCEEDED on attempt 2;
+#  7. a diverging case: FAILED on its first attempt (not retried: it would
+#     diverge again), the error giving the cause with the log's last lines.
 # Exit 77 (ctest: skipped) when OpenFOAM or the plugin is absent.
 set -uo pipefail
 
@@ -70,10 +74,11 @@ export SEAPROP_SERVER="127.0.0.1:$port" SEAPROP_TOKEN="$user_token"
 for _ in $(seq 1 100); do "$seaprop" case list >/dev/null 2>&1 && break; sleep 0.1; done
 
 declare -A worker_pid
+checkpoint_flags=()  # check 4: restart states through a shared directory
 start_worker() {  # start_worker NAME: a worker offering builtin and openfoam on up to 2 ranks
   "$worker" --server "127.0.0.1:$port" --token "$worker_token" --name "$1" --backends builtin,openfoam \
     --openfoam-max-ranks 2 --openfoam-keep-cases --openfoam-scratch-dir "$work/scratch" --openfoam-plugin "$plugin" \
-    --acquire-wait-ms 1000 --heartbeat-ms 500 --checkpoint-interval-s 1 >>"$work/$1.log" 2>&1 &
+    --acquire-wait-ms 1000 --heartbeat-ms 500 --checkpoint-interval-s 1 "${checkpoint_flags[@]}" >>"$work/$1.log" 2>&1 &
   worker_pid[$1]=$!
   pids+=($!)
 }
@@ -178,7 +183,7 @@ check_takeover() {
     fail "$label: mean T or Q more than 0.5 % from the uninterrupted run's"
 }
 
-echo "5. kill -9 of the worker after a write: the other resumes from its checkpoint"
+echo "3. kill -9 of the worker after a write: the other resumes from its checkpoint"
 run=$("$seaprop" submit "$case_name" --backend openfoam --set numerics.duration_s=1.0 2>/dev/null)
 wait_for_state "$run" RUNNING 60
 owner=$(run_field "$run" lease_owner)
@@ -191,9 +196,14 @@ sleep 2  # the uploader saves it once its steps are durable
 echo "  killed $owner (-9) at step $(run_field "$run" stored_steps)"
 check_takeover "$run" "kill -9"
 for _ in $(seq 1 50); do pgrep -f pimpleFoam >/dev/null || break; sleep 0.2; done
-start_worker "$owner"
+# From here on, restart states over 100 kB (all of them: ~1 MB) go to a shared directory.
+checkpoint_flags=(--openfoam-checkpoint-max-bytes 100000 --openfoam-checkpoint-dir "$work/shared-checkpoints")
+for name in cfd-a cfd-b; do
+  if [ "$name" != "$owner" ]; then kill -TERM "${worker_pid[$name]}"; wait "${worker_pid[$name]}" 2>/dev/null; fi
+  start_worker "$name"
+done
 
-echo "6. SIGTERM of the worker: the lease released, the run resumed elsewhere"
+echo "4. SIGTERM of the worker: the lease released, the run resumed elsewhere (checkpoint in a shared directory)"
 run=$("$seaprop" submit "$case_name" --backend openfoam --set numerics.duration_s=1.0 2>/dev/null)
 wait_for_state "$run" RUNNING 60
 for _ in $(seq 1 300); do [ "$(run_field "$run" stored_steps)" -gt 40 ] 2>/dev/null && break; sleep 0.2; done
@@ -202,9 +212,12 @@ kill -TERM "${worker_pid[$owner]}"
 wait "${worker_pid[$owner]}" 2>/dev/null
 grep -q "event=job_end run=$run attempt=1 reason=shutdown" "$work/$owner.log" || fail "SIGTERM: $owner did not release run $run"
 check_takeover "$run" "SIGTERM"
+shared=$(ls "$work/shared-checkpoints" 2>/dev/null | grep -c "^run-$run-attempt-1-t.*\.tar\.gz$")
+echo "  shared checkpoint files of run $run: $shared"
+[ "$shared" -ge 1 ] || fail "SIGTERM: no checkpoint in the shared directory"
 start_worker "$owner"
 
-echo "3. cancel while the solver runs"
+echo "5. cancel while the solver runs"
 run=$("$seaprop" submit "$case_name" --backend openfoam 2>/dev/null)
 for _ in $(seq 1 300); do [ "$(run_field "$run" stored_steps)" -gt 20 ] 2>/dev/null && break; sleep 0.2; done
 case_dir="$work/scratch/run-$run-attempt-1"
@@ -232,7 +245,7 @@ if kill -0 "$follower" 2>/dev/null; then
 fi
 grep -q "^Time = " "$work/follow.txt" || fail "seaprop logs --follow printed no solver step"
 
-echo "4. a solver that crashes"
+echo "6. a solver that crashes"
 run=$("$seaprop" submit "$case_name" --backend openfoam --max-attempts 1 2>/dev/null)
 for _ in $(seq 1 300); do [ "$(run_field "$run" stored_steps)" -gt 5 ] 2>/dev/null && break; sleep 0.2; done
 pkill -SEGV -f pimpleFoam
@@ -242,6 +255,27 @@ echo "  run $(run_field "$run" state): ${error:0:120}..."
 [ "$(run_field "$run" state)" = FAILED ] || fail "the crashed run is $(run_field "$run" state), not FAILED"
 "$seaprop" show "$run" 2>/dev/null | grep -q "pimpleFoam was killed by signal 11 at t = " || fail "the error does not name the signal (alone)"
 "$seaprop" show "$run" 2>/dev/null | grep -q "log.pimpleFoam ends:" || fail "the error does not quote the solver log"
+# With attempts left, a crash (not a divergence) is tried again.
+run=$("$seaprop" submit "$case_name" --backend openfoam --max-attempts 2 --set numerics.duration_s=0.3 2>/dev/null)
+for _ in $(seq 1 300); do [ "$(run_field "$run" stored_steps)" -gt 5 ] 2>/dev/null && break; sleep 0.2; done
+pkill -SEGV -f pimpleFoam
+wait_for_state "$run" SUCCEEDED 120
+echo "  with 2 attempts: run $(run_field "$run" state) on attempt $(run_field "$run" attempt)"
+[ "$(run_field "$run" state)" = SUCCEEDED ] && [ "$(run_field "$run" attempt)" = 2 ] ||
+  fail "the crashed run with 2 attempts is $(run_field "$run" state) on attempt $(run_field "$run" attempt)"
+
+echo "7. a diverging case (a time step 60 times the Courant-limited one)"
+run=$("$seaprop" submit "$case_name" --backend openfoam --max-attempts 2 --set numerics.time_step_s=0.4 \
+  --set numerics.duration_s=40 2>/dev/null)
+wait_for_state "$run" FAILED 120
+"$seaprop" show "$run" >"$work/diverged.txt" 2>&1
+echo "  run $(run_field "$run" state) on attempt $(run_field "$run" attempt): $(sed -n 's/^error: //p' "$work/diverged.txt" | cut -c 1-100)..."
+[ "$(run_field "$run" state)" = FAILED ] && [ "$(run_field "$run" attempt)" = 1 ] ||
+  fail "the diverging run is $(run_field "$run" state) on attempt $(run_field "$run" attempt), not FAILED on 1 (not retried)"
+# Which check stops it first depends on the machine's arithmetic: the Courant
+# or floating-point check ("diverged"), or the plugin's Eq. 44 iteration (FOAM FATAL ERROR).
+grep -Eq "diverged|FOAM FATAL ERROR" "$work/diverged.txt" && grep -q "log.pimpleFoam ends:" "$work/diverged.txt" ||
+  fail "the diverging run's error does not give the cause with the log's last lines"
 
 if [ "$failures" -gt 0 ]; then
   echo "service_backend_test: $failures failure(s); logs in $work"
