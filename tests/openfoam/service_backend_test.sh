@@ -157,14 +157,14 @@ reference_thrust=$(json_value "$work/reference_summary.json" channels.thrust.mea
 reference_torque=$(json_value "$work/reference_summary.json" channels.torque.mean)
 echo "  uninterrupted: $reference_steps steps, mean T $reference_thrust N, mean Q $reference_torque Nm"
 
-# check_takeover RUN LABEL: SUCCEEDED on attempt 2 from a checkpoint, every
+# check_takeover RUN LABEL ATTEMPT: SUCCEEDED on ATTEMPT from a checkpoint, every
 # step stored once, means within 0.5 % of the uninterrupted run's.
-check_takeover() {
-  local run=$1 label=$2
+check_takeover() {  # check_takeover RUN LABEL ATTEMPT: ATTEMPT is the one that took it over
+  local run=$1 label=$2 next=$3
   wait_for_state "$run" SUCCEEDED 300 || { fail "$label: run $run is $(run_field "$run" state): $(run_field "$run" error)"; return; }
   local owner resumed steps rows thrust torque
-  owner=$(grep -l "event=resumed run=$run attempt=2" "$work"/cfd-*.log | head -n 1)
-  resumed=$(grep -ho "event=resumed run=$run attempt=2 step=[0-9]*" "$work"/cfd-*.log | sed 's/.*step=//')
+  owner=$(grep -l "event=resumed run=$run attempt=$next" "$work"/cfd-*.log | head -n 1)
+  resumed=$(grep -ho "event=resumed run=$run attempt=$next step=[0-9]*" "$work"/cfd-*.log | sed 's/.*step=//')
   steps=$(run_field "$run" stored_steps)
   "$seaprop" series "$run" --format csv --channels thrust -o "$work/takeover.csv" 2>/dev/null
   rows=$(tail -n +2 "$work/takeover.csv" | awk -F, 'NR > 1 && !($1 > last) { bad++ } { last = $1 } END { print (bad ? -1 : NR) }')
@@ -174,8 +174,11 @@ check_takeover() {
   echo "  $label: resumed by $(basename "${owner:-none}" .log) at step ${resumed:-none}; $steps steps stored ($rows in time order);" \
        "mean T $thrust N ($(awk -v a="$thrust" -v b="$reference_thrust" 'BEGIN { printf "%+.3f", 100 * (a - b) / b }') %)," \
        "mean Q $torque Nm ($(awk -v a="$torque" -v b="$reference_torque" 'BEGIN { printf "%+.3f", 100 * (a - b) / b }') %)"
-  [ "$(run_field "$run" attempt)" = 2 ] || fail "$label: attempt $(run_field "$run" attempt), not 2"
+  [ "$(run_field "$run" attempt)" = "$next" ] || fail "$label: attempt $(run_field "$run" attempt), not $next"
   [ "${resumed:-0}" -gt 0 ] || fail "$label: not resumed from a checkpoint"
+  if [ "$failures" -gt 0 ]; then  # what the workers said of this run
+    grep -h "run=$run " "$work"/cfd-*.log | grep -v "event=openfoam_checkpoint" | tail -n 20
+  fi
   [ "$steps" = "$reference_steps" ] && [ "$rows" = "$reference_steps" ] ||
     fail "$label: $steps steps stored ($rows readable in order), the uninterrupted run has $reference_steps"
   within "$(awk -v a="$thrust" -v b="$reference_thrust" 'BEGIN { print (a - b) / b }')" 0.005 &&
@@ -192,9 +195,10 @@ for _ in $(seq 1 600); do
   sleep 0.2
 done
 sleep 2  # the uploader saves it once its steps are durable
+attempt=$(run_field "$run" attempt)
 { kill -9 "${worker_pid[$owner]}"; wait "${worker_pid[$owner]}"; } 2>/dev/null
-echo "  killed $owner (-9) at step $(run_field "$run" stored_steps)"
-check_takeover "$run" "kill -9"
+echo "  killed $owner (-9) on attempt $attempt at step $(run_field "$run" stored_steps)"
+check_takeover "$run" "kill -9" $((attempt + 1))
 for _ in $(seq 1 50); do pgrep -f pimpleFoam >/dev/null || break; sleep 0.2; done
 # From here on, restart states over 100 kB (all of them: ~1 MB) go to a shared directory.
 checkpoint_flags=(--openfoam-checkpoint-max-bytes 100000 --openfoam-checkpoint-dir "$work/shared-checkpoints")
@@ -207,12 +211,14 @@ echo "4. SIGTERM of the worker: the lease released, the run resumed elsewhere (c
 run=$("$seaprop" submit "$case_name" --backend openfoam --set numerics.duration_s=1.0 2>/dev/null)
 wait_for_state "$run" RUNNING 60
 for _ in $(seq 1 300); do [ "$(run_field "$run" stored_steps)" -gt 40 ] 2>/dev/null && break; sleep 0.2; done
-owner=$(run_field "$run" lease_owner)
+owner=$(run_field "$run" lease_owner) attempt=$(run_field "$run" attempt)
 kill -TERM "${worker_pid[$owner]}"
 wait "${worker_pid[$owner]}" 2>/dev/null
-grep -q "event=job_end run=$run attempt=1 reason=shutdown" "$work/$owner.log" || fail "SIGTERM: $owner did not release run $run"
-check_takeover "$run" "SIGTERM"
-shared=$(ls "$work/shared-checkpoints" 2>/dev/null | grep -c "^run-$run-attempt-1-t.*\.tar\.gz$")
+echo "  SIGTERM to $owner on attempt $attempt"
+grep -q "event=job_end run=$run attempt=$attempt reason=shutdown" "$work/$owner.log" ||
+  fail "SIGTERM: $owner did not release run $run"
+check_takeover "$run" "SIGTERM" $((attempt + 1))
+shared=$(ls "$work/shared-checkpoints" 2>/dev/null | grep -c "^run-$run-attempt-$attempt-t.*\.tar\.gz$")
 echo "  shared checkpoint files of run $run: $shared"
 [ "$shared" -ge 1 ] || fail "SIGTERM: no checkpoint in the shared directory"
 start_worker "$owner"
