@@ -57,11 +57,12 @@ seaprop_engine_module(propeller
   SOURCES actuator_disk.cc blade_resolved_propeller.cc bseries_coefficients.cc bseries_open_water.cc
           builtin_models.cc goldstein_distribution.cc open_water_curve.cc open_water_table.cc
           pitching_disk_orbital_mean.cc propeller_inflow.cc propeller_model.cc speed_governor.cc wake_field.cc wake_wave_velocity.cc
-  DEPENDS common waves
+          hull_boundary_layer_wake.cc
+  DEPENDS common hull waves
   LINKS seaprop_case_proto)
 
 seaprop_engine_module(seakeeping
-  SOURCES added_resistance.cc complex_exponential_integral.cc frank_close_fit.cc
+  SOURCES added_resistance.cc case_hull_surface.cc complex_exponential_integral.cc frank_close_fit.cc
           frank_close_fit_linear_system.cc frequency_domain_analysis.cc lewis_section.cc pulsating_source.cc
           ship_response.cc
           strip_sections.cc strip_theory.cc

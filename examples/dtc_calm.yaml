@@ -11,14 +11,22 @@
 #   is neglected);
 # - resistance: the benchmark's resistance table at 1:59.407 (k = 0.094),
 #   scaled by ITTC-78 to 1:63.65; the case speed lies below the table, so
-#   it is extrapolated at constant CT (rough; only t of Eq. 48 depends on it);
+#   it is extrapolated along the ITTC-57 line with the form factor fitted to
+#   the table's low-speed end (Prohaska; only t of Eq. 48 depends on it);
 # - wake and thrust deduction: the benchmark propulsion test at its speed
 #   nearest this Froude number (vM 1.335 m/s, Fn 0.174): wT 0.264, t 0.081,
 #   taken unchanged (the ITTC-78 wake-scaling correction between the two model
 #   scales, +0.009, is smaller than the test's own scatter of wT over speed,
 #   0.264-0.281; tests/validation reports its effect);
 # - propeller centre: 0.6 D above the keel and 0.1 m forward of the AP
-#   (the lines place it there within a few mm; it matters only in waves).
+#   (the lines place it there within a few mm);
+# - nominal wake over the disk: the single-screw rule of the examples,
+#   propeller.wake.hull_boundary_layer: the 1/7-power turbulent boundary
+#   layer at each disk point's distance from the benchmark hull's surface
+#   (data/geometry/DTC-scaled.stl.gz, read for that alone: the ship is held
+#   in calm water), its thickness solved so that the disk mean is wT
+#   (docs/engine.md 5.2). The actuator disk sees only the disk mean; the
+#   blade-resolved model sees the variation (blade-rate thrust, eta_R).
 name: dtc-calm-fn0139
 description: DTC model 1:63.65 in calm water, Fn 0.139, 11.5 rev/s (thesis Table 11)
 fluid:
@@ -70,7 +78,7 @@ propeller:
            0.0398, 0.0366, 0.0333, 0.0299, 0.0264, 0.0228, 0.0191, 0.0151, 0.0109, 0.0065]
       out_of_range: OUT_OF_RANGE_ERROR
   wake:
-    uniform: {}
+    hull_boundary_layer: {}
 model:
   kind: ACTUATOR_DISK
   activation_time_s: 0.5
@@ -85,6 +93,12 @@ operation:
     fixed_rps: 11.5
 environment:
   calm: {}
+motions:
+  mode: MOTIONS_HELD
+  geometry:
+    stl:
+      path: ../data/geometry/DTC-scaled.stl.gz   # from this file's directory
+      scale_ratio: 59.407
 numerics:
   duration_s: 10
   analysis_start_s: 2

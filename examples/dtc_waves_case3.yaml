@@ -14,6 +14,8 @@
 # VCG and the pitch radius of gyration are Table 9's (hull section);
 # 40 stations (default); added resistance by Liu & Papanikolaou (ITTC 2021,
 # the default), which covers these short waves (lambda/Lpp 0.19-0.45).
+# Nominal wake over the disk: the boundary-layer rule of dtc_calm.yaml on
+# the same hull (propeller.wake.hull_boundary_layer).
 # Waves at the propeller: the incident orbital velocity times the wake's
 # Doppler factor omega/(omega + k w U) (propeller.wave_inflow default;
 # WAVE_INFLOW_UNDISTURBED for the bare incident wave; docs/engine.md 5.2).
@@ -68,7 +70,7 @@ propeller:
            0.0398, 0.0366, 0.0333, 0.0299, 0.0264, 0.0228, 0.0191, 0.0151, 0.0109, 0.0065]
       out_of_range: OUT_OF_RANGE_ERROR
   wake:
-    uniform: {}
+    hull_boundary_layer: {}
 model:
   kind: ACTUATOR_DISK
   activation_time_s: 0.5

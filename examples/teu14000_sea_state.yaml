@@ -74,7 +74,7 @@ propeller:
     bseries:
       reynolds_correction: true
   wake:
-    uniform: {}
+    uniform: {}   # no hull surface to measure a stern boundary layer from (the parametric hull has no stern lines)
 model:
   kind: ACTUATOR_DISK
 operation:

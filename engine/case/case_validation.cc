@@ -167,8 +167,23 @@ void check_bseries(RuleChecker& c, const v1::Propeller& prop) {
   if (b.has_chord_075_m()) c.positive_at_most("propeller.open_water.bseries.chord_075_m", b.chord_075_m(), kMaxChordM);
 }
 
-void check_wake(RuleChecker& c, const v1::WakeField& w, const CaseContext& ctx) {
+void check_wake(RuleChecker& c, const v1::CaseSpec& spec, const CaseContext& ctx) {
+  const v1::WakeField& w = spec.propeller().wake();
   const std::string p = "propeller.wake";
+  if (w.has_hull_boundary_layer()) {
+    const v1::HullBoundaryLayerWake& b = w.hull_boundary_layer();
+    if (b.has_profile_exponent()) c.within(p + ".hull_boundary_layer.profile_exponent", b.profile_exponent(), 4.0, 12.0);
+    const v1::HullGeometry& g = spec.motions().geometry();
+    if (!g.has_stl() && !g.has_offsets()) {
+      c.fail(p + ".hull_boundary_layer", "no hull surface",
+             "needs motions.geometry.stl or motions.geometry.offsets (the distances are measured to it)");
+    }
+    const v1::HullPropellerInteraction& i = spec.hull().interaction();
+    if (i.has_wake_fraction() && !(i.wake_fraction() > 0)) {
+      c.fail(p + ".hull_boundary_layer", "hull.interaction.wake_fraction " + std::to_string(i.wake_fraction()),
+             "needs a wake fraction > 0 (the layer's thickness is solved for it)");
+    }
+  }
   if (w.has_single_screw()) {
     const v1::SingleScrewWake& s = w.single_screw();
     c.max_size(p + ".single_screw.cosine_harmonics", s.cosine_harmonics().size(), 12);
@@ -213,7 +228,7 @@ void check_propeller(RuleChecker& c, const v1::CaseSpec& spec, CaseContext* ctx)
     if (prop.open_water().has_table()) check_open_water_table(c, p + ".open_water.table", prop.open_water().table());
     if (prop.open_water().has_bseries()) check_bseries(c, prop);
   }
-  if (prop.has_wake()) check_wake(c, prop.wake(), *ctx);
+  if (prop.has_wake()) check_wake(c, spec, *ctx);
 }
 
 void check_model(RuleChecker& c, const v1::CaseSpec& spec, const CaseContext& ctx) {

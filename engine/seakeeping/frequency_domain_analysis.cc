@@ -6,8 +6,8 @@
 
 #include "engine/common/fluid.h"
 #include "engine/hull/hull_mesh.h"
-#include "engine/hull/offsets_table.h"
 #include "engine/hull/parametric_hull.h"
+#include "engine/seakeeping/case_hull_surface.h"
 #include "engine/hull/sections.h"
 #include "seaprop/v1/case.pb.h"
 
@@ -54,56 +54,10 @@ struct FrequencyDomainBuilder {
       out.speed_mps_ = op.speed_mps();
   }
 
-  Status stl_geometry(const v1::StlHull& stl) {
-    const std::string field = stl.has_path() ? "motions.geometry.stl.path" : "motions.geometry.stl.artifact_sha256";
-    Result<TriangleMesh> read = Status::invalid_argument("no file");
-    std::string source;
-    if (stl.has_path()) {
-      std::filesystem::path p(stl.path());
-      if (p.is_relative()) p = context.case_directory / p;
-      source = p.string();
-      read = read_stl_file(source);
-    } else {
-      if (!context.artifact_resolver) return Status::failed_precondition(field + ": no artifact store in this run");
-      Result<std::string> bytes = context.artifact_resolver(stl.artifact_sha256());
-      if (!bytes.is_ok()) return with_field(field, bytes.status());
-      source = "artifact " + stl.artifact_sha256().substr(0, 12);
-      read = parse_stl(*bytes, source);
-    }
-    if (!read.is_ok()) return with_field(field, read.status());
-    if (read->triangle_count() == 0) return Status::data_loss(field + ": no triangles");
-    const double factor = stl.scale_ratio() / spec.hull().scale_ratio();
-    const double keel_z = stl.has_keel_z_m() ? stl.keel_z_m() : read->bounds().min.z();
-    const double ap_x = stl.has_ap_x_m() ? stl.ap_x_m() : 0.0;
-    const std::size_t triangles = read->triangle_count();
-    keel_mesh = translated(scaled(std::move(*read), factor), Eigen::Vector3d(-ap_x * factor, 0, -keel_z * factor));
-    const BoundingBox box = keel_mesh.bounds();
-    const double tol = 1e-7 * box.size().maxCoeff();
-    // Only a mesh entirely on one side can be a half hull; the edge analysis
-    // (a fifth of the whole build for a 100 000-triangle hull) decides then.
-    const bool half = box.min.y() >= -tol && is_half_hull(keel_mesh, analyse_topology(keel_mesh, tol), tol);
-    if (half) keel_mesh = with_mirrored_half(keel_mesh);
-    out.notes_.push_back("geometry: STL " + source + ", " + std::to_string(triangles) +
-                         " triangles, scaled ×" + fmt("%.6g", factor) + " (1:" + fmt("%.6g", stl.scale_ratio()) +
-                         " → 1:" + fmt("%.6g", spec.hull().scale_ratio()) + ")" + (half ? ", one side mirrored" : "") +
-                         ", AP at STL x = " + fmt("%.6g", ap_x) +
-                         (stl.has_keel_z_m() ? ", keel at the given z" : ", keel at the mesh's lowest z"));
-    return Status::ok();
-  }
-
-  // The table is in the keel frame at its own scale: scaled about the AP on
-  // the keel, as an STL with ap_x_m = keel_z_m = 0.
-  Status offsets_geometry(const v1::OffsetsHull& offsets) {
-    OffsetsTable table;
-    table.station_x_m.assign(offsets.station_x_m().begin(), offsets.station_x_m().end());
-    table.waterline_z_m.assign(offsets.waterline_z_m().begin(), offsets.waterline_z_m().end());
-    table.half_breadth_m.assign(offsets.half_breadth_m().begin(), offsets.half_breadth_m().end());
-    Result<OffsetsHullMesh> hull = mesh_offsets_table(table);
-    if (!hull.is_ok()) return with_field("motions.geometry.offsets", hull.status());
-    const double factor = offsets.scale_ratio() / spec.hull().scale_ratio();
-    keel_mesh = scaled(std::move(hull->mesh), factor);
-    out.notes_.push_back("geometry: " + hull->description + ", scaled ×" + fmt("%.6g", factor) + " (1:" +
-                         fmt("%.6g", offsets.scale_ratio()) + " → 1:" + fmt("%.6g", spec.hull().scale_ratio()) + ")");
+  Status surface_geometry() {
+    ASSIGN_OR_RETURN(CaseHullSurface surface, load_case_hull_surface(spec, context));
+    keel_mesh = std::move(surface.keel_mesh);
+    out.notes_.push_back(std::move(surface.note));
     return Status::ok();
   }
 
@@ -133,7 +87,7 @@ struct FrequencyDomainBuilder {
 
   Status geometry() {
     const v1::HullGeometry& g = spec.motions().geometry();
-    return g.has_stl() ? stl_geometry(g.stl()) : g.has_offsets() ? offsets_geometry(g.offsets()) : parametric_geometry();
+    return g.has_stl() || g.has_offsets() ? surface_geometry() : parametric_geometry();
   }
 
   Status hydrostatics_mass_and_cg() {

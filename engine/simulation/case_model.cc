@@ -221,9 +221,8 @@ Result<std::shared_ptr<const CaseModel>> build_case_model(const v1::CaseSpec& sp
   build_air(spec, *model);
   model->lcg_m = spec.hull().has_lcg_m() ? spec.hull().lcg_m()
                                          : 0.5 * model->lpp_m + 0.01 * spec.hull().lcb_percent_lpp() * model->lpp_m;
-  for (auto step : {build_propeller, build_environment}) {
-    RETURN_IF_ERROR(step(spec, *model));
-  }
+  RETURN_IF_ERROR(build_propeller(spec, options, *model));
+  RETURN_IF_ERROR(build_environment(spec, *model));
   RETURN_IF_ERROR(build_numerics(spec, *model));
   RETURN_IF_ERROR(build_motions(spec, options, *model));
   return std::shared_ptr<const CaseModel>(std::move(model));

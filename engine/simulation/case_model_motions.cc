@@ -12,6 +12,8 @@ namespace seaprop::case_model_internal {
 Status build_motions(const v1::CaseSpec& spec, const SimulationOptions& options, CaseModel& model) {
   if (!spec.has_motions()) return Status::ok();
   if (model.sea == SeaKind::kCalm) {
+    // A held ship in calm water may still give a geometry for the hull wake.
+    if (spec.motions().mode() != v1::MOTIONS_STRIP_THEORY) return Status::ok();
     model.warnings.push_back("motions: calm water, so heave, pitch and the added resistance stay zero "
                              "(the ship-response model is not built)");
     return Status::ok();

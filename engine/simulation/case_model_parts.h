@@ -11,7 +11,8 @@ Status build_mass(const v1::CaseSpec& spec, CaseModel& model);
 Status build_resistance(const v1::CaseSpec& spec, CaseModel& model);
 Status build_interaction(const v1::CaseSpec& spec, CaseModel& model);  // needs speed_mps
 void build_air(const v1::CaseSpec& spec, CaseModel& model);
-Status build_propeller(const v1::CaseSpec& spec, CaseModel& model);    // needs speed and wake
+Status build_propeller(const v1::CaseSpec& spec, const SimulationOptions& options,
+                       CaseModel& model);                              // needs speed and wake
 Status build_environment(const v1::CaseSpec& spec, CaseModel& model);  // needs speed
 Status build_numerics(const v1::CaseSpec& spec, CaseModel& model);     // needs environment
 Status build_motions(const v1::CaseSpec& spec, const SimulationOptions& options,

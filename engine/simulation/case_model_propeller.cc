@@ -1,11 +1,14 @@
 // CaseSpec → propeller part of the CaseModel: geometry, open-water curve,
 // wake shape, model selection and speed governor.
 #include <cmath>
+#include <cstdio>
 
 #include "engine/case/model_names.h"
 #include "engine/common/constants.h"
 #include "engine/propeller/bseries_open_water.h"
+#include "engine/propeller/hull_boundary_layer_wake.h"
 #include "engine/propeller/open_water_table.h"
+#include "engine/seakeeping/case_hull_surface.h"
 #include "engine/simulation/case_model_parts.h"
 
 namespace seaprop::case_model_internal {
@@ -64,7 +67,31 @@ void build_geometry(const v1::CaseSpec& spec, CaseModel& model) {
   g.rotation_sign = p.rotation() == v1::LEFT_HANDED ? -1 : 1;
 }
 
-void build_wake_shape(const v1::CaseSpec& spec, CaseModel& model) {
+// The hull-boundary-layer wake measures the disk's distances to the hull
+// surface at rest; its thickness is reported as an estimate, with the
+// flat-plate figure beside it.
+Status build_hull_boundary_layer_wake(const v1::CaseSpec& spec, const SimulationOptions& options, CaseModel& model) {
+  const v1::HullBoundaryLayerWake& w = spec.propeller().wake().hull_boundary_layer();
+  ASSIGN_OR_RETURN(TriangleMesh hull, case_hull_surface_at_rest(spec, options.ship_response_context));
+  HullBoundaryLayerWakeOptions wake_options;
+  wake_options.mean_wake_fraction = model.wake_fraction;
+  if (w.has_profile_exponent()) wake_options.profile_exponent = w.profile_exponent();
+  const double nu = model.fluid.kinematic_viscosity_m2ps;
+  const double flat_plate = flat_plate_boundary_layer_thickness_m(model.lpp_m, model.speed_mps, nu);
+  wake_options.spreading_rate = flat_plate_boundary_layer_growth_rate(model.lpp_m, model.speed_mps, nu);
+  ASSIGN_OR_RETURN(HullBoundaryLayerWake wake, hull_boundary_layer_wake(hull, model.geometry, wake_options));
+  char rule[320];
+  std::snprintf(rule, sizeof rule,
+                "stern boundary-layer thickness for which the 1/%.3g-power profile's disk mean is w = %.4g "
+                "(%.3g D; flat plate of length Lpp: %.4g m, growing at %.3g); hull %.4g..%.4g m from the disk",
+                wake_options.profile_exponent, model.wake_fraction, wake.thickness_m / model.geometry.diameter_m,
+                flat_plate, wake_options.spreading_rate, wake.nearest_hull_distance_m, wake.farthest_hull_distance_m);
+  model.estimates.push_back({"propeller.wake.hull_boundary_layer (thickness_m)", wake.thickness_m, rule});
+  model.wake_shape = std::move(wake.field);
+  return Status::ok();
+}
+
+Status build_wake_shape(const v1::CaseSpec& spec, const SimulationOptions& options, CaseModel& model) {
   const v1::WakeField& w = spec.propeller().wake();
   if (w.has_single_screw()) {
     model.wake_shape = NominalWakeField::single_screw({w.single_screw().cosine_harmonics().begin(),
@@ -75,9 +102,17 @@ void build_wake_shape(const v1::CaseSpec& spec, CaseModel& model) {
                                          {w.table().angle_deg().begin(), w.table().angle_deg().end()},
                                          {w.table().wake_fraction().begin(), w.table().wake_fraction().end()});
     if (table.is_ok()) model.wake_shape = std::move(*table);  // validated upstream
+  } else if (w.has_hull_boundary_layer() && model.speed_mps > 0) {
+    return build_hull_boundary_layer_wake(spec, options, model);
+  } else if (w.has_hull_boundary_layer()) {
+    // At rest there is no boundary layer and no nominal wake to shape.
+    model.wake_shape = NominalWakeField::uniform();
+    model.warnings.push_back("propeller.wake.hull_boundary_layer: the ship is at rest, so there is no boundary "
+                             "layer; the wake is uniform (and −U(1 − w) is zero anyway)");
   } else {
     model.wake_shape = NominalWakeField::uniform();
   }
+  return Status::ok();
 }
 
 Status build_governor(const v1::CaseSpec& spec, CaseModel& model) {
@@ -104,9 +139,9 @@ Status build_governor(const v1::CaseSpec& spec, CaseModel& model) {
 
 }  // namespace
 
-Status build_propeller(const v1::CaseSpec& spec, CaseModel& model) {
+Status build_propeller(const v1::CaseSpec& spec, const SimulationOptions& options, CaseModel& model) {
   build_geometry(spec, model);
-  build_wake_shape(spec, model);
+  RETURN_IF_ERROR(build_wake_shape(spec, options, model));
   model.wave_inflow_in_wake = spec.propeller().wave_inflow() != v1::WAVE_INFLOW_UNDISTURBED;
   RETURN_IF_ERROR(build_open_water(spec, model));
   const auto kind = spec.model().kind();

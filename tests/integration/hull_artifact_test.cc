@@ -16,7 +16,13 @@ TEST(HullArtifact, CaseCreateUploadsTheLocalStlOnceAndStoresItsSha) {
   const std::string stl = service.dir() + "/wigley.stl.gz";
   std::filesystem::copy_file(std::string(SEAPROP_DATA_DIR) + "/geometry/wigley.stl.gz", stl);
   const std::string case_file = service.dir() + "/with_hull.yaml";
-  std::ofstream(case_file) << read_file(source_path("examples/dtc_calm.yaml"))
+  // The example's own motions block (the DTC's STL) is replaced by this one.
+  std::string base = read_file(source_path("examples/dtc_calm.yaml"));
+  const auto from = base.find("\nmotions:\n"), to = base.find("\nnumerics:", from);
+  ASSERT_NE(from, std::string::npos);
+  ASSERT_NE(to, std::string::npos);
+  base.erase(from, to - from);
+  std::ofstream(case_file) << base
                            << "\nmotions:\n  mode: MOTIONS_STRIP_THEORY\n  geometry:\n    stl:\n"
                               "      path: wigley.stl.gz\n      scale_ratio: 1\n";
   std::string out, err;

@@ -71,6 +71,30 @@ inline std::unique_ptr<Simulation> make_simulation(const v1::CaseSpec& spec,
   return sim.is_ok() ? std::move(*sim) : nullptr;
 }
 
+// A case run to the end: its parsed summary and its series read back as
+// series.csv (the collected rows under their header).
+struct RecordedRun {
+  nlohmann::json summary = nlohmann::json::object();
+  Series series;
+};
+
+inline RecordedRun run_recorded(const v1::CaseSpec& spec) {
+  RecordedRun run;
+  auto sim = make_simulation(spec);
+  if (!sim) return run;
+  CsvCollector sink;
+  run_to_end(*sim, sink);
+  auto text = sim->summary_json();
+  EXPECT_TRUE(text.is_ok()) << text.status().message();
+  run.summary = nlohmann::json::parse(text.is_ok() ? *text : "{}");
+  std::ostringstream csv;
+  write_series_csv_header(csv, sim->channels());
+  auto series = read_series_csv(csv.str() + sink.csv());
+  EXPECT_TRUE(series.is_ok()) << series.status().message();
+  if (series.is_ok()) run.series = std::move(*series);
+  return run;
+}
+
 // Runs a case to the end and returns its parsed summary.
 inline nlohmann::json run_summary(const v1::CaseSpec& spec) {
   auto sim = make_simulation(spec);

@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "engine/analysis/harmonics.h"
+#include "engine/common/constants.h"
 #include "engine/resistance/ittc.h"
 #include "tests/support/test_cases.h"
 
@@ -111,8 +113,44 @@ TEST(DtcValidation, RegularWaveCasesArePrintedWithTheirFirstHarmonics) {
   }
   std::printf(
       "  thesis (Figures 41-42): mean KT CSM 0.30-0.32, AD 0.29-0.30, experiment 0.27 -> 0.35; KT first harmonic\n"
-      "  0.004-0.042. The engine's strip-theory motions are small in these short waves and it has no hull shielding of the orbital velocity, so its\n"
-      "  short-wave harmonics are larger than the CFD's; its mean stays at the calm value (no speed loss, surge fixed).\n");
+      "  0.004-0.042. The engine's strip-theory motions are small in these short waves and it has no diffraction of the\n"
+      "  orbital velocity by the stern (only the wake's Doppler factor), so its short-wave harmonics are larger than the\n"
+      "  CFD's; its mean stays at the calm value (no speed loss, surge fixed).\n");
+}
+
+// Issue 14's bar, with the examples' hull boundary-layer wake: the blade
+// model, whose blades pass through the wake's peaks, has thrust content at
+// the blade rate z·n above 1 % of the mean in every wave case; the actuator
+// disk, which sees only the disk mean, below 0.01 % (what is left there is
+// the wave harmonics' leakage into the window).
+TEST(DtcValidation, BladeRateThrustOnlyInTheBladeResolvedModel) {
+  std::printf("\nDTC regular head waves, surge fixed: thrust amplitude at the blade rate z·n / mean thrust\n");
+  std::printf("  %-6s %-16s %-16s\n", "case", "blade-resolved", "actuator disk");
+  for (int c = 1; c <= 3; ++c) {
+    double relative[2] = {0, 0};
+    int slot = 0;
+    for (const char* kind : {"BLADE_RESOLVED", "ACTUATOR_DISK"}) {
+      auto spec = load_example("dtc_waves_case" + std::to_string(c) + ".yaml", {std::string("model.kind=") + kind});
+      spec.mutable_numerics()->clear_output_rate_hz();  // every step: the blade rate is above 100 Hz's Nyquist
+      const testing::RecordedRun run = testing::run_recorded(spec);
+      const Series& series = run.series;
+      const double rps = spec.operation().propeller_speed().fixed_rps();
+      const double blade_rate = kTwoPi * spec.propeller().blade_count() * rps;
+      const auto thrust = series.channel_index("thrust");
+      ASSERT_TRUE(thrust.has_value());
+      const double dt = series.times_s[1] - series.times_s[0];
+      ASSERT_LT(blade_rate * dt, kPi) << kind << ": the blade rate must be below the series' Nyquist frequency";
+      const double start = whole_period_window_start(double(run.summary["numerics"]["analysis_start_s"]),
+                                                     series.times_s.back(), blade_rate);
+      const std::size_t first = series.first_row_at(start - 1e-9);
+      const std::vector<double> times(series.times_s.begin() + static_cast<std::ptrdiff_t>(first), series.times_s.end());
+      const double amplitude = harmonic_at(times, series.column(*thrust, first), blade_rate).amplitude;
+      relative[slot++] = amplitude / double(run.summary["channels"]["thrust"]["mean"]);
+    }
+    std::printf("  %-6d %-16.3e %-16.3e\n", c, relative[0], relative[1]);
+    EXPECT_GT(relative[0], 1e-2) << "case " << c;
+    EXPECT_LT(relative[1], 1e-4) << "case " << c;
+  }
 }
 
 }  // namespace

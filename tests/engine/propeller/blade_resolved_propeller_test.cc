@@ -45,7 +45,7 @@ Recorded record(const std::vector<std::string>& overrides) {
 // Uniform inflow: every strip is at the disk's J, so the blade model reads
 // the open-water curve exactly and its eta_R is 1.
 TEST(BladeResolvedPropeller, UniformInflowReproducesTheOpenWaterCurve) {
-  const auto s = run_summary(load_example("dtc_calm.yaml", {"model.kind=blade"}));
+  const auto s = run_summary(load_example("dtc_calm.yaml", {"model.kind=blade", "propeller.wake.uniform={}"}));
   const double j = s["channels"]["J"]["mean"];
   // DTC table (PCHIP) around J = 0.47 by the AD-independent route: the same
   // curve evaluated through the thrust identity must return the same J.
@@ -76,7 +76,7 @@ TEST(BladeResolvedPropeller, FifthHarmonicWakeGivesBladeRateThrustAndEtaRNotOne)
 // the curve's slope around the disk, so the peak is small (second order in
 // this quasi-steady model) but absent for identical blades.
 TEST(BladeResolvedPropeller, PitchDeviationPutsAShaftRatePeakIntoTorque) {
-  const auto clean = record({});
+  const auto clean = record({"propeller.wake.uniform={}"});
   const auto deviated = record({"model.blade_resolved.pitch_deviation=0.02",
                                 "propeller.wake.single_screw.cosine_harmonics=0.3"});
   const auto wake_only = record({"propeller.wake.single_screw.cosine_harmonics=0.3"});

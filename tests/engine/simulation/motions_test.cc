@@ -53,7 +53,7 @@ double dtc_speed() { return 0.139 * std::sqrt(9.81 * 5.577); }
 
 SimulationOptions with_response(std::complex<double> heave, std::complex<double> pitch, double raw, double speed,
                                 double lcg = 2.721) {
-  SimulationOptions options;
+  SimulationOptions options = testing::example_options();  // the hull wake's STL
   options.ship_response_factory = [=](const v1::CaseSpec&, const ShipResponseContext&) {
     return Result<std::unique_ptr<ShipResponseModel>>(
         std::make_unique<ConstantResponse>(heave, pitch, raw, Eigen::Vector3d(lcg, 0, 0.05), speed, 9.81));

@@ -17,32 +17,21 @@ namespace {
 using testing::CsvCollector;
 using testing::load_example;
 using testing::make_simulation;
-using testing::run_to_end;
 
-struct RecordedRun {
+// The summary and the speed channel of a run.
+struct SpeedRun {
   nlohmann::json summary;
   std::vector<double> times, speeds;
 };
 
-RecordedRun run_case(const v1::CaseSpec& spec) {
-  RecordedRun run;
-  auto sim = make_simulation(spec);
-  if (!sim) return run;
-  CsvCollector sink;
-  run_to_end(*sim, sink);
-  auto text = sim->summary_json();
-  EXPECT_TRUE(text.is_ok()) << text.status().message();
-  run.summary = nlohmann::json::parse(text.is_ok() ? *text : "{}");
-  // The rows the sink collected, read back as series.csv with its header.
-  std::ostringstream csv;
-  write_series_csv_header(csv, sim->channels());
-  auto series = read_series_csv(csv.str() + sink.csv());
-  EXPECT_TRUE(series.is_ok()) << series.status().message();
-  const auto speed = series.is_ok() ? series->channel_index("speed") : std::nullopt;
+SpeedRun run_case(const v1::CaseSpec& spec) {
+  testing::RecordedRun recorded = testing::run_recorded(spec);
+  SpeedRun run{recorded.summary, {}, {}};
+  const auto speed = recorded.series.channel_index("speed");
   EXPECT_TRUE(speed.has_value());
   if (!speed) return run;
-  run.times = series->times_s;
-  run.speeds = series->column(*speed);
+  run.times = recorded.series.times_s;
+  run.speeds = recorded.series.column(*speed);
   return run;
 }
 
@@ -50,7 +39,7 @@ RecordedRun run_case(const v1::CaseSpec& spec) {
 // within 0.1 % from its release (the DTC at Fn 0.139 and 11.5 rev/s, whose
 // model thrust exceeds its resistance: unbalanced, it accelerates by 4 %).
 TEST(SurgeBalance, TheDtcInCalmWaterHoldsTheCaseSpeedWithinATenthOfAPercent) {
-  const RecordedRun run = run_case(load_example("dtc_calm.yaml", {"operation.surge=SURGE_FREE", "numerics.duration_s=20"}));
+  const SpeedRun run = run_case(load_example("dtc_calm.yaml", {"operation.surge=SURGE_FREE", "numerics.duration_s=20"}));
   const auto& surge = run.summary["surge"];
   ASSERT_TRUE(surge.is_object()) << run.summary.dump(1);
   std::printf("DTC calm, free surge: F_B = %.4f N over [%.3f, %.3f] s, drift %.5f %%, tau %.2f s\n",
@@ -73,7 +62,7 @@ TEST(SurgeBalance, TheDtcInCalmWaterHoldsTheCaseSpeedWithinATenthOfAPercent) {
 // the time loop itself produces: unbalanced, the DTC runs from the case speed
 // to its own equilibrium; the time to 1 − 1/e of the change is τ.
 TEST(SurgeBalance, TheLinearisedTimeConstantMatchesTheSimulatedRelaxation) {
-  const RecordedRun run = run_case(load_example("dtc_calm.yaml", {"operation.surge=SURGE_FREE",
+  const SpeedRun run = run_case(load_example("dtc_calm.yaml", {"operation.surge=SURGE_FREE",
                                                           "operation.surge_balance=SURGE_BALANCE_NONE",
                                                           "numerics.duration_s=150", "numerics.analysis_start_s=140"}));
   const double tau = run.summary["surge"]["time_constant_s"];
@@ -96,7 +85,7 @@ TEST(SurgeBalance, TheLinearisedTimeConstantMatchesTheSimulatedRelaxation) {
 // In DTC case 3 the balanced ship slows by the waves' added resistance: the
 // settled speed loss (long run) agrees with R_aw / (−d net/dU).
 TEST(SurgeBalance, WavesSlowTheBalancedShipByTheirAddedResistance) {
-  const RecordedRun run = run_case(load_example("dtc_waves_case3.yaml", {"operation.surge=SURGE_FREE", "numerics.duration_s=120",
+  const SpeedRun run = run_case(load_example("dtc_waves_case3.yaml", {"operation.surge=SURGE_FREE", "numerics.duration_s=120",
                                                                  "numerics.analysis_start_s=90"}));
   const auto& surge = run.summary["surge"];
   const double loss = surge["speed_loss_percent"], estimate = surge["steady_speed_loss_estimate_percent"];
