@@ -9,7 +9,8 @@ namespace seaprop::report::internal {
 namespace {
 
 constexpr double kExperimentRise = 0.35 - 0.27;  // mean KT, λ/Lpp 0.19 -> 0.45
-constexpr double kContentThreshold = 1e-3;       // amplitude / mean that a spectrum shows as a peak
+constexpr double kPeakThreshold = 1e-3;       // amplitude / mean that a spectrum shows as a peak
+constexpr double kBladeRateThreshold = 1e-2;  // issue 14's bar for the blade-rate thrust of the blade model
 constexpr double kAbsentThreshold = 1e-4;
 
 std::string triple(const DtcRuns& runs, Surge s, ModelKind m, const RunValue& v) {
@@ -51,14 +52,14 @@ TrendStatement blade_above_ad(const DtcRuns& runs, const char* channel, double c
 }
 
 TrendStatement rate_content(const DtcRuns& runs, const char* channel, double omega, const std::string& what,
-                            const std::string& trend) {
+                            double present_above, const std::string& trend) {
   bool blade_has = true, ad_lacks = true;
   std::string evidence = "amplitude / mean, cases 1-3, surge fixed: ";
   for (int c = 0; c < kWaveCases; ++c) {
     const ModelPair& p = runs.waves[c][kSurgeFixed];
     const double b = amplitude_at(*p.blade, channel, omega) / channel_stat(p.blade->summary, channel, "mean");
     const double a = amplitude_at(*p.ad, channel, omega) / channel_stat(p.ad->summary, channel, "mean");
-    blade_has = blade_has && std::abs(b) > kContentThreshold;
+    blade_has = blade_has && std::abs(b) > present_above;
     ad_lacks = ad_lacks && std::abs(a) < kAbsentThreshold;
     evidence += (c ? "; " : "") + std::string("case ") + std::to_string(c + 1) + " blade-resolved " +
                 format_number(b, 3) + ", AD " + format_number(a, 3);
@@ -66,7 +67,7 @@ TrendStatement rate_content(const DtcRuns& runs, const char* channel, double ome
   TrendStatement t;
   t.trend = trend;
   t.criterion = "at " + what + ", over whole periods of the analysis window: blade-resolved amplitude above " +
-                format_number(kContentThreshold, 2) + " of the mean in every case, AD below " +
+                format_number(present_above, 2) + " of the mean in every case, AD below " +
                 format_number(kAbsentThreshold, 2);
   t.reproduced = blade_has && ad_lacks;
   t.evidence = evidence;
@@ -82,9 +83,9 @@ std::vector<TrendStatement> dtc_trends(const DtcRuns& runs) {
           blade_above_ad(runs, "KT", 0.042, kNoValue),
           blade_above_ad(runs, "KQ", 0.0047, 0.0032),
           rate_content(runs, "thrust", blade_rate, "the blade rate z·n = " + format_number(runs.blades * runs.rps, 3) + " Hz",
-                       "blade-rate content in thrust only in the blade-resolved model"),
+                       kBladeRateThreshold, "blade-rate content in thrust only in the blade-resolved model"),
           rate_content(runs, "torque", shaft_rate, "the shaft rate n = " + format_number(runs.rps, 3) + " Hz",
-                       "shaft-rate peak in torque (the experiment's and CSM's spectra), not in the AD")};
+                       kPeakThreshold, "shaft-rate peak in torque (the experiment's and CSM's spectra), not in the AD")};
 }
 
 }  // namespace seaprop::report::internal
