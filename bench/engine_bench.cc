@@ -1,6 +1,6 @@
 // Engine run time for the two reference runs (one core, best of N),
 // each with heave and pitch by strip theory (the examples' motions section)
-// and, for comparison, held (motions removed):
+// and, for comparison, held (no strip theory; the hull stays for the wake):
 //   - a 60 s DTC regular-wave AD run with 100 Hz output (examples/dtc_waves_case3.yaml),
 //   - a 6-minute full-scale irregular run with 200 wave components
 //     (examples/teu14000_sea_state.yaml without its calm run-in);
@@ -55,7 +55,10 @@ Figure time_case(const std::string& file, const std::vector<std::string>& overri
     std::exit(1);
   }
   for (const auto& o : overrides) (void)seaprop::apply_override(&spec, o);
-  if (held) spec.clear_motions();
+  if (held) {  // no strip theory; the geometry stays for the hull boundary-layer wake
+    spec.mutable_motions()->set_mode(seaprop::v1::MOTIONS_HELD);
+    spec.mutable_motions()->set_added_resistance(seaprop::v1::ADDED_RESISTANCE_NONE);
+  }
   seaprop::SimulationOptions options;
   options.ship_response_context.case_directory = std::string(SEAPROP_SOURCE_DIR) + "/examples";
   Figure figure;

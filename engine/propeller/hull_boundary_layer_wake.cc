@@ -40,11 +40,12 @@ double triangle_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& a, con
 
 struct WettedTriangle {
   Eigen::Vector3d a, b, c;          // (up, starboard, spreading rate × distance ahead) from the disk centre
-  double box_distance_to_centre_m;  // lower bound of any point's distance minus the disk radius
+  Eigen::Vector3d lo, hi;           // its bounding box
+  double box_distance_to_centre_m;  // a point at radius r is at least this minus r from it
 };
 
-double box_distance_to_origin(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  return (-hi).cwiseMax(lo).cwiseMax(0.0).norm();
+double box_distance(const Eigen::Vector3d& p, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  return (lo - p).cwiseMax(p - hi).cwiseMax(0.0).norm();
 }
 
 // The part of polygon `corners` whose distance along `axis` from `centre`
@@ -101,7 +102,7 @@ std::vector<WettedTriangle> upstream_hull_stretched(const TriangleMesh& hull, co
       const Eigen::Vector3d& p1 = stretched[k];
       const Eigen::Vector3d& p2 = stretched[k + 1];
       const Eigen::Vector3d lo = p0.cwiseMin(p1).cwiseMin(p2), hi = p0.cwiseMax(p1).cwiseMax(p2);
-      triangles.push_back({p0, p1, p2, box_distance_to_origin(lo, hi)});
+      triangles.push_back({p0, p1, p2, lo, hi, box_distance(Eigen::Vector3d::Zero(), lo, hi)});
     }
   }
   std::sort(triangles.begin(), triangles.end(), [](const WettedTriangle& x, const WettedTriangle& y) {
@@ -110,11 +111,15 @@ std::vector<WettedTriangle> upstream_hull_stretched(const TriangleMesh& hull, co
   return triangles;
 }
 
-// |p − box| >= |c − box| − |p − c| >= box_distance_to_centre − R.
-double distance_to_hull(const Eigen::Vector3d& p, const std::vector<WettedTriangle>& triangles, double disk_radius_m) {
+// |p − box| >= |c − box| − |p − c|: the search stops at the first triangle
+// whose box is farther from the centre than the best distance plus |p|, and
+// skips one whose own box is farther from p than the best.
+double distance_to_hull(const Eigen::Vector3d& p, const std::vector<WettedTriangle>& triangles) {
+  const double radius = p.norm();
   double best = std::numeric_limits<double>::infinity();
   for (const WettedTriangle& t : triangles) {
-    if (t.box_distance_to_centre_m - disk_radius_m >= best) break;
+    if (t.box_distance_to_centre_m - radius >= best) break;
+    if (box_distance(p, t.lo, t.hi) >= best) continue;
     best = std::min(best, triangle_distance(p, t.a, t.b, t.c));
   }
   return best;
@@ -170,7 +175,7 @@ Result<HullBoundaryLayerWake> hull_boundary_layer_wake(const TriangleMesh& hull_
       // (up, starboard, 0): in the disk plane, in the hull's coordinates.
       const Eigen::Vector3d p = radius_ratio[i] * radius * Eigen::Vector3d(std::cos(theta), std::sin(theta), 0.0);
       const std::size_t k = static_cast<std::size_t>(i) * nt + j;
-      distance[k] = distance_to_hull(p, triangles, radius);
+      distance[k] = distance_to_hull(p, triangles);
       weight[k] = radius_ratio[i] * dr;
     }
   }
@@ -185,7 +190,7 @@ Result<HullBoundaryLayerWake> hull_boundary_layer_wake(const TriangleMesh& hull_
   // beyond every d): bisection in log δ over a bracket wider than both.
   double lo = std::log(std::max(*nearest, 1e-6 * radius));
   double hi = std::log(*farthest * 1e6);
-  for (int iteration = 0; iteration < 200 && hi - lo > 1e-12; ++iteration) {
+  for (int iteration = 0; iteration < 100 && hi - lo > 1e-10; ++iteration) {
     const double mid = 0.5 * (lo + hi);
     (mean_wake(std::exp(mid)) < w_mean ? lo : hi) = mid;
   }

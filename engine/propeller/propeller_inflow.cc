@@ -4,6 +4,9 @@ namespace seaprop {
 
 Status PropellerInflow::prepare_disk_mean(const std::vector<DiskPoint>& points, const std::vector<double>& weights) {
   if (waves_ == nullptr) return Status::ok();
+  // The fast paths below serve these fixed points: their wake, read once.
+  disk_wake_.clear();
+  for (const auto& p : points) disk_wake_.push_back(wake_.wake_fraction(p.radius_ratio, p.theta_rad));
   std::vector<Eigen::Vector3d> positions;
   positions.reserve(points.size());
   for (const auto& p : points) positions.push_back(p.body_m);
@@ -32,8 +35,8 @@ void PropellerInflow::moving_disk_axial_inflow(const std::vector<DiskPoint>& poi
   const Eigen::Vector3d lever_weight = c.pose.orientation.conjugate() * axis.cross(c.pose.angular_velocity_radps);
   const double rigid_at_cg = c.pose.linear_velocity_mps.dot(axis) - c.pose.centre_of_rotation_body_m.dot(lever_weight);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const double w = wake_.wake_fraction(points[i].radius_ratio, points[i].theta_rad);
-    out[i] = c.ship_speed_mps * (1.0 - w) * hull_axial + orbital_axial + rigid_at_cg + points[i].body_m.dot(lever_weight);
+    out[i] = c.ship_speed_mps * (1.0 - disk_wake_[i]) * hull_axial + orbital_axial + rigid_at_cg +
+             points[i].body_m.dot(lever_weight);
   }
 }
 
@@ -65,10 +68,7 @@ void PropellerInflow::axial_inflow_mps(const std::vector<DiskPoint>& points, con
   }
   const double orbital_axial =
       c.wave_scale == 0.0 ? 0.0 : -c.wave_scale * disk_mean_->mean_velocity_mps(c.time_s, c.pose.origin_m.x()).dot(axis);
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const double w = wake_.wake_fraction(points[i].radius_ratio, points[i].theta_rad);
-    out[i] = c.ship_speed_mps * (1.0 - w) * axis.x() + orbital_axial;
-  }
+  for (std::size_t i = 0; i < points.size(); ++i) out[i] = c.ship_speed_mps * (1.0 - disk_wake_[i]) * axis.x() + orbital_axial;
 }
 
 }  // namespace seaprop

@@ -74,6 +74,7 @@ class PropellerInflow {
   std::optional<WeightedMeanOrbitalVelocity> disk_mean_;
   std::optional<PitchingDiskOrbitalMean> moving_disk_mean_;  // deep water only
   std::size_t disk_mean_points_ = 0;
+  std::vector<double> disk_wake_;  // the wake at the prepared points (the fast paths')
 };
 
 }  // namespace seaprop

@@ -30,7 +30,24 @@ Result<NominalWakeField> NominalWakeField::table(std::vector<double> radius_rati
   field.table_r_ = std::move(radius_ratio);
   for (double a : angle_deg) field.table_theta_rad_.push_back(a * kPi / 180.0);
   field.table_w_ = std::move(wake_fraction);
+  field.detect_even_axes();
   return field;
+}
+
+// An axis counts as even when every node is within 1e-12 of a step of its
+// index (angles from 0 over the full turn), so that division finds the
+// same cell as bisection.
+void NominalWakeField::detect_even_axes() {
+  const auto& rs = table_r_;
+  const auto& ts = table_theta_rad_;
+  const double dr = (rs.back() - rs.front()) / static_cast<double>(rs.size() - 1);
+  bool even_r = rs.size() >= 2 && dr > 0;
+  for (std::size_t i = 0; even_r && i < rs.size(); ++i) even_r = std::abs(rs[i] - (rs.front() + dr * i)) <= 1e-12;
+  radius_step_ = even_r ? dr : 0.0;
+  const double dt = kTwoPi / static_cast<double>(ts.size());
+  bool even_t = !ts.empty();
+  for (std::size_t j = 0; even_t && j < ts.size(); ++j) even_t = std::abs(ts[j] - dt * j) <= 1e-12;
+  angle_step_ = even_t ? dt : 0.0;
 }
 
 double NominalWakeField::shape(double radius_ratio, double theta_rad) const {
@@ -46,18 +63,40 @@ double NominalWakeField::shape(double radius_ratio, double theta_rad) const {
     case Shape::kTable:
       break;
   }
-  // Bilinear: clamped in radius, periodic in angle.
+  return table_shape(radius_ratio, theta_rad);
+}
+
+// Bilinear: clamped in radius, periodic in angle. On evenly spaced axes (the
+// hull boundary-layer wake's) the cell is found by division, else by
+// bisection; both give the same cell.
+double NominalWakeField::table_shape(double radius_ratio, double theta_rad) const {
   const auto& rs = table_r_;
   const auto& ts = table_theta_rad_;
   const double r = std::clamp(radius_ratio, rs.front(), rs.back());
-  std::size_t i = std::min<std::size_t>(std::upper_bound(rs.begin(), rs.end(), r) - rs.begin(), rs.size() - 1);
-  i = i == 0 ? 0 : i - 1;
+  std::size_t i;
+  if (radius_step_ > 0) {
+    i = std::min<std::size_t>(static_cast<std::size_t>((r - rs.front()) / radius_step_), rs.size() - 2);
+    if (i > 0 && r < rs[i]) --i;  // the division's round-off at a node
+  } else {
+    i = std::min<std::size_t>(std::upper_bound(rs.begin(), rs.end(), r) - rs.begin(), rs.size() - 1);
+    i = i == 0 ? 0 : i - 1;
+  }
   const std::size_t i1 = std::min(i + 1, rs.size() - 1);
   const double fr = i1 == i ? 0.0 : (r - rs[i]) / (rs[i1] - rs[i]);
-  double theta = std::fmod(theta_rad, kTwoPi);
-  if (theta < 0) theta += kTwoPi;
+  double theta = theta_rad;
+  if (theta < 0 || theta >= kTwoPi) {
+    theta = std::fmod(theta, kTwoPi);
+    if (theta < 0) theta += kTwoPi;
+  }
   const std::size_t nt = ts.size();
-  std::size_t j = std::upper_bound(ts.begin(), ts.end(), theta) - ts.begin();
+  std::size_t j;  // first angle above theta (nt: none)
+  if (angle_step_ > 0) {
+    j = std::min<std::size_t>(static_cast<std::size_t>(theta / angle_step_) + 1, nt);
+    if (j > 0 && theta < ts[j - 1]) --j;  // the division's round-off at a node
+    if (j < nt && theta >= ts[j]) ++j;
+  } else {
+    j = std::upper_bound(ts.begin(), ts.end(), theta) - ts.begin();
+  }
   std::size_t j0 = (j == 0) ? nt - 1 : j - 1;
   std::size_t j1 = (j == nt) ? 0 : j;
   double t0 = ts[j0], t1 = ts[j1];

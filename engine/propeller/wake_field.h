@@ -36,10 +36,14 @@ class NominalWakeField {
   Shape kind() const { return kind_; }
 
  private:
+  double table_shape(double radius_ratio, double theta_rad) const;
+  void detect_even_axes();
+
   Shape kind_ = Shape::kUniform;
   std::vector<double> harmonics_;
   double radial_decay_ = 0;
   std::vector<double> table_r_, table_theta_rad_, table_w_;
+  double radius_step_ = 0, angle_step_ = 0;  // > 0: the axis is evenly spaced (cells by division)
   double scale_ = 0.0;  // unscaled: no wake until scale_to_mean()
 };
 

@@ -82,8 +82,7 @@ Result<CaseHullSurface> load_case_hull_surface(const v1::CaseSpec& spec, const S
   return Status::invalid_argument("motions.geometry: needs stl or offsets for a hull surface");
 }
 
-Result<TriangleMesh> case_hull_surface_at_rest(const v1::CaseSpec& spec, const ShipResponseContext& context) {
-  ASSIGN_OR_RETURN(CaseHullSurface surface, load_case_hull_surface(spec, context));
+Result<TriangleMesh> hull_surface_at_rest(const v1::CaseSpec& spec, const CaseHullSurface& surface) {
   WaterlinePlacement placement;
   placement.lpp_m = spec.hull().lpp_m();
   placement.draughts = {spec.hull().draught_aft_m(), spec.hull().draught_fore_m()};

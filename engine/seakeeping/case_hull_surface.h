@@ -22,8 +22,8 @@ struct CaseHullSurface {
 // stl nor offsets given.
 Result<CaseHullSurface> load_case_hull_surface(const v1::CaseSpec& spec, const ShipResponseContext& context);
 
-// The same surface in the ship's body frame at rest (x from the AP, z up
-// from the calm waterline at the case's draughts, trim as they give it).
-Result<TriangleMesh> case_hull_surface_at_rest(const v1::CaseSpec& spec, const ShipResponseContext& context);
+// The surface in the ship's body frame at rest (x from the AP, z up from
+// the calm waterline at the case's draughts, trim as they give it).
+Result<TriangleMesh> hull_surface_at_rest(const v1::CaseSpec& spec, const CaseHullSurface& surface);
 
 }  // namespace seaprop

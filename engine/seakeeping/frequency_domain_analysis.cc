@@ -55,6 +55,11 @@ struct FrequencyDomainBuilder {
   }
 
   Status surface_geometry() {
+    if (context.hull_surface) {
+      keel_mesh = context.hull_surface->keel_mesh;
+      out.notes_.push_back(context.hull_surface->note);
+      return Status::ok();
+    }
     ASSIGN_OR_RETURN(CaseHullSurface surface, load_case_hull_surface(spec, context));
     keel_mesh = std::move(surface.keel_mesh);
     out.notes_.push_back(std::move(surface.note));

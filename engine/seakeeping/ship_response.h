@@ -59,9 +59,14 @@ class ShipResponseModel {
 // Where the geometry a case refers to comes from: relative STL paths resolve
 // against case_directory; artifacts through the resolver (service runs), which
 // returns the artifact's bytes.
+struct CaseHullSurface;  // engine/seakeeping/case_hull_surface.h
+
 struct ShipResponseContext {
   std::filesystem::path case_directory;
   std::function<Result<std::string>(const std::string& sha256)> artifact_resolver;
+  // The case's hull surface when already loaded (the case model reads it once
+  // for the hull wake and the strip theory both); null: read it.
+  std::shared_ptr<const CaseHullSurface> hull_surface;
 };
 
 // The model for spec.motions() (nullptr when the case has neither motions

@@ -8,6 +8,7 @@
 #include "engine/common/constants.h"
 #include "engine/propeller/builtin_models.h"
 #include "engine/propeller/propeller_model.h"
+#include "engine/seakeeping/case_hull_surface.h"
 #include "engine/simulation/case_model_parts.h"
 #include "engine/waves/dispersion.h"
 #include "engine/waves/wave_synthesis.h"
@@ -221,10 +222,17 @@ Result<std::shared_ptr<const CaseModel>> build_case_model(const v1::CaseSpec& sp
   build_air(spec, *model);
   model->lcg_m = spec.hull().has_lcg_m() ? spec.hull().lcg_m()
                                          : 0.5 * model->lpp_m + 0.01 * spec.hull().lcb_percent_lpp() * model->lpp_m;
-  RETURN_IF_ERROR(build_propeller(spec, options, *model));
+  // The hull surface, when the wake needs it, is read once for the wake and
+  // the strip theory both.
+  SimulationOptions with_hull = options;
+  if (hull_wake_applies(spec, *model) && !with_hull.ship_response_context.hull_surface) {
+    ASSIGN_OR_RETURN(CaseHullSurface surface, load_case_hull_surface(spec, options.ship_response_context));
+    with_hull.ship_response_context.hull_surface = std::make_shared<const CaseHullSurface>(std::move(surface));
+  }
+  RETURN_IF_ERROR(build_propeller(spec, with_hull, *model));
   RETURN_IF_ERROR(build_environment(spec, *model));
   RETURN_IF_ERROR(build_numerics(spec, *model));
-  RETURN_IF_ERROR(build_motions(spec, options, *model));
+  RETURN_IF_ERROR(build_motions(spec, with_hull, *model));
   return std::shared_ptr<const CaseModel>(std::move(model));
 }
 

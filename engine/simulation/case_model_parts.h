@@ -11,6 +11,9 @@ Status build_mass(const v1::CaseSpec& spec, CaseModel& model);
 Status build_resistance(const v1::CaseSpec& spec, CaseModel& model);
 Status build_interaction(const v1::CaseSpec& spec, CaseModel& model);  // needs speed_mps
 void build_air(const v1::CaseSpec& spec, CaseModel& model);
+// propeller.wake.hull_boundary_layer with the ship under way (at rest there
+// is no boundary layer): the case model then loads the hull surface.
+bool hull_wake_applies(const v1::CaseSpec& spec, const CaseModel& model);
 Status build_propeller(const v1::CaseSpec& spec, const SimulationOptions& options,
                        CaseModel& model);                              // needs speed and wake
 Status build_environment(const v1::CaseSpec& spec, CaseModel& model);  // needs speed

@@ -72,7 +72,9 @@ void build_geometry(const v1::CaseSpec& spec, CaseModel& model) {
 // flat-plate figure beside it.
 Status build_hull_boundary_layer_wake(const v1::CaseSpec& spec, const SimulationOptions& options, CaseModel& model) {
   const v1::HullBoundaryLayerWake& w = spec.propeller().wake().hull_boundary_layer();
-  ASSIGN_OR_RETURN(TriangleMesh hull, case_hull_surface_at_rest(spec, options.ship_response_context));
+  const auto& surface = options.ship_response_context.hull_surface;
+  if (!surface) return Status::internal("propeller.wake.hull_boundary_layer: the hull surface was not loaded");
+  ASSIGN_OR_RETURN(TriangleMesh hull, hull_surface_at_rest(spec, *surface));
   HullBoundaryLayerWakeOptions wake_options;
   wake_options.mean_wake_fraction = model.wake_fraction;
   if (w.has_profile_exponent()) wake_options.profile_exponent = w.profile_exponent();
@@ -102,7 +104,7 @@ Status build_wake_shape(const v1::CaseSpec& spec, const SimulationOptions& optio
                                          {w.table().angle_deg().begin(), w.table().angle_deg().end()},
                                          {w.table().wake_fraction().begin(), w.table().wake_fraction().end()});
     if (table.is_ok()) model.wake_shape = std::move(*table);  // validated upstream
-  } else if (w.has_hull_boundary_layer() && model.speed_mps > 0) {
+  } else if (hull_wake_applies(spec, model)) {
     return build_hull_boundary_layer_wake(spec, options, model);
   } else if (w.has_hull_boundary_layer()) {
     // At rest there is no boundary layer and no nominal wake to shape.
@@ -138,6 +140,10 @@ Status build_governor(const v1::CaseSpec& spec, CaseModel& model) {
 }
 
 }  // namespace
+
+bool hull_wake_applies(const v1::CaseSpec& spec, const CaseModel& model) {
+  return spec.propeller().wake().has_hull_boundary_layer() && model.speed_mps > 0;
+}
 
 Status build_propeller(const v1::CaseSpec& spec, const SimulationOptions& options, CaseModel& model) {
   build_geometry(spec, model);

@@ -54,12 +54,13 @@ TEST(HullBoundaryLayerWake, FollowsTheSeventhPowerDefectAtTheDistanceToAPlateAbo
   EXPECT_NEAR(wake->nearest_hull_distance_m, 0.02, 1e-12);
   EXPECT_NEAR(wake->farthest_hull_distance_m, 0.22, 1e-12);
   // On the grid's points (r/R = 0.2 + 0.08 i, θ = 4° j) the table is the
-  // profile itself: w = 1 − (d/δ)^(1/7), d = (plate − centre) − r cos θ.
+  // profile itself: w = 1 − (d/δ)^(1/7), d = (plate − centre) − r cos θ
+  // (to 1e-9: the table is scaled to the exact mean, δ is solved to 1e-10).
   for (double rr : {0.2, 0.6, 1.0}) {
     for (double deg : {0.0, 60.0, 120.0, 180.0}) {
       const double d = (plate_z - centre_z) - rr * 0.1 * std::cos(theta_deg(deg));
       const double expected = 1.0 - std::pow(std::min(d / delta, 1.0), 1.0 / 7.0);
-      EXPECT_NEAR(wake->field.wake_fraction(rr, theta_deg(deg)), expected, 1e-12) << rr << " " << deg;
+      EXPECT_NEAR(wake->field.wake_fraction(rr, theta_deg(deg)), expected, 1e-9) << rr << " " << deg;
     }
   }
   // The top of the disk, nearest the plate, has the most wake; port and
@@ -129,7 +130,7 @@ TEST(HullBoundaryLayerWake, SkegAheadShadowsThePointsBehindIt) {
   // nearest end, 0.02 m ahead.
   const double theta = theta_deg(92), up = 0.06 * std::cos(theta), across = 0.06 * std::sin(theta);
   const double d = std::sqrt(across * across + (up + 0.03) * (up + 0.03) + gap * gap);
-  EXPECT_NEAR(wake->field.wake_fraction(0.6, theta), profile(d), 1e-12);
+  EXPECT_NEAR(wake->field.wake_fraction(0.6, theta), profile(d), 1e-9);
   EXPECT_LT(wake->field.wake_fraction(1.0, 0.0), wake->field.wake_fraction(1.0, kPi));
 
   TriangleMesh behind = skeg;
