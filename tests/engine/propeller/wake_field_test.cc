@@ -51,6 +51,31 @@ TEST(NominalWakeField, TableIsBilinearAndPeriodicInAngle) {
   EXPECT_FALSE(NominalWakeField::table({0.2, 1.0}, {0, 90}, {0.1, 0.2, 0.3}).is_ok());
 }
 
+// Evenly spaced axes find their cell by division; the same table with one
+// angle moved by 1e-9 rad (so bisection is used) must agree everywhere,
+// nodes and wrap-around included, to that perturbation's size.
+TEST(NominalWakeField, EvenTableLookupAgreesWithBisection) {
+  std::vector<double> radii, angles, values, shifted_angles;
+  for (int i = 0; i < 5; ++i) radii.push_back(0.2 + 0.2 * i);
+  for (int j = 0; j < 36; ++j) angles.push_back(10.0 * j);
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 36; ++j) values.push_back(0.1 + 0.05 * i + 0.2 * std::cos(kTwoPi * j / 36.0 * 3));
+  shifted_angles = angles;
+  shifted_angles[17] += 1e-9 * 180.0 / kPi;
+  auto even = NominalWakeField::table(radii, angles, values);
+  auto uneven = NominalWakeField::table(radii, shifted_angles, values);
+  ASSERT_TRUE(even.is_ok() && uneven.is_ok());
+  std::vector<double> r{0.6}, theta{0.3}, weight{1.0};
+  even->scale_to_mean(0.2, r, theta, weight);
+  uneven->scale_to_mean(0.2, r, theta, weight);
+  for (int k = -400; k <= 800; ++k) {
+    const double t = k * kPi / 180.0;  // every degree: the nodes and between them, over three turns
+    for (double rr : {0.1, 0.2, 0.37, 0.6, 1.0, 1.2}) {
+      EXPECT_NEAR(even->wake_fraction(rr, t), uneven->wake_fraction(rr, t), 1e-7) << rr << " " << k;
+    }
+  }
+}
+
 TEST(NominalWakeField, UnscaledFieldHasNoWake) {
   EXPECT_EQ(NominalWakeField::uniform().wake_fraction(0.5, 0.3), 0.0);
 }
