@@ -12,6 +12,9 @@ storage:
                              # NORMAL: survives a process crash (kill -9), may lose
                              # the last commits on power loss.
   readers: 4                 # reader connections (WAL allows reads during writes)
+  max_page_count: 0          # cap of the database file in 64 KiB pages (0 = none);
+                             # beyond it writes fail RESOURCE_EXHAUSTED as on a full
+                             # disk, workers keep their samples and retry
 queue:
   lease_ms: 15000            # a lease expires this long after the last heartbeat
   heartbeat_interval_ms: 3000

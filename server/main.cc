@@ -5,8 +5,9 @@
 //
 // Settings come from the YAML config file, then flags override them; see
 // --help and deploy/server.example.yaml. Exit codes: 0 after a clean
-// shutdown (SIGINT/SIGTERM), 1 bad configuration, 2 storage/migration error,
-// 3 the listen address could not be bound.
+// shutdown (SIGINT/SIGTERM), 1 bad configuration, 2 storage/migration error
+// (a corrupt database file among them: PRAGMA quick_check runs at every
+// start), 3 the listen address could not be bound.
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
@@ -14,6 +15,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdio>
 #include <csignal>
 #include <iostream>
 
@@ -37,10 +39,23 @@ Result<std::unique_ptr<Database>> open_database(const ServerConfig& cfg) {
   opts.path = cfg.db_path;
   opts.synchronous = cfg.synchronous;
   opts.reader_connections = cfg.reader_connections;
+  opts.max_page_count = cfg.max_page_count;
   auto db = Database::open(opts);
-  if (!db.is_ok()) return db.status();
+  const auto refuse = [](const Status& s) {
+    return s.code() == StatusCode::kDataLoss
+               ? Status::data_loss(s.message() + "; refusing to serve it (restore a copy made with "
+                                                 "`seaprop-server backup`)")
+               : s;
+  };
+  if (!db.is_ok()) return refuse(db.status());
+  // Before migrations: a damaged file is neither changed nor served.
+  const auto check_start = std::chrono::steady_clock::now();
+  if (Status s = (*db)->quick_check(); !s.is_ok()) return refuse(s);
+  const auto check_ms = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() -
+                                                                              check_start).count();
   ASSIGN_OR_RETURN(auto version, apply_migrations(**db, builtin_migrations()));
-  spdlog::info("event=storage_ready db={} schema_version={} synchronous={}", cfg.db_path, version, cfg.synchronous);
+  spdlog::info("event=storage_ready db={} schema_version={} synchronous={} max_page_count={} quick_check_ms={}",
+               cfg.db_path, version, cfg.synchronous, cfg.max_page_count, check_ms);
   return db;
 }
 
@@ -128,6 +143,23 @@ int token_create(const ServerConfig& cfg, const std::string& role_text, const st
   return 0;
 }
 
+// The maintenance sub-commands and what they were given.
+struct Maintenance {
+  CLI::App* token_create = nullptr;
+  std::string role, name = "unnamed";
+};
+
+void add_maintenance_commands(CLI::App& app, Maintenance& m) {
+  auto* token_cmd = app.add_subcommand("token", "manage bearer tokens");
+  m.token_create = token_cmd->add_subcommand("create", "create a token and print it (shown once)");
+  m.token_create->add_option("--role", m.role, "user or worker (or admin)")->required();
+  m.token_create->add_option("--name", m.name, "a label for the token")->capture_default_str();
+  token_cmd->require_subcommand(1);
+  // Parent options (--db, --config) may follow the sub-command.
+  token_cmd->fallthrough();
+  m.token_create->fallthrough();
+}
+
 }  // namespace
 }  // namespace seaprop::server
 
@@ -161,16 +193,12 @@ int main(int argc, char** argv) {
                                 "lease reaper period (config: queue.reaper_interval_ms)")->capture_default_str();
   auto* o_att = app.add_option("--max-attempts", flags.default_max_attempts,
                                "default attempts per run (config: queue.default_max_attempts)")->capture_default_str();
+  auto* o_pages = app.add_option("--max-page-count", flags.max_page_count,
+                                 "cap of the database file in 64 KiB pages, 0 = none; beyond it writes fail "
+                                 "RESOURCE_EXHAUSTED (config: storage.max_page_count)")->capture_default_str();
   app.footer("Limits (limits.*) are set in the config file; see deploy/server.example.yaml.");
-  auto* token_cmd = app.add_subcommand("token", "manage bearer tokens");
-  auto* create_cmd = token_cmd->add_subcommand("create", "create a token and print it (shown once)");
-  std::string role, name = "unnamed";
-  create_cmd->add_option("--role", role, "user or worker (or admin)")->required();
-  create_cmd->add_option("--name", name, "a label for the token")->capture_default_str();
-  token_cmd->require_subcommand(1);
-  // Parent options (--db, --config) may follow the sub-command.
-  token_cmd->fallthrough();
-  create_cmd->fallthrough();
+  Maintenance maintenance;
+  add_maintenance_commands(app, maintenance);
   CLI11_PARSE(app, argc, argv);
 
   ServerConfig cfg = defaults;
@@ -192,10 +220,11 @@ int main(int argc, char** argv) {
   if (o_hb->count()) cfg.heartbeat_interval_ms = flags.heartbeat_interval_ms;
   if (o_reap->count()) cfg.reaper_interval_ms = flags.reaper_interval_ms;
   if (o_att->count()) cfg.default_max_attempts = flags.default_max_attempts;
+  if (o_pages->count()) cfg.max_page_count = flags.max_page_count;
   spdlog::set_level(spdlog::level::from_str(cfg.log_level));
   spdlog::set_default_logger(spdlog::stderr_color_mt("seaprop-server"));
   spdlog::set_level(spdlog::level::from_str(cfg.log_level));
-  if (create_cmd->parsed()) return token_create(cfg, role, name);
+  if (maintenance.token_create->parsed()) return token_create(cfg, maintenance.role, maintenance.name);
   seaprop::Status s = check_config(cfg);
   if (!s.is_ok()) {
     std::cerr << "seaprop-server: " << s.message() << "\n";

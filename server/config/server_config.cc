@@ -34,6 +34,7 @@ std::map<std::string, Setter> setters(ServerConfig* c) {
   add("storage.path", &c->db_path);
   add("storage.synchronous", &c->synchronous);
   add("storage.readers", &c->reader_connections);
+  add("storage.max_page_count", &c->max_page_count);
   add("queue.lease_ms", &c->lease_ms);
   add("queue.heartbeat_interval_ms", &c->heartbeat_interval_ms);
   add("queue.reaper_interval_ms", &c->reaper_interval_ms);
@@ -109,6 +110,12 @@ Status check_config(const ServerConfig& c) {
   if (c.lease_ms < 500) return Status::invalid_argument("queue.lease_ms: must be >= 500, got " + std::to_string(c.lease_ms));
   if (c.default_max_attempts < 1 || c.default_max_attempts > 20) {
     return Status::invalid_argument("queue.default_max_attempts: must be 1..20");
+  }
+  // SQLite's own largest page count (https://sqlite.org/limits.html).
+  constexpr int64_t kSqliteMaxPageCount = 4294967294;
+  if (c.max_page_count < 0 || c.max_page_count > kSqliteMaxPageCount) {
+    return Status::invalid_argument("storage.max_page_count: must be 0 (no cap) .. " +
+                                    std::to_string(kSqliteMaxPageCount) + ", got " + std::to_string(c.max_page_count));
   }
   if (c.limits.max_page_size < 1 || c.limits.default_page_size < 1) {
     return Status::invalid_argument("limits.max_page_size: must be >= 1");

@@ -43,6 +43,10 @@ struct ServerConfig {
   std::string db_path = "seaprop.db";
   std::string synchronous = "FULL";        // FULL (power-loss safe) or NORMAL
   int reader_connections = 4;
+  // The database file's cap in pages (SQLite PRAGMA max_page_count; pages
+  // are 64 KiB). Writes beyond it fail RESOURCE_EXHAUSTED naming the cap, as
+  // on a full disk. 0 = no cap.
+  int64_t max_page_count = 0;
   int lease_ms = 15000;
   int heartbeat_interval_ms = 3000;
   int reaper_interval_ms = 1000;

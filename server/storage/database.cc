@@ -1,13 +1,41 @@
 #include "server/storage/database.h"
 
 #include <chrono>
+#include <cstdio>
 
 namespace seaprop::server {
 namespace {
 
-Status sqlite_error(sqlite3* db, std::string_view what) {
-  return Status::internal(std::string("sqlite: ") + std::string(what) + ": " + sqlite3_errmsg(db));
+// The start of every storage-full message (is_storage_full relies on it);
+// Database::write completes it with the file and the cap.
+constexpr std::string_view kStorageFull = "storage full: ";
+
+// The Status of SQLite result code `rc`: the conditions a caller can act on
+// get their own codes (a full disk clears when space is freed; a corrupt
+// file needs a backup), the rest are internal errors.
+Status sqlite_error(sqlite3* db, int rc, std::string_view what) {
+  const std::string detail = std::string("sqlite: ") + std::string(what) + ": " + sqlite3_errmsg(db);
+  switch (rc & 0xff) {
+    case SQLITE_FULL: return Status::resource_exhausted(std::string(kStorageFull) + detail);
+    case SQLITE_CORRUPT:
+    case SQLITE_NOTADB: return Status::data_loss("database corrupt: " + detail);
+    default: return Status::internal(detail);
+  }
 }
+
+std::string mebibytes(int64_t bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f MiB", static_cast<double>(bytes) / (1 << 20));
+  return text;
+}
+
+}  // namespace
+
+bool is_storage_full(const Status& status) {
+  return status.code() == StatusCode::kResourceExhausted && status.message().rfind(kStorageFull, 0) == 0;
+}
+
+namespace {
 
 }  // namespace
 
@@ -43,7 +71,7 @@ Result<bool> Statement::step() {
   const int rc = sqlite3_step(stmt_);
   if (rc == SQLITE_ROW) return true;
   if (rc == SQLITE_DONE) return false;
-  return sqlite_error(db_, sqlite3_sql(stmt_));
+  return sqlite_error(db_, rc, sqlite3_sql(stmt_));
 }
 
 Status Statement::run() {
@@ -90,13 +118,9 @@ Connection::~Connection() {
 }
 
 Status Connection::exec(std::string_view sql) {
-  char* err = nullptr;
   const std::string text(sql);
-  if (sqlite3_exec(db_, text.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
-    std::string msg = err ? err : sqlite3_errmsg(db_);
-    sqlite3_free(err);
-    return Status::internal("sqlite: " + msg);
-  }
+  const int rc = sqlite3_exec(db_, text.c_str(), nullptr, nullptr, nullptr);
+  if (rc != SQLITE_OK) return sqlite_error(db_, rc, text);
   return Status::ok();
 }
 
@@ -107,10 +131,9 @@ Result<Statement*> Connection::prepare(const std::string& sql) {
     return it->second.get();
   }
   sqlite3_stmt* stmt = nullptr;
-  if (sqlite3_prepare_v3(db_, sql.c_str(), static_cast<int>(sql.size()), SQLITE_PREPARE_PERSISTENT, &stmt,
-                         nullptr) != SQLITE_OK) {
-    return sqlite_error(db_, "prepare '" + sql + "'");
-  }
+  const int rc = sqlite3_prepare_v3(db_, sql.c_str(), static_cast<int>(sql.size()), SQLITE_PREPARE_PERSISTENT,
+                                   &stmt, nullptr);
+  if (rc != SQLITE_OK) return sqlite_error(db_, rc, "prepare '" + sql + "'");
   auto owned = std::make_unique<Statement>(db_, stmt);
   Statement* raw = owned.get();
   cache_.emplace(sql, std::move(owned));
@@ -132,12 +155,21 @@ Result<std::unique_ptr<Database>> Database::open(const DatabaseOptions& options)
   ASSIGN_OR_RETURN(auto writer, Connection::open(options.path, false));
   db->writer_ = std::move(writer);
   sqlite3_busy_timeout(db->writer_->raw(), options.busy_timeout_ms);
-  // The page size only takes effect on a new database (before WAL).
+  // The page size only takes effect on a new database (before WAL). This
+  // first statement reads the header: a file that is not a database fails here.
   Status s = db->writer_->exec("PRAGMA page_size=" + std::to_string(options.page_size) + ";");
+  if (s.code() == StatusCode::kDataLoss) {
+    return Status::data_loss("database corrupt: '" + options.path + "' is not a sound SQLite database (" +
+                             s.message() + ")");
+  }
   if (!s.is_ok()) return s;
   s = db->writer_->exec("PRAGMA journal_mode=WAL; PRAGMA foreign_keys=ON; PRAGMA synchronous=" +
                                options.synchronous + ";");
   if (!s.is_ok()) return s;
+  if (options.max_page_count > 0) {
+    s = db->writer_->exec("PRAGMA max_page_count=" + std::to_string(options.max_page_count) + ";");
+    if (!s.is_ok()) return s;
+  }
   for (int i = 0; i < std::max(1, options.reader_connections); ++i) {
     ASSIGN_OR_RETURN(auto reader, Connection::open(options.path, false));
     sqlite3_busy_timeout(reader->raw(), options.busy_timeout_ms);
@@ -186,21 +218,19 @@ void Database::checkpoint_loop() {
 Status Database::write(const Work& work) {
   std::lock_guard lock(write_mu_);
   Status s = writer_->exec("BEGIN IMMEDIATE");
-  if (!s.is_ok()) return s;
+  if (!s.is_ok()) return describe_storage_full(std::move(s));
   s = work(*writer_);
   writer_->reset_all();
-  if (!s.is_ok()) {
-    (void)writer_->exec("ROLLBACK");
-    return s;
-  }
-  s = writer_->exec("COMMIT");
-  if (!s.is_ok()) (void)writer_->exec("ROLLBACK");
-  return s;
+  if (s.is_ok()) s = writer_->exec("COMMIT");
+  // After SQLITE_FULL SQLite may have rolled the transaction back already;
+  // otherwise this undoes every statement of `work`, not just the last one.
+  if (!s.is_ok() && !sqlite3_get_autocommit(writer_->raw())) (void)writer_->exec("ROLLBACK");
+  return describe_storage_full(std::move(s));
 }
 
 Status Database::with_writer(const Work& work) {
   std::lock_guard lock(write_mu_);
-  return work(*writer_);
+  return describe_storage_full(work(*writer_));
 }
 
 Status Database::read(const Work& work) {
@@ -223,6 +253,45 @@ Status Database::read(const Work& work) {
   }
   pool_cv_.notify_one();
   return s;
+}
+
+Status Database::describe_storage_full(Status s) const {
+  if (!is_storage_full(s)) return s;
+  const std::string cap =
+      options_.max_page_count > 0
+          ? "storage.max_page_count=" + std::to_string(options_.max_page_count) + " (pages of " +
+                std::to_string(options_.page_size) + " bytes, " +
+                mebibytes(options_.max_page_count * int64_t{options_.page_size}) + ")"
+          : "no storage.max_page_count";
+  return Status::resource_exhausted(std::string(kStorageFull) + "the database '" + options_.path +
+                                    "' cannot grow (" + cap + ", or its disk is full); this write was rolled "
+                                    "back whole, stored data is intact; retry once space is freed (" +
+                                    s.message().substr(kStorageFull.size()) + ")");
+}
+
+Status Database::quick_check() {
+  std::lock_guard lock(write_mu_);
+  return quick_check_file(*writer_, options_.path);
+}
+
+Status quick_check_file(Connection& c, const std::string& path) {
+  sqlite3_stmt* raw = nullptr;
+  const int rc = sqlite3_prepare_v2(c.raw(), "PRAGMA quick_check(8)", -1, &raw, nullptr);
+  if (rc != SQLITE_OK) return sqlite_error(c.raw(), rc, "PRAGMA quick_check of '" + path + "'");
+  Statement st(c.raw(), raw);
+  std::string findings;
+  for (;;) {
+    Result<bool> row = st.step();
+    if (!row.is_ok()) {  // a page too damaged to even walk
+      findings += (findings.empty() ? "" : "; ") + row.status().message();
+      break;
+    }
+    if (!*row) break;
+    const std::string line = st.column_text(0);
+    if (line != "ok") findings += (findings.empty() ? "" : "; ") + line;
+  }
+  if (findings.empty()) return Status::ok();
+  return Status::data_loss("database corrupt: '" + path + "' fails PRAGMA quick_check: " + findings);
 }
 
 }  // namespace seaprop::server

@@ -17,6 +17,12 @@
 // fan-out for ~100 ms. Instead the writer's autocheckpoint is off and a
 // background thread with its own connection runs PASSIVE checkpoints (they
 // never block the writer or readers) every checkpoint_interval_ms.
+//
+// Storage full: SQLITE_FULL (the disk is full, or the file reached
+// max_page_count) is RESOURCE_EXHAUSTED with a message naming the limit;
+// the write's transaction rolls back whole, so what was stored before stays
+// intact and readers go on. A corrupt file (SQLITE_CORRUPT, SQLITE_NOTADB)
+// is DATA_LOSS.
 #pragma once
 
 #include <sqlite3.h>
@@ -101,6 +107,10 @@ struct DatabaseOptions {
   int page_size = 65536;  // bytes; applies when the file is created (bench/server_series_bench.cc)
   int64_t reader_mmap_bytes = 0;  // PRAGMA mmap_size of reader connections (0 = pread)
   int checkpoint_interval_ms = 250;  // background PASSIVE checkpoints; 0 = SQLite's automatic ones
+  // PRAGMA max_page_count of the writer: the file never grows beyond this
+  // many pages (0 = SQLite's own maximum). A cap below the file's current
+  // size holds it at that size. Config storage.max_page_count.
+  int64_t max_page_count = 0;
 };
 
 class Database {
@@ -124,11 +134,18 @@ class Database {
   // background checkpoint in progress (benchmarks, maintenance).
   Status checkpoint_now();
 
+  // PRAGMA quick_check on the writer connection (reads every page; about a
+  // second per GB). OK when the file is sound; DATA_LOSS naming the file and
+  // SQLite's first findings otherwise.
+  Status quick_check();
+
   ~Database();
 
  private:
   explicit Database(DatabaseOptions options) : options_(std::move(options)) {}
   void checkpoint_loop();
+  // `s` with a storage-full message naming the file and the cap.
+  Status describe_storage_full(Status s) const;
   DatabaseOptions options_;
   std::mutex write_mu_;
   std::unique_ptr<Connection> writer_;
@@ -141,6 +158,16 @@ class Database {
   bool stopping_ = false;
   std::thread checkpoint_thread_;
 };
+
+// Whether `status` is the storage-full error of a write (the disk or
+// storage.max_page_count): it clears when space is freed, so a caller may
+// retry the same write later.
+bool is_storage_full(const Status& status);
+
+// PRAGMA quick_check of the database `path` open on `c` (a connection
+// outside a transaction): OK, or DATA_LOSS naming the file and SQLite's
+// first findings.
+Status quick_check_file(Connection& c, const std::string& path);
 
 // Unix time in milliseconds (UTC).
 int64_t now_ms();

@@ -47,5 +47,26 @@ TEST_F(ServerStartup, EmptyTlsKeyIsNamed) {
   EXPECT_NE(log.find("tls.key: " + dir_ + "/key.pem is empty"), std::string::npos) << log;
 }
 
+TEST_F(ServerStartup, DatabaseWithADamagedPageIsRefusedWithExitCode2) {
+  // A sound database (token create migrates it), then page 2's b-tree header overwritten.
+  const std::string db = dir_ + "/seaprop.db";
+  Process token({binary_path("server/seaprop-server"), "token", "create", "--role", "user", "--db", db},
+                dir_ + "/token.log");
+  ASSERT_EQ(token.wait(), 0) << read_file(dir_ + "/token.log");
+  constexpr std::int64_t kPageBytes = 65536;
+  ASSERT_GT(std::filesystem::file_size(db), static_cast<std::uintmax_t>(2 * kPageBytes));
+  {
+    std::fstream f(db, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(kPageBytes);
+    const std::string garbage(64, static_cast<char>(0xA5));
+    f.write(garbage.data(), static_cast<std::streamsize>(garbage.size()));
+  }
+  std::string log;
+  EXPECT_EQ(start({}, &log), 2);
+  EXPECT_NE(log.find("database corrupt: '" + db + "' fails PRAGMA quick_check"), std::string::npos) << log;
+  EXPECT_NE(log.find("refusing to serve it"), std::string::npos) << log;
+  EXPECT_EQ(log.find("event=listening"), std::string::npos) << log;
+}
+
 }  // namespace
 }  // namespace seaprop::testing

@@ -16,19 +16,41 @@
 
 namespace seaprop::server::testing {
 
+// Rows [first, first + n) of a deterministic 2-channel series: t = 0.1 step,
+// channel 0 = step, channel 1 = -step.
+inline SampleRows rows_of(int64_t first, int64_t n) {
+  SampleRows r;
+  r.first_step = first;
+  r.channel_count = 2;
+  for (int64_t s = first; s < first + n; ++s) {
+    r.times_s.push_back(0.1 * static_cast<double>(s));
+    r.values.push_back(static_cast<double>(s));
+    r.values.push_back(-static_cast<double>(s));
+  }
+  return r;
+}
+
 class TempDatabase {
  public:
   TempDatabase() {
     char tmpl[] = "/tmp/seaprop_server_test_XXXXXX";
     dir_ = mkdtemp(tmpl);
-    DatabaseOptions opts;
-    opts.path = dir_ + "/test.db";
-    auto db = Database::open(opts);
-    EXPECT_TRUE(db.is_ok()) << db.status().message();
-    db_ = std::move(db).value();
+    reopen(DatabaseOptions{});
     auto v = apply_migrations(*db_, builtin_migrations());
     EXPECT_TRUE(v.is_ok()) << v.status().message();
   }
+  // Closes the database and opens it again with `options` (its path is
+  // always path()), as a server restart with another configuration does.
+  void reopen(DatabaseOptions options) {
+    db_.reset();
+    options.path = path();
+    auto db = Database::open(options);
+    ASSERT_TRUE(db.is_ok()) << db.status().message();
+    db_ = std::move(db).value();
+  }
+  // Closes the database (its WAL is folded into the file).
+  void close() { db_.reset(); }
+  std::string path() const { return dir_ + "/test.db"; }
   ~TempDatabase() {
     db_.reset();
     std::filesystem::remove_all(dir_);

@@ -6,19 +6,7 @@
 namespace seaprop::server {
 namespace {
 
-// Rows [first, first + n) of a deterministic 2-channel series: t = 0.1 step,
-// channel 0 = step, channel 1 = -step.
-SampleRows rows_of(int64_t first, int64_t n) {
-  SampleRows r;
-  r.first_step = first;
-  r.channel_count = 2;
-  for (int64_t s = first; s < first + n; ++s) {
-    r.times_s.push_back(0.1 * static_cast<double>(s));
-    r.values.push_back(static_cast<double>(s));
-    r.values.push_back(-static_cast<double>(s));
-  }
-  return r;
-}
+using testing::rows_of;
 
 class Ingestion : public ::testing::Test {
  protected:
