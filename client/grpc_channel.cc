@@ -60,4 +60,11 @@ bool is_transient(const grpc::Status& status) {
   return status.error_code() == grpc::UNAVAILABLE || status.error_code() == grpc::DEADLINE_EXCEEDED;
 }
 
+bool is_storage_full(const grpc::ClientContext& context, const grpc::Status& status) {
+  if (status.error_code() != grpc::RESOURCE_EXHAUSTED) return false;
+  const auto& trailers = context.GetServerTrailingMetadata();
+  const auto found = trailers.find("seaprop-retry-reason");
+  return found != trailers.end() && found->second == "storage-full";
+}
+
 }  // namespace seaprop::client

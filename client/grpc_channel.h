@@ -26,4 +26,10 @@ std::string describe(const grpc::Status& status);
 // Whether a failed call may be retried without changing anything twice.
 bool is_transient(const grpc::Status& status);
 
+// Whether a failed call was refused because the server's storage is full
+// (RESOURCE_EXHAUSTED with the trailing metadata seaprop-retry-reason:
+// storage-full, set by server/service/server_state.h): unlike a limit the
+// request broke, it succeeds once space is freed, so it is retried later.
+bool is_storage_full(const grpc::ClientContext& context, const grpc::Status& status);
+
 }  // namespace seaprop::client

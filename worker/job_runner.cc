@@ -39,7 +39,9 @@ grpc::Status JobRunner::call_with_retry(Call call) {
     grpc::ClientContext context;
     client::prepare_context(context, token_, 10000);
     const grpc::Status status = call(context);
-    if (status.ok() || !client::is_transient(status) || std::chrono::steady_clock::now() >= give_up) return status;
+    // A full server storage (CompleteJob stores the summary) clears when space is freed.
+    const bool retryable = client::is_transient(status) || client::is_storage_full(context, status);
+    if (status.ok() || !retryable || std::chrono::steady_clock::now() >= give_up) return status;
     std::this_thread::sleep_for(backoff.next());
   }
 }

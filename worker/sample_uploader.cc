@@ -30,7 +30,8 @@ void SampleUploader::run() {
     std::unique_lock lock(state_.mutex);
     if (state_.lease_lost || past_deadline()) return;
     const auto delay = backoff.next();
-    spdlog::warn("event=push_reconnect run={} delay_ms={} unacked={}", run_id_, delay.count(), state_.unacked.size());
+    spdlog::warn("event=push_reconnect run={} delay_ms={} unacked={} error=\"{}\"", run_id_, delay.count(),
+                 state_.unacked.size(), last_error_);
     state_.cv.wait_for(lock, delay, [&] { return state_.lease_lost; });
   }
 }
@@ -123,12 +124,20 @@ SampleUploader::StreamEnd SampleUploader::run_stream() {
     if (!stream->Write(*message)) break;
   }
   stream->WritesDone();
-  if (!all_sent) context.TryCancel();
+  bool server_ended;
+  {
+    std::lock_guard lock(state_.mutex);
+    server_ended = broken;
+  }
+  // Cancelling a call the server has already ended would replace its status
+  // (e.g. storage full, to be retried) with CANCELLED.
+  if (!all_sent && !server_ended) context.TryCancel();
   reader.join();
   const grpc::Status status = stream->Finish();
+  last_error_ = client::describe(status);
   save_checkpoint_if_ready();
   if (all_sent) return StreamEnd::kAllSent;
-  return classify_broken_stream(status);
+  return classify_broken_stream(status, client::is_storage_full(context, status));
 }
 
 void SampleUploader::apply_ack(const v1::PushSamplesResponse& ack) {
@@ -146,13 +155,20 @@ void SampleUploader::apply_ack(const v1::PushSamplesResponse& ack) {
   state_.cv.notify_all();
 }
 
-SampleUploader::StreamEnd SampleUploader::classify_broken_stream(const grpc::Status& status) {
+SampleUploader::StreamEnd SampleUploader::classify_broken_stream(const grpc::Status& status, bool storage_full) {
   std::lock_guard lock(state_.mutex);
   if (state_.lease_lost || past_deadline()) return StreamEnd::kFatal;
   if (lease_gone(status)) {
     state_.lease_lost = true;
     state_.request_stop(StopReason::kLeaseLost);
     return StreamEnd::kFatal;
+  }
+  // The batches stay unacknowledged (the engine waits once
+  // max_in_flight_batches are) and are re-sent after the backoff.
+  if (storage_full) {
+    spdlog::warn("event=push_storage_full run={} durable_steps={} error=\"{}\"", run_id_, state_.durable_steps,
+                 client::describe(status));
+    return StreamEnd::kBroken;
   }
   const auto code = status.error_code();
   if (code == grpc::INVALID_ARGUMENT || code == grpc::FAILED_PRECONDITION || code == grpc::RESOURCE_EXHAUSTED ||

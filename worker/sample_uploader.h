@@ -7,7 +7,10 @@
 // A pending checkpoint is saved once every step before it is durable (the
 // server refuses a checkpoint beyond its stored samples). ABORTED means the
 // lease is gone (stop at once); INVALID_ARGUMENT, FAILED_PRECONDITION and
-// RESOURCE_EXHAUSTED mean the server refuses the data (stop, fail the job).
+// RESOURCE_EXHAUSTED mean the server refuses the data (stop, fail the job),
+// except RESOURCE_EXHAUSTED marked storage full (client::is_storage_full):
+// the server's disk or storage.max_page_count is full, and the batches are
+// kept and re-sent with backoff like after a broken stream.
 #pragma once
 
 #include <atomic>
@@ -39,8 +42,8 @@ class SampleUploader {
   void apply_ack(const v1::PushSamplesResponse& ack);
   // Why a stream that did not send everything ended: kFatal when the lease
   // is gone, the deadline passed or the server refused the samples (stop
-  // requested), else kBroken (reconnect and re-send).
-  StreamEnd classify_broken_stream(const grpc::Status& status);
+  // requested), else kBroken (reconnect and re-send), storage full included.
+  StreamEnd classify_broken_stream(const grpc::Status& status, bool storage_full);
   void save_checkpoint_if_ready();
   bool past_deadline() const;
 
@@ -51,6 +54,7 @@ class SampleUploader {
   std::int64_t run_id_;
   std::string lease_id_;
   std::vector<v1::Channel> channels_;
+  std::string last_error_;  // of the last stream, for the reconnect log
   std::atomic<std::chrono::steady_clock::time_point> give_up_at_{std::chrono::steady_clock::time_point::max()};
 };
 

@@ -39,6 +39,17 @@ struct ServerState {
 // seaprop::Status -> grpc::Status with the matching code and the message.
 grpc::Status to_grpc(const Status& status);
 
+// Trailing metadata that marks a RESOURCE_EXHAUSTED as "storage full": unlike
+// a refused request (limits.*), the same call succeeds once space is freed,
+// so workers keep their data and retry. The client side reads it with
+// client::is_storage_full (client/grpc_channel.h, same key and value).
+inline constexpr char kRetryReasonKey[] = "seaprop-retry-reason";
+inline constexpr char kRetryReasonStorageFull[] = "storage-full";
+
+// to_grpc, and the storage-full mark on `context` when `status` is the
+// storage's is_storage_full.
+grpc::Status to_grpc(grpc::ServerContext* context, const Status& status);
+
 // Checks the call's "authorization" metadata against the allowed roles.
 grpc::Status check_role(grpc::ServerContext* context, Database& db, std::initializer_list<Role> allowed);
 

@@ -90,7 +90,7 @@ grpc::Status WorkerServiceImpl::AcquireJob(grpc::ServerContext* ctx, const v1::A
   state_.roster->saw(*offer);
   const int wait = std::clamp(req->wait_ms(), 0, state_.config.limits.acquire_wait_ms);
   auto grant = state_.queue->acquire(*offer, wait);
-  if (!grant.is_ok()) return to_grpc(grant.status());
+  if (!grant.is_ok()) return to_grpc(ctx, grant.status());
   if (!grant->has_value()) {
     resp->set_has_job(false);
     return grpc::Status::OK;
@@ -127,7 +127,7 @@ grpc::Status WorkerServiceImpl::Heartbeat(grpc::ServerContext* ctx, const v1::He
                                           v1::HeartbeatResponse* resp) {
   if (auto a = check_role(ctx, *state_.db, {Role::kWorker}); !a.ok()) return a;
   auto r = state_.queue->heartbeat(req->run_id(), req->lease_id());
-  if (!r.is_ok()) return to_grpc(r.status());
+  if (!r.is_ok()) return to_grpc(ctx, r.status());
   state_.roster->touch(r->lease_owner);
   resp->set_cancel_requested(r->cancel_requested);
   to_timestamp(r->expires_ms, resp->mutable_expires_at());
@@ -153,7 +153,7 @@ grpc::Status WorkerServiceImpl::PushSamples(
       return to_grpc(Status::resource_exhausted("limits.channels: " + std::to_string(req.channels_size()) + " channels"));
     }
     Status s = check_batch(b, state_.config.limits);
-    if (!s.is_ok()) return to_grpc(s);
+    if (!s.is_ok()) return to_grpc(ctx, s);
     SampleRows rows;
     rows.first_step = b.first_step();
     rows.channel_count = b.channel_count();
@@ -165,7 +165,7 @@ grpc::Status WorkerServiceImpl::PushSamples(
       ASSIGN_OR_RETURN(ingested, ingest_batch(c, run_id, b.lease_id(), channels, rows));
       return Status::ok();
     });
-    if (!s.is_ok()) return to_grpc(s);
+    if (!s.is_ok()) return to_grpc(ctx, s);
     first = false;
     // Committed: acknowledge, then fan out.
     v1::PushSamplesResponse ack;
@@ -202,7 +202,7 @@ grpc::Status WorkerServiceImpl::SaveCheckpoint(grpc::ServerContext* ctx, const v
     }
     return save_checkpoint(c, req->run_id(), run.attempt, req->checkpoint().step(), req->checkpoint().blob(), now_ms());
   });
-  if (!s.is_ok()) return to_grpc(s);
+  if (!s.is_ok()) return to_grpc(ctx, s);
   resp->set_step(req->checkpoint().step());
   return grpc::Status::OK;
 }
@@ -222,7 +222,7 @@ grpc::Status WorkerServiceImpl::AppendLog(grpc::ServerContext* ctx, const v1::Ap
     ASSIGN_OR_RETURN(total, append_log(c, run.id, run.attempt, req->offset(), req->text(), limits.log_bytes));
     return Status::ok();
   });
-  if (!s.is_ok()) return to_grpc(s);
+  if (!s.is_ok()) return to_grpc(ctx, s);
   resp->set_total_bytes(total);
   return grpc::Status::OK;
 }
@@ -236,7 +236,7 @@ grpc::Status WorkerServiceImpl::CompleteJob(grpc::ServerContext* ctx, const v1::
   std::optional<int64_t> final_steps;
   if (req->has_final_steps()) final_steps = req->final_steps();
   auto r = state_.queue->complete(req->run_id(), req->lease_id(), req->summary_json(), final_steps);
-  if (!r.is_ok()) return to_grpc(r.status());
+  if (!r.is_ok()) return to_grpc(ctx, r.status());
   spdlog::info("event=succeeded run={} attempt={} steps={}", r->id, r->attempt, r->stored_steps);
   to_proto(*r, resp);
   return grpc::Status::OK;
@@ -246,7 +246,7 @@ grpc::Status WorkerServiceImpl::FailJob(grpc::ServerContext* ctx, const v1::Fail
   if (auto a = check_role(ctx, *state_.db, {Role::kWorker}); !a.ok()) return a;
   if (req->reason().size() > 4096) return to_grpc(Status::invalid_argument("reason: must be <= 4096 characters"));
   auto r = state_.queue->fail(req->run_id(), req->lease_id(), req->reason(), req->retryable());
-  if (!r.is_ok()) return to_grpc(r.status());
+  if (!r.is_ok()) return to_grpc(ctx, r.status());
   spdlog::info("event=attempt_ended run={} attempt={} state={} reason=\"{}\"", r->id, r->attempt,
                run_state_name(r->state), req->reason());
   to_proto(*r, resp);

@@ -57,6 +57,8 @@ class ServiceHarness {
   ~ServiceHarness();
 
   void start_server();        // on the same port after the first start
+  // The flags of the next start_server (e.g. a restart with another cap).
+  ServerFlags& server_flags() { return flags_; }
   void kill_server(int sig);  // and wait for it
   pid_t server_pid() const { return server_->pid(); }
   // Starts a worker named `name`; returns its index.
