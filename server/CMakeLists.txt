@@ -32,6 +32,7 @@ add_library(seaprop_server_lib STATIC
   service/server_state.cc
   service/study_verification.cc
   service/worker_service_impl.cc
+  storage/backup.cc
   storage/case_store.cc
   storage/database.cc
   storage/log_store.cc

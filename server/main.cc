@@ -2,6 +2,7 @@
 //
 //   seaprop-server [--config FILE] [--listen ADDR] [--db PATH] ...   serve
 //   seaprop-server token create --role user|worker [--name N] --db PATH
+//   seaprop-server backup --db PATH --out FILE          online backup (WAL)
 //
 // Settings come from the YAML config file, then flags override them; see
 // --help and deploy/server.example.yaml. Exit codes: 0 after a clean
@@ -29,6 +30,7 @@
 #include "server/service/run_service_impl.h"
 #include "server/service/server_state.h"
 #include "server/service/worker_service_impl.h"
+#include "server/storage/backup.h"
 #include "server/storage/migrations.h"
 
 namespace seaprop::server {
@@ -143,10 +145,25 @@ int token_create(const ServerConfig& cfg, const std::string& role_text, const st
   return 0;
 }
 
+int backup(const ServerConfig& cfg, const std::string& out, const BackupOptions& options) {
+  auto report = backup_database(cfg.db_path, out, options);
+  if (!report.is_ok()) {
+    std::cerr << "seaprop-server backup: " << report.status().message() << "\n";
+    return report.status().code() == StatusCode::kInvalidArgument ? 1 : 2;
+  }
+  std::printf("backup: %s -> %s: %lld pages, %.1f MiB in %d steps, copy %.2f s, quick_check %.2f s\n",
+              cfg.db_path.c_str(), out.c_str(), static_cast<long long>(report->pages),
+              static_cast<double>(report->bytes) / (1 << 20), report->steps, report->copy_s, report->check_s);
+  return 0;
+}
+
 // The maintenance sub-commands and what they were given.
 struct Maintenance {
   CLI::App* token_create = nullptr;
   std::string role, name = "unnamed";
+  CLI::App* backup = nullptr;
+  std::string backup_out;
+  BackupOptions backup_options;
 };
 
 void add_maintenance_commands(CLI::App& app, Maintenance& m) {
@@ -158,6 +175,14 @@ void add_maintenance_commands(CLI::App& app, Maintenance& m) {
   // Parent options (--db, --config) may follow the sub-command.
   token_cmd->fallthrough();
   m.token_create->fallthrough();
+  m.backup = app.add_subcommand("backup",
+                                "copy the database (--db) to a new file while a server may be using it, with "
+                                "SQLite's online backup; start a server on the copy to restore it");
+  m.backup->add_option("--out", m.backup_out, "the backup file to create (must not exist)")->required();
+  m.backup->add_option("--pages-per-step", m.backup_options.pages_per_step,
+                       "64 KiB pages copied per step")->capture_default_str();
+  m.backup->add_option("--pause-ms", m.backup_options.pause_ms, "pause between steps")->capture_default_str();
+  m.backup->fallthrough();
 }
 
 }  // namespace
@@ -225,6 +250,7 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("seaprop-server"));
   spdlog::set_level(spdlog::level::from_str(cfg.log_level));
   if (maintenance.token_create->parsed()) return token_create(cfg, maintenance.role, maintenance.name);
+  if (maintenance.backup->parsed()) return backup(cfg, maintenance.backup_out, maintenance.backup_options);
   seaprop::Status s = check_config(cfg);
   if (!s.is_ok()) {
     std::cerr << "seaprop-server: " << s.message() << "\n";
