@@ -257,16 +257,15 @@ Status Database::read(const Work& work) {
 
 Status Database::describe_storage_full(Status s) const {
   if (!is_storage_full(s)) return s;
-  const std::string cap =
+  const std::string why =
       options_.max_page_count > 0
-          ? "storage.max_page_count=" + std::to_string(options_.max_page_count) + " (pages of " +
-                std::to_string(options_.page_size) + " bytes, " +
-                mebibytes(options_.max_page_count * int64_t{options_.page_size}) + ")"
-          : "no storage.max_page_count";
-  return Status::resource_exhausted(std::string(kStorageFull) + "the database '" + options_.path +
-                                    "' cannot grow (" + cap + ", or its disk is full); this write was rolled "
-                                    "back whole, stored data is intact; retry once space is freed (" +
-                                    s.message().substr(kStorageFull.size()) + ")");
+          ? "cannot grow beyond storage.max_page_count=" + std::to_string(options_.max_page_count) + " (" +
+                mebibytes(options_.max_page_count * int64_t{options_.page_size}) + " of " +
+                std::to_string(options_.page_size) + "-byte pages) or its disk is full"
+          : "cannot grow: its disk is full (no storage.max_page_count is set)";
+  return Status::resource_exhausted(std::string(kStorageFull) + "the database '" + options_.path + "' " + why +
+                                    "; this write was rolled back whole, stored data is intact; retry once space "
+                                    "is freed [" + s.message().substr(kStorageFull.size()) + "]");
 }
 
 Status Database::quick_check() {

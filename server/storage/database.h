@@ -134,9 +134,10 @@ class Database {
   // background checkpoint in progress (benchmarks, maintenance).
   Status checkpoint_now();
 
-  // PRAGMA quick_check on the writer connection (walks every b-tree page;
-  // 0.05 s for 190 MB in the page cache, bench/server_backup_bench.cc). OK when the file is sound; DATA_LOSS naming the file and
-  // SQLite's first findings otherwise.
+  // PRAGMA quick_check on the writer connection (walks every b-tree page:
+  // 0.05 s for 190 MB in the page cache, bench/server_backup_bench.cc).
+  // OK when the file is sound; DATA_LOSS naming the file and SQLite's first
+  // findings otherwise.
   Status quick_check();
 
   ~Database();

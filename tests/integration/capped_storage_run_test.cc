@@ -1,12 +1,15 @@
 // A run streaming into a database capped by --max-page-count: ingestion is
 // refused RESOURCE_EXHAUSTED naming the cap, the worker keeps its batches
 // and retries with backoff (the run stays RUNNING, what is stored stays
-// readable), and after a restart with the cap lifted the run succeeds with
-// every step stored exactly once, its series equal to a local run's.
+// readable and a watcher has it), and after a restart with the cap lifted
+// the run succeeds with every step stored exactly once, its series equal to
+// a local run's, and the watcher, following through, sees each step once.
 #include <gtest/gtest.h>
 
 #include <csignal>
+#include <atomic>
 #include <filesystem>
+#include <thread>
 
 #include "tests/integration/service_harness.h"
 
@@ -41,6 +44,23 @@ TEST(CappedStorageRun, RetriesAndSucceedsOnceTheCapIsRaised) {
   service.start_worker("w", {"--backoff-initial-ms", "50", "--max-samples-per-s", "500"});
   const std::int64_t run_id = service.submit(case_id, longer);
 
+  std::vector<std::int64_t> watched_steps;
+  std::atomic<std::int64_t> watched_count{0};
+  v1::Run watched_final;
+  grpc::Status watch_status;
+  std::thread watcher([&] {
+    client::RetryPolicy retry;
+    retry.max_backoff = std::chrono::milliseconds(200);
+    client::SeapropClient watcher_client(service.client_config(service.user_token()), retry);
+    client::WatchHandler handler;
+    handler.on_samples = [&](const v1::SampleBatch& b) {
+      for (int i = 0; i < b.times_s_size(); ++i) watched_steps.push_back(b.first_step() + i);
+      watched_count = static_cast<std::int64_t>(watched_steps.size());
+      return true;
+    };
+    watch_status = watcher_client.watch_run(run_id, 0, handler, &watched_final);
+  });
+
   ASSERT_TRUE(wait_until([&] {
     return service.worker_log("w").find("event=push_storage_full") != std::string::npos ||
            service.get_run(run_id).state() == v1::SUCCEEDED;
@@ -55,6 +75,7 @@ TEST(CappedStorageRun, RetriesAndSucceedsOnceTheCapIsRaised) {
   const v1::Run stalled = service.get_run(run_id);
   EXPECT_EQ(stalled.state(), v1::RUNNING);
   EXPECT_GT(stalled.stored_steps(), 0);
+  EXPECT_TRUE(wait_until([&] { return watched_count >= stalled.stored_steps(); }, std::chrono::seconds(10)));
   std::string partial_csv, err;
   ASSERT_EQ(service.run_cli({"series", std::to_string(run_id)}, &partial_csv, &err), 0) << err;
   EXPECT_EQ(local.series_csv.compare(0, partial_csv.size(), partial_csv), 0) << "stored rows differ from the local run";
@@ -70,6 +91,12 @@ TEST(CappedStorageRun, RetriesAndSucceedsOnceTheCapIsRaised) {
   std::string csv;
   ASSERT_EQ(service.run_cli({"series", std::to_string(run_id)}, &csv, &err), 0) << err;
   EXPECT_EQ(csv, local.series_csv);
+
+  watcher.join();
+  ASSERT_TRUE(watch_status.ok()) << watch_status.error_message();
+  EXPECT_EQ(watched_final.state(), v1::SUCCEEDED);
+  ASSERT_EQ(static_cast<std::int64_t>(watched_steps.size()), run.stored_steps());
+  for (std::size_t i = 0; i < watched_steps.size(); ++i) ASSERT_EQ(watched_steps[i], static_cast<std::int64_t>(i));
 }
 
 }  // namespace

@@ -32,7 +32,9 @@ class Integrity : public ::testing::Test {
     int64_t root = 0;
     EXPECT_TRUE(t_.db().write([&](Connection& c) -> Status {
       RETURN_IF_ERROR(set_channels(c, run, {{"a", "N", ""}, {"b", "N", ""}}));
-      for (int64_t first = 0; first < 20000; first += 1000) RETURN_IF_ERROR(append_samples(c, run, rows_of(first, 1000)).status());
+      for (int64_t first = 0; first < 20000; first += 1000) {
+        RETURN_IF_ERROR(append_samples(c, run, rows_of(first, 1000)).status());
+      }
       ASSIGN_OR_RETURN(auto st, c.prepare("SELECT rootpage FROM sqlite_schema WHERE name = 'sample_chunks'"));
       RETURN_IF_ERROR(st->step());
       root = st->column_int(0);
