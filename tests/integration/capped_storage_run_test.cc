@@ -5,10 +5,12 @@
 // the run succeeds with every step stored exactly once, its series equal to
 // a local run's, and the watcher, following through, sees each step once.
 #include <gtest/gtest.h>
+#include <stdlib.h>
 
-#include <csignal>
 #include <atomic>
+#include <csignal>
 #include <filesystem>
+#include <fstream>
 #include <thread>
 
 #include "tests/integration/service_harness.h"
@@ -97,6 +99,25 @@ TEST(CappedStorageRun, RetriesAndSucceedsOnceTheCapIsRaised) {
   EXPECT_EQ(watched_final.state(), v1::SUCCEEDED);
   ASSERT_EQ(static_cast<std::int64_t>(watched_steps.size()), run.stored_steps());
   for (std::size_t i = 0; i < watched_steps.size(); ++i) ASSERT_EQ(watched_steps[i], static_cast<std::int64_t>(i));
+}
+
+// The other side of the retry: a RESOURCE_EXHAUSTED that is a broken limit
+// (limits.batch_samples, not storage) is never retried; the run fails
+// naming the limit.
+TEST(CappedStorageRun, BrokenLimitIsNotRetriedAndFailsTheRun) {
+  char tmpl[] = "/tmp/seaprop_limit_config_XXXXXX";
+  const std::string config_dir = mkdtemp(tmpl);
+  const std::string config = config_dir + "/server.yaml";
+  std::ofstream(config) << "limits:\n  batch_samples: 10\n";
+  ServiceHarness service(ServerFlags{5000, 250, 100, {"--config", config}});
+  const std::int64_t case_id = service.create_case(source_path("examples/dtc_calm.yaml"));
+  service.start_worker("w", {"--batch-samples", "50"});
+  const std::int64_t run_id = service.submit(case_id);
+  const v1::Run run = service.wait_final(run_id, std::chrono::seconds(30));
+  std::filesystem::remove_all(config_dir);
+  EXPECT_EQ(run.state(), v1::FAILED);
+  EXPECT_NE(run.error().find("limits.batch_samples"), std::string::npos) << run.error();
+  EXPECT_EQ(service.worker_log("w").find("event=push_storage_full"), std::string::npos);
 }
 
 }  // namespace
