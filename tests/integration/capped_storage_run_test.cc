@@ -7,11 +7,9 @@
 #include <gtest/gtest.h>
 #include <stdlib.h>
 
-#include <atomic>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
-#include <thread>
 
 #include "tests/integration/service_harness.h"
 
@@ -46,22 +44,7 @@ TEST(CappedStorageRun, RetriesAndSucceedsOnceTheCapIsRaised) {
   service.start_worker("w", {"--backoff-initial-ms", "50", "--max-samples-per-s", "500"});
   const std::int64_t run_id = service.submit(case_id, longer);
 
-  std::vector<std::int64_t> watched_steps;
-  std::atomic<std::int64_t> watched_count{0};
-  v1::Run watched_final;
-  grpc::Status watch_status;
-  std::thread watcher([&] {
-    client::RetryPolicy retry;
-    retry.max_backoff = std::chrono::milliseconds(200);
-    client::SeapropClient watcher_client(service.client_config(service.user_token()), retry);
-    client::WatchHandler handler;
-    handler.on_samples = [&](const v1::SampleBatch& b) {
-      for (int i = 0; i < b.times_s_size(); ++i) watched_steps.push_back(b.first_step() + i);
-      watched_count = static_cast<std::int64_t>(watched_steps.size());
-      return true;
-    };
-    watch_status = watcher_client.watch_run(run_id, 0, handler, &watched_final);
-  });
+  RunWatcher watcher(service, run_id);
 
   ASSERT_TRUE(wait_until([&] {
     return service.worker_log("w").find("event=push_storage_full") != std::string::npos ||
@@ -77,7 +60,7 @@ TEST(CappedStorageRun, RetriesAndSucceedsOnceTheCapIsRaised) {
   const v1::Run stalled = service.get_run(run_id);
   EXPECT_EQ(stalled.state(), v1::RUNNING);
   EXPECT_GT(stalled.stored_steps(), 0);
-  EXPECT_TRUE(wait_until([&] { return watched_count >= stalled.stored_steps(); }, std::chrono::seconds(10)));
+  EXPECT_TRUE(wait_until([&] { return watcher.steps_seen() >= stalled.stored_steps(); }, std::chrono::seconds(10)));
   std::string partial_csv, err;
   ASSERT_EQ(service.run_cli({"series", std::to_string(run_id)}, &partial_csv, &err), 0) << err;
   EXPECT_EQ(local.series_csv.compare(0, partial_csv.size(), partial_csv), 0) << "stored rows differ from the local run";
@@ -94,11 +77,10 @@ TEST(CappedStorageRun, RetriesAndSucceedsOnceTheCapIsRaised) {
   ASSERT_EQ(service.run_cli({"series", std::to_string(run_id)}, &csv, &err), 0) << err;
   EXPECT_EQ(csv, local.series_csv);
 
-  watcher.join();
-  ASSERT_TRUE(watch_status.ok()) << watch_status.error_message();
-  EXPECT_EQ(watched_final.state(), v1::SUCCEEDED);
-  ASSERT_EQ(static_cast<std::int64_t>(watched_steps.size()), run.stored_steps());
-  for (std::size_t i = 0; i < watched_steps.size(); ++i) ASSERT_EQ(watched_steps[i], static_cast<std::int64_t>(i));
+  const grpc::Status watched = watcher.join();
+  ASSERT_TRUE(watched.ok()) << watched.error_message();
+  EXPECT_EQ(watcher.final_run().state(), v1::SUCCEEDED);
+  EXPECT_TRUE(watcher.saw_each_step_once(run.stored_steps()));
 }
 
 // The other side of the retry: a RESOURCE_EXHAUSTED that is a broken limit

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <csignal>
-#include <thread>
 
 #include "tests/integration/service_harness.h"
 
@@ -20,22 +19,7 @@ TEST(ServerKill, AcknowledgedSamplesSurviveAndWorkerAndWatcherResume) {
   service.start_worker("w", {"--max-samples-per-s", "40"});
   const std::int64_t run_id = service.submit(case_id);
 
-  std::vector<std::int64_t> watched_steps;
-  int reconnects = 0;
-  v1::Run watched_final;
-  grpc::Status watch_status;
-  std::thread watcher([&] {
-    client::RetryPolicy retry;
-    retry.max_backoff = std::chrono::milliseconds(200);
-    client::SeapropClient watcher_client(service.client_config(service.user_token()), retry);
-    client::WatchHandler handler;
-    handler.on_samples = [&](const v1::SampleBatch& b) {
-      for (int i = 0; i < b.times_s_size(); ++i) watched_steps.push_back(b.first_step() + i);
-      return true;
-    };
-    handler.on_reconnect = [&](std::int64_t, const grpc::Status&) { ++reconnects; };
-    watch_status = watcher_client.watch_run(run_id, 0, handler, &watched_final);
-  });
+  RunWatcher watcher(service, run_id);
 
   ASSERT_TRUE(wait_until([&] { return service.get_run(run_id).stored_steps() >= 60; }, std::chrono::seconds(20)));
   const std::int64_t acknowledged = service.get_run(run_id).stored_steps();
@@ -44,17 +28,16 @@ TEST(ServerKill, AcknowledgedSamplesSurviveAndWorkerAndWatcherResume) {
   EXPECT_GE(service.get_run(run_id).stored_steps(), acknowledged);
 
   const v1::Run run = service.wait_final(run_id, std::chrono::seconds(40));
-  watcher.join();
+  const grpc::Status watched = watcher.join();
   EXPECT_EQ(run.state(), v1::SUCCEEDED) << run.error();
   std::string csv, err;
   ASSERT_EQ(service.run_cli({"series", std::to_string(run_id)}, &csv, &err), 0) << err;
   EXPECT_EQ(csv, local.series_csv);
 
-  ASSERT_TRUE(watch_status.ok()) << watch_status.error_message();
-  EXPECT_EQ(watched_final.state(), v1::SUCCEEDED);
-  EXPECT_GE(reconnects, 1);
-  ASSERT_EQ(static_cast<std::int64_t>(watched_steps.size()), run.stored_steps());
-  for (std::size_t i = 0; i < watched_steps.size(); ++i) ASSERT_EQ(watched_steps[i], static_cast<std::int64_t>(i));
+  ASSERT_TRUE(watched.ok()) << watched.error_message();
+  EXPECT_EQ(watcher.final_run().state(), v1::SUCCEEDED);
+  EXPECT_GE(watcher.reconnects(), 1);
+  EXPECT_TRUE(watcher.saw_each_step_once(run.stored_steps()));
 }
 
 }  // namespace

@@ -211,4 +211,36 @@ LocalRun run_locally(const std::string& case_path, const std::string& dir,
   return {read_file(out_dir + "/series.csv"), read_file(out_dir + "/summary.json")};
 }
 
+RunWatcher::RunWatcher(const ServiceHarness& service, std::int64_t run_id) {
+  thread_ = std::thread([this, config = service.client_config(service.user_token()), run_id] {
+    client::RetryPolicy retry;
+    retry.max_backoff = std::chrono::milliseconds(200);
+    client::SeapropClient watcher(config, retry);
+    client::WatchHandler handler;
+    handler.on_samples = [this](const v1::SampleBatch& b) {
+      for (int i = 0; i < b.times_s_size(); ++i) steps_.push_back(b.first_step() + i);
+      steps_seen_ = static_cast<std::int64_t>(steps_.size());
+      return true;
+    };
+    handler.on_reconnect = [this](std::int64_t, const grpc::Status&) { ++reconnects_; };
+    status_ = watcher.watch_run(run_id, 0, handler, &final_);
+  });
+}
+
+RunWatcher::~RunWatcher() {
+  if (thread_.joinable()) thread_.join();
+}
+
+grpc::Status RunWatcher::join() {
+  if (thread_.joinable()) thread_.join();
+  return status_;
+}
+
+bool RunWatcher::saw_each_step_once(std::int64_t count) const {
+  if (static_cast<std::int64_t>(steps_.size()) != count) return false;
+  for (std::size_t i = 0; i < steps_.size(); ++i)
+    if (steps_[i] != static_cast<std::int64_t>(i)) return false;
+  return true;
+}
+
 }  // namespace seaprop::testing

@@ -10,10 +10,13 @@
 
 #include <sys/types.h>
 
+#include <atomic>
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "client/seaprop_client.h"
@@ -95,6 +98,30 @@ class ServiceHarness {
   std::unique_ptr<Process> server_;
   std::vector<std::unique_ptr<Process>> workers_;
   std::unique_ptr<client::SeapropClient> client_;
+};
+
+// Watches a run from step 0 on its own thread through server restarts (the
+// client resumes from the last step it delivered, backoff <= 200 ms) and
+// records every step it is sent, until the run's final state.
+class RunWatcher {
+ public:
+  RunWatcher(const ServiceHarness& service, std::int64_t run_id);
+  ~RunWatcher();
+  // Waits for the watch to end; returns its status.
+  grpc::Status join();
+  std::int64_t steps_seen() const { return steps_seen_; }
+  // After join(): whether the steps were 0, 1, ..., count - 1, each once.
+  bool saw_each_step_once(std::int64_t count) const;
+  const v1::Run& final_run() const { return final_; }  // after join()
+  int reconnects() const { return reconnects_; }
+
+ private:
+  std::vector<std::int64_t> steps_;
+  std::atomic<std::int64_t> steps_seen_{0};
+  std::atomic<int> reconnects_{0};
+  v1::Run final_;
+  grpc::Status status_;
+  std::thread thread_;
 };
 
 // The series.csv and summary.json of a local `seaprop run` of `case_path`

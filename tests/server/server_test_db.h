@@ -13,6 +13,7 @@
 #include "server/storage/database.h"
 #include "server/storage/migrations.h"
 #include "server/storage/run_store.h"
+#include "server/storage/sample_store.h"
 
 namespace seaprop::server::testing {
 
@@ -88,6 +89,14 @@ class TempDatabase {
       id = *x;
       return Status::ok();
     });
+    EXPECT_TRUE(s.is_ok()) << s.message();
+    return id;
+  }
+
+  // A run of a new case with the channels of rows_of ("a", "b").
+  int64_t make_run_with_two_channels() {
+    const int64_t id = make_run(make_case());
+    Status s = db_->write([&](Connection& c) { return set_channels(c, id, {{"a", "N", ""}, {"b", "N", ""}}); });
     EXPECT_TRUE(s.is_ok()) << s.message();
     return id;
   }

@@ -19,12 +19,7 @@ using testing::rows_of;
 
 class Backup : public ::testing::Test {
  protected:
-  void SetUp() override {
-    run_ = t_.make_run(t_.make_case());
-    ASSERT_TRUE(t_.db().write([&](Connection& c) {
-      return set_channels(c, run_, {{"a", "N", ""}, {"b", "N", ""}});
-    }).is_ok());
-  }
+  void SetUp() override { run_ = t_.make_run_with_two_channels(); }
   Status append(int64_t first, int64_t n) {
     return t_.db().write([&](Connection& c) { return append_samples(c, run_, rows_of(first, n)).status(); });
   }

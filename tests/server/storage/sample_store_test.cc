@@ -10,12 +10,7 @@ using testing::rows_of;
 
 class Ingestion : public ::testing::Test {
  protected:
-  void SetUp() override {
-    run_ = t_.make_run(t_.make_case());
-    ASSERT_TRUE(t_.db().write([&](Connection& c) {
-      return set_channels(c, run_, {{"a", "N", ""}, {"b", "N", ""}});
-    }).is_ok());
-  }
+  void SetUp() override { run_ = t_.make_run_with_two_channels(); }
   Result<AppendResult> append(const SampleRows& rows) {
     AppendResult out;
     Status s = t_.db().write([&](Connection& c) {

@@ -15,12 +15,7 @@ using testing::rows_of;
 
 class StorageFull : public ::testing::Test {
  protected:
-  void SetUp() override {
-    run_ = t_.make_run(t_.make_case());
-    ASSERT_TRUE(t_.db().write([&](Connection& c) {
-      return set_channels(c, run_, {{"a", "N", ""}, {"b", "N", ""}});
-    }).is_ok());
-  }
+  void SetUp() override { run_ = t_.make_run_with_two_channels(); }
   int64_t page_count() {
     int64_t pages = 0;
     EXPECT_TRUE(t_.db().read([&](Connection& c) {
