@@ -1,5 +1,6 @@
 #include "server/storage/database.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -286,7 +287,8 @@ Status quick_check_file(Connection& c, const std::string& path) {
       break;
     }
     if (!*row) break;
-    const std::string line = st.column_text(0);
+    std::string line = st.column_text(0);
+    std::replace(line.begin(), line.end(), '\n', ' ');  // one log line
     if (line != "ok") findings += (findings.empty() ? "" : "; ") + line;
   }
   if (findings.empty()) return Status::ok();
