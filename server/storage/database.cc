@@ -36,10 +36,6 @@ bool is_storage_full(const Status& status) {
   return status.code() == StatusCode::kResourceExhausted && status.message().rfind(kStorageFull, 0) == 0;
 }
 
-namespace {
-
-}  // namespace
-
 int64_t now_ms() {
   using namespace std::chrono;
   return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
