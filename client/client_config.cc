@@ -79,6 +79,12 @@ EnvLookup process_env() {
   };
 }
 
+Result<bool> parse_switch(const std::string& what, const std::string& text) {
+  if (text == "1" || text == "true" || text == "yes" || text == "on") return true;
+  if (text == "0" || text == "false" || text == "no" || text == "off") return false;
+  return Status::invalid_argument(what + ": must be 1/true/yes/on or 0/false/no/off, got \"" + text + "\"");
+}
+
 Result<ClientConfig> resolve_client_config(const ClientConfigFlags& flags, const EnvLookup& env) {
   ClientConfig config;
   std::optional<std::string> path = flags.config_file;
@@ -105,9 +111,18 @@ Result<ClientConfig> resolve_client_config(const ClientConfigFlags& flags, const
   pick(flags.token, "SEAPROP_TOKEN", file.token, config.token, config.token_source);
   config.tls = file.tls;
   config.ca_file = file.ca_file;
+  if (auto tls = env("SEAPROP_TLS"); tls && !tls->empty()) {
+    ASSIGN_OR_RETURN(config.tls, parse_switch("env SEAPROP_TLS", *tls));
+  }
+  if (auto ca = env("SEAPROP_CA_FILE"); ca && !ca->empty()) config.ca_file = *ca;
+  // Roots are only used by TLS: naming them asks for it.
+  if (!config.ca_file.empty()) config.tls = true;
   if (config.server.empty()) return Status::invalid_argument("server: must be host:port, got an empty string");
   if (!config.ca_file.empty()) {
-    ASSIGN_OR_RETURN(config.ca_pem, read_setting_file(file_source + ": ca_file", config.ca_file));
+    const bool from_env = env("SEAPROP_CA_FILE").value_or("") == config.ca_file;
+    ASSIGN_OR_RETURN(config.ca_pem,
+                     read_setting_file(from_env ? std::string("env SEAPROP_CA_FILE") : file_source + ": ca_file",
+                                       config.ca_file));
   }
   return config;
 }

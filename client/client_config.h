@@ -4,6 +4,8 @@
 // (SEAPROP_SERVER, SEAPROP_TOKEN), then the config file
 // (~/.config/seaprop/config.yaml, or $XDG_CONFIG_HOME/seaprop/config.yaml,
 // or the file named by --config / SEAPROP_CONFIG), then the default address.
+// TLS: SEAPROP_TLS (1/0) and SEAPROP_CA_FILE over the file's tls and
+// ca_file; a CA file, from either, turns TLS on.
 //
 // config.yaml:
 //   server: seaprop.example.org:7443

@@ -17,6 +17,7 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <ctime>
 #include <csignal>
 #include <iostream>
 
@@ -125,23 +126,60 @@ int serve(const ServerConfig& cfg) {
   return 0;
 }
 
+// The database for a maintenance command; null (the error printed) when it
+// cannot be opened.
+std::unique_ptr<Database> open_for_maintenance(const ServerConfig& cfg) {
+  auto db = open_database(cfg);
+  if (db.is_ok()) return std::move(*db);
+  std::cerr << db.status().message() << "\n";
+  return nullptr;
+}
+
 int token_create(const ServerConfig& cfg, const std::string& role_text, const std::string& name) {
   auto role = parse_role(role_text);
   if (!role.is_ok()) {
     std::cerr << role.status().message() << "\n";
     return 1;
   }
-  auto db = open_database(cfg);
-  if (!db.is_ok()) {
-    std::cerr << db.status().message() << "\n";
-    return 2;
-  }
-  auto token = create_token(**db, *role, name);
+  auto db = open_for_maintenance(cfg);
+  if (!db) return 2;
+  auto token = create_token(*db, *role, name);
   if (!token.is_ok()) {
     std::cerr << token.status().message() << "\n";
     return 2;
   }
   std::cout << *token << "\n";
+  return 0;
+}
+
+// `token list`: id, role, name and creation time; the tokens themselves are
+// not stored, so they cannot be shown.
+int token_list(const ServerConfig& cfg) {
+  auto db = open_for_maintenance(cfg);
+  if (!db) return 2;
+  auto tokens = list_tokens(*db);
+  if (!tokens.is_ok()) {
+    std::cerr << tokens.status().message() << "\n";
+    return 2;
+  }
+  std::printf("%-6s %-7s %-24s %s\n", "id", "role", "name", "created (UTC)");
+  for (const TokenRecord& t : *tokens) {
+    const std::time_t seconds = static_cast<std::time_t>(t.created_ms / 1000);
+    char when[32];
+    std::strftime(when, sizeof when, "%Y-%m-%d %H:%M:%S", std::gmtime(&seconds));
+    std::printf("%-6lld %-7s %-24s %s\n", static_cast<long long>(t.id), role_name(t.role), t.name.c_str(), when);
+  }
+  return 0;
+}
+
+int token_revoke(const ServerConfig& cfg, int64_t id) {
+  auto db = open_for_maintenance(cfg);
+  if (!db) return 2;
+  if (Status s = revoke_token(*db, id); !s.is_ok()) {
+    std::cerr << "seaprop-server token revoke: " << s.message() << "\n";
+    return s.code() == StatusCode::kNotFound ? 1 : 2;
+  }
+  std::printf("token %lld revoked: it no longer authenticates\n", static_cast<long long>(id));
   return 0;
 }
 
@@ -160,7 +198,10 @@ int backup(const ServerConfig& cfg, const std::string& out, const BackupOptions&
 // The maintenance sub-commands and what they were given.
 struct Maintenance {
   CLI::App* token_create = nullptr;
+  CLI::App* token_list = nullptr;
+  CLI::App* token_revoke = nullptr;
   std::string role, name = "unnamed";
+  int64_t token_id = 0;
   CLI::App* backup = nullptr;
   std::string backup_out;
   BackupOptions backup_options;
@@ -171,10 +212,13 @@ void add_maintenance_commands(CLI::App& app, Maintenance& m) {
   m.token_create = token_cmd->add_subcommand("create", "create a token and print it (shown once)");
   m.token_create->add_option("--role", m.role, "user or worker (or admin)")->required();
   m.token_create->add_option("--name", m.name, "a label for the token")->capture_default_str();
+  m.token_list = token_cmd->add_subcommand("list", "list the stored tokens: id, role, name, created");
+  m.token_revoke = token_cmd->add_subcommand("revoke", "delete a token by id (token list): it stops authenticating");
+  m.token_revoke->add_option("id", m.token_id, "the token's id")->required();
   token_cmd->require_subcommand(1);
   // Parent options (--db, --config) may follow the sub-command.
   token_cmd->fallthrough();
-  m.token_create->fallthrough();
+  for (CLI::App* sub : {m.token_create, m.token_list, m.token_revoke}) sub->fallthrough();
   m.backup = app.add_subcommand("backup",
                                 "copy the database (--db) to a new file while a server may be using it, with "
                                 "SQLite's online backup; start a server on the copy to restore it");
@@ -250,6 +294,8 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_mt("seaprop-server"));
   spdlog::set_level(spdlog::level::from_str(cfg.log_level));
   if (maintenance.token_create->parsed()) return token_create(cfg, maintenance.role, maintenance.name);
+  if (maintenance.token_list->parsed()) return token_list(cfg);
+  if (maintenance.token_revoke->parsed()) return token_revoke(cfg, maintenance.token_id);
   if (maintenance.backup->parsed()) return backup(cfg, maintenance.backup_out, maintenance.backup_options);
   seaprop::Status s = check_config(cfg);
   if (!s.is_ok()) {

@@ -30,7 +30,7 @@ void add_flags(CLI::App& app, seaprop::worker::WorkerConfig& c) {
   app.add_option("--token", c.token, "bearer token with role worker (or env SEAPROP_WORKER_TOKEN)");
   app.add_option("--token-file", c.token_file, "file holding the token (first line)");
   app.add_flag("--tls", c.tls, "use TLS to the server");
-  app.add_option("--ca-file", c.ca_file, "PEM roots for TLS");
+  app.add_option("--ca-file", c.ca_file, "PEM roots for TLS (or env SEAPROP_CA_FILE); implies --tls");
   app.add_option("--name", c.name, "worker id shown on runs (default hostname-pid)");
   app.add_option("--concurrency", c.concurrency, "runs executed at the same time (1..256)");
   app.add_option("--models", c.models, "models to accept (default: every model a backend runs)")->delimiter(',');
@@ -88,6 +88,11 @@ int main(int argc, char** argv) {
   }
   if (config.token.empty() && config.token_file.empty())
     if (const char* env = std::getenv("SEAPROP_WORKER_TOKEN")) config.token = env;
+  // The CA as for the CLI (client_config.h): env under flag and file; a CA
+  // file turns TLS on.
+  if (config.ca_file.empty())
+    if (const char* env = std::getenv("SEAPROP_CA_FILE"); env && *env) config.ca_file = env;
+  if (!config.ca_file.empty()) config.tls = true;
   if (const auto files = seaprop::worker::load_worker_files(config); !files.is_ok()) {
     std::cerr << "seaprop-worker: " << files.message() << "\n";
     return 2;

@@ -54,6 +54,35 @@ Result<std::string> create_token(Database& db, Role role, const std::string& nam
   return token;
 }
 
+Result<std::vector<TokenRecord>> list_tokens(Database& db) {
+  std::vector<TokenRecord> tokens;
+  Status s = db.read([&](Connection& c) {
+    ASSIGN_OR_RETURN(auto st, c.prepare("SELECT id, role, name, created_ms FROM tokens ORDER BY id"));
+    while (true) {
+      ASSIGN_OR_RETURN(auto row, st->step());
+      if (!row) break;
+      ASSIGN_OR_RETURN(Role role, parse_role(st->column_text(1)));
+      tokens.push_back({st->column_int(0), role, st->column_text(2), st->column_int(3)});
+    }
+    return Status::ok();
+  });
+  if (!s.is_ok()) return s;
+  return tokens;
+}
+
+Status revoke_token(Database& db, int64_t id) {
+  bool deleted = false;
+  Status s = db.write([&](Connection& c) {
+    ASSIGN_OR_RETURN(auto st, c.prepare("DELETE FROM tokens WHERE id = ?"));
+    RETURN_IF_ERROR(st->bind(1, id).run());
+    deleted = sqlite3_changes(c.raw()) > 0;
+    return Status::ok();
+  });
+  if (!s.is_ok()) return s;
+  if (!deleted) return Status::not_found("token " + std::to_string(id) + ": no such token (seaprop-server token list)");
+  return Status::ok();
+}
+
 Result<Role> lookup_token(Database& db, std::string_view token) {
   std::string role;
   const std::string hash = sha256_hex(token);

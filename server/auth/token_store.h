@@ -3,8 +3,10 @@
 // looked up on every RPC.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "server/storage/database.h"
 
@@ -22,6 +24,21 @@ std::string sha256_hex(std::string_view data);
 // Creates a token (256 random bits, "sp_" + hex) and stores its hash.
 // Returns the token: it is shown once and never stored in clear.
 Result<std::string> create_token(Database& db, Role role, const std::string& name);
+
+// A stored token as `seaprop-server token list` shows it (never the token).
+struct TokenRecord {
+  int64_t id = 0;
+  Role role = Role::kUser;
+  std::string name;
+  int64_t created_ms = 0;
+};
+
+// Every stored token, oldest first.
+Result<std::vector<TokenRecord>> list_tokens(Database& db);
+
+// Deletes token `id`: from the next RPC on it no longer authenticates
+// (every RPC looks its token up). NOT_FOUND naming the id when none.
+Status revoke_token(Database& db, int64_t id);
 
 // The role of a presented token; UNAUTHENTICATED when unknown.
 Result<Role> lookup_token(Database& db, std::string_view token);

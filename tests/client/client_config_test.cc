@@ -43,6 +43,35 @@ TEST(ClientConfig, FlagBeatsEnvironmentBeatsConfigFile) {
   EXPECT_EQ(from_flag->server_source, "flag");
 }
 
+TEST(ClientConfig, TlsAndTheCaFileComeFromTheEnvironmentOverTheFile) {
+  const std::string ca = temp_file("ca.pem", "-----BEGIN CERTIFICATE-----\nMIIB\n-----END CERTIFICATE-----\n");
+  const std::string file = temp_file("tls.yaml", "server: s:1\ntls: false\n");
+  client::ClientConfigFlags flags;
+  flags.config_file = file;
+  auto plain = client::resolve_client_config(flags, env_of({}));
+  ASSERT_TRUE(plain.is_ok()) << plain.status().message();
+  EXPECT_FALSE(plain->tls);
+
+  auto on = client::resolve_client_config(flags, env_of({{"SEAPROP_TLS", "1"}}));
+  ASSERT_TRUE(on.is_ok()) << on.status().message();
+  EXPECT_TRUE(on->tls);
+  EXPECT_TRUE(on->ca_pem.empty());  // the system's roots
+
+  // A CA file asks for TLS and is read.
+  auto with_ca = client::resolve_client_config(flags, env_of({{"SEAPROP_CA_FILE", ca}}));
+  ASSERT_TRUE(with_ca.is_ok()) << with_ca.status().message();
+  EXPECT_TRUE(with_ca->tls);
+  EXPECT_NE(with_ca->ca_pem.find("BEGIN CERTIFICATE"), std::string::npos);
+
+  auto missing = client::resolve_client_config(flags, env_of({{"SEAPROP_CA_FILE", ca + ".absent"}}));
+  ASSERT_FALSE(missing.is_ok());
+  EXPECT_NE(missing.status().message().find("env SEAPROP_CA_FILE"), std::string::npos) << missing.status().message();
+
+  auto bad = client::resolve_client_config(flags, env_of({{"SEAPROP_TLS", "maybe"}}));
+  ASSERT_FALSE(bad.is_ok());
+  EXPECT_NE(bad.status().message().find("env SEAPROP_TLS: must be 1/true"), std::string::npos);
+}
+
 TEST(ClientConfig, DefaultAddressWhenNothingIsSetAndNoDefaultFileExists) {
   auto config = client::resolve_client_config({}, env_of({{"HOME", "/nonexistent-home"}}));
   ASSERT_TRUE(config.is_ok());

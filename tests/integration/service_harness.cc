@@ -154,13 +154,15 @@ client::ClientConfig ServiceHarness::client_config(const std::string& token) con
   return config;
 }
 
-int ServiceHarness::run_cli(const std::vector<std::string>& args, std::string* out, std::string* err) {
+int ServiceHarness::run_cli(const std::vector<std::string>& args, std::string* out, std::string* err,
+                            const std::vector<std::string>& extra_env) {
   static int counter = 0;
   const std::string base = dir_ + "/cli-" + std::to_string(counter++);
   std::vector<std::string> argv = {binary_path("cli/seaprop")};
   argv.insert(argv.end(), args.begin(), args.end());
-  const pid_t pid = spawn(argv, base + ".out", base + ".err",
-                          {"SEAPROP_SERVER=" + address(), "SEAPROP_TOKEN=" + user_token_, "HOME=" + dir_});
+  std::vector<std::string> env = {"SEAPROP_SERVER=" + address(), "SEAPROP_TOKEN=" + user_token_, "HOME=" + dir_};
+  env.insert(env.end(), extra_env.begin(), extra_env.end());
+  const pid_t pid = spawn(argv, base + ".out", base + ".err", env);
   int status = 0;
   waitpid(pid, &status, 0);
   if (out) *out = read_file(base + ".out");

@@ -78,7 +78,9 @@ class ServiceHarness {
 
   // Runs the `seaprop` CLI with SEAPROP_SERVER/SEAPROP_TOKEN set; returns
   // the exit code and puts stdout/stderr into the strings.
-  int run_cli(const std::vector<std::string>& args, std::string* out = nullptr, std::string* err = nullptr);
+  // `extra_env` ("NAME=value") is added to that environment.
+  int run_cli(const std::vector<std::string>& args, std::string* out = nullptr, std::string* err = nullptr,
+              const std::vector<std::string>& extra_env = {});
 
   // Creates the case in `path` on the server; returns its id.
   std::int64_t create_case(const std::string& path);

@@ -41,5 +41,29 @@ TEST(TokenStore, RoleChecksGiveUnauthenticatedOrPermissionDenied) {
   EXPECT_EQ(authorize(t.db(), user, {Role::kUser}).code(), StatusCode::kUnauthenticated);  // no "Bearer "
 }
 
+TEST(TokenStore, ListShowsEveryTokenWithoutItAndRevokedTokensStopAuthenticating) {
+  testing::TempDatabase t;
+  const std::string user = *create_token(t.db(), Role::kUser, "alice");
+  const std::string worker = *create_token(t.db(), Role::kWorker, "node-1");
+  auto tokens = list_tokens(t.db());
+  ASSERT_TRUE(tokens.is_ok()) << tokens.status().message();
+  ASSERT_EQ(tokens->size(), 2u);
+  EXPECT_EQ((*tokens)[0].name, "alice");
+  EXPECT_EQ((*tokens)[0].role, Role::kUser);
+  EXPECT_EQ((*tokens)[1].name, "node-1");
+  EXPECT_EQ((*tokens)[1].role, Role::kWorker);
+  EXPECT_GT((*tokens)[1].id, (*tokens)[0].id);
+  EXPECT_GT((*tokens)[0].created_ms, 0);
+
+  ASSERT_TRUE(revoke_token(t.db(), (*tokens)[1].id).is_ok());
+  EXPECT_EQ(authorize(t.db(), "Bearer " + worker, {Role::kWorker}).code(), StatusCode::kUnauthenticated);
+  EXPECT_TRUE(authorize(t.db(), "Bearer " + user, {Role::kUser}).is_ok());  // the others are untouched
+  EXPECT_EQ(list_tokens(t.db())->size(), 1u);
+
+  const Status again = revoke_token(t.db(), (*tokens)[1].id);
+  EXPECT_EQ(again.code(), StatusCode::kNotFound);
+  EXPECT_NE(again.message().find("token " + std::to_string((*tokens)[1].id) + ": no such token"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace seaprop::server
