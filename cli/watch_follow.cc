@@ -35,15 +35,29 @@ WatchViewOptions view_options(bool terminal) {
   return options;
 }
 
-// Simulated duration of the run: the case revision's, or a numerics.duration_s override.
-double run_duration_s(client::SeapropClient& client, const v1::Run& run) {
-  for (const auto& o : run.overrides())
-    if (o.starts_with("numerics.duration_s=")) return std::atof(o.c_str() + std::strlen("numerics.duration_s="));
+// The revision the run executes (empty when it cannot be read).
+v1::Case run_case(client::SeapropClient& client, const v1::Run& run) {
   v1::GetCaseRequest request;
   request.set_case_id(run.case_id());
   request.set_revision(run.case_revision());
   v1::Case found;
-  return client.get_case(request, &found).ok() ? found.spec().numerics().duration_s() : 0.0;
+  if (!client.get_case(request, &found).ok()) found.Clear();
+  return found;
+}
+
+// Simulated duration of the run: the case revision's, or a numerics.duration_s override.
+double run_duration_s(const v1::Case& case_revision, const v1::Run& run) {
+  for (const auto& o : run.overrides())
+    if (o.starts_with("numerics.duration_s=")) return std::atof(o.c_str() + std::strlen("numerics.duration_s="));
+  return case_revision.spec().numerics().duration_s();
+}
+
+// "dtc-waves-case3 r2" (the view prefixes "case "); the id when the name
+// cannot be read.
+std::string case_label(const v1::Case& case_revision, const v1::Run& run) {
+  const std::string name =
+      case_revision.spec().name().empty() ? std::to_string(run.case_id()) : case_revision.spec().name();
+  return name + " r" + std::to_string(run.case_revision());
 }
 
 }  // namespace
@@ -63,11 +77,12 @@ void follow_run(client::SeapropClient& client, std::int64_t run_id, const Follow
   bool have_header = false;
   handler.on_header = [&](const v1::Run& run) {
     if (!have_header) {
-      view.set_run(run.id(), "case " + std::to_string(run.case_id()) + " r" + std::to_string(run.case_revision()),
+      const v1::Case case_revision = run_case(client, run);
+      view.set_run(run.id(), case_label(case_revision, run),
                    run.model() + (run.backend().name().empty() || run.backend().name() == "builtin"
                                       ? ""
                                       : " on " + backend_text(run.backend())));
-      view.set_duration(run_duration_s(client, run));
+      view.set_duration(run_duration_s(case_revision, run));
       if (run.stored_steps() > 0) view.set_history_end(run.last_time_s());
       std::vector<std::string> names, units;
       for (const auto& channel : run.channels()) {

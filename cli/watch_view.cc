@@ -185,8 +185,10 @@ std::string WatchView::render_frame(double wall_s) const {
 }
 
 std::string WatchView::plain_line(double wall_s) const {
-  std::string line = "run=" + std::to_string(run_id_) + " state=" + state_ + " attempt=" + std::to_string(attempt_) +
-                     " step=" + std::to_string(next_step_) + " t_s=" + format("%.6g", time_s_);
+  std::string line = "run=" + std::to_string(run_id_);
+  if (!case_name_.empty()) line += " case=\"" + case_name_ + "\"";
+  line += " state=" + state_ + " attempt=" + std::to_string(attempt_) + " step=" + std::to_string(next_step_) +
+          " t_s=" + format("%.6g", time_s_);
   if (duration_s_ > 0) line += " progress=" + format("%.1f", 100 * std::clamp(time_s_ / duration_s_, 0.0, 1.0)) + "%";
   if (state_ == "RUNNING" && eta_s(wall_s) >= 0) line += " eta_s=" + format("%.0f", eta_s(wall_s));
   if (state_ == "RUNNING" && seconds_per_step() >= 0) line += " s_per_step=" + format("%.3g", seconds_per_step());

@@ -15,8 +15,11 @@ TEST(WatchView, EtaExtrapolatesTheObservedSimulatedTimeRate) {
   view.add_samples(1, {2.0}, {1, 2}, 101.0);  // 2 s simulated per wall second
   EXPECT_DOUBLE_EQ(view.eta_s(101.0), 4.0);   // 8 s left at 2 s/s
   EXPECT_EQ(view.next_step(), 2);
+  view.set_run(7, "dtc-calm-fn0139 r2", "ad");
   const std::string line = view.plain_line(101.0);
   EXPECT_NE(line.find("thrust=1 torque=2"), std::string::npos) << line;
+  EXPECT_EQ(line.find("run=7 case=\"dtc-calm-fn0139 r2\" state=RUNNING"), 0u) << line;
+  EXPECT_NE(view.render_frame(101.0).find("case dtc-calm-fn0139 r2"), std::string::npos);
   EXPECT_EQ(view.render_frame(101.0).find('\033'), std::string::npos);  // no colour unless asked
 }
 

@@ -21,6 +21,8 @@ TEST(SubmitWatchSeries, WatchedRunSeriesAndSummaryEqualLocalRunBytes) {
   ASSERT_EQ(service.run_cli({"submit", std::to_string(case_id), "--watch", "--plain"}, &out, &err), 0) << err;
   const std::int64_t run_id = std::stoll(out);
   EXPECT_NE(out.find("state=SUCCEEDED"), std::string::npos) << out;
+  // The watch names the case by its name and revision (dtc_calm.yaml's name).
+  EXPECT_NE(out.find("case=\"dtc-calm-fn0139 r1\""), std::string::npos) << out;
 
   std::string csv;
   ASSERT_EQ(service.run_cli({"series", std::to_string(run_id)}, &csv, &err), 0) << err;
