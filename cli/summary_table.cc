@@ -1,5 +1,6 @@
 #include "cli/summary_table.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -162,8 +163,12 @@ std::string render_summary_table(const std::string& summary_json) {
   }
   if (!summary["inputs_estimated"].empty()) {
     out << "\nestimated inputs\n";
+    // The field column as wide as its longest name, so no value runs into it.
+    std::size_t field_width = 0;
+    for (const auto& e : summary["inputs_estimated"]) field_width = std::max(field_width, e["field"].get<std::string>().size());
     for (const auto& e : summary["inputs_estimated"])
-      out << "  " << pad(e["field"].get<std::string>(), 44) << pad(number(e["value"]), 14) << e["rule"].get<std::string>() << "\n";
+      out << "  " << pad(e["field"].get<std::string>(), field_width + 2) << pad(number(e["value"]), 14)
+          << e["rule"].get<std::string>() << "\n";
   }
   for (const auto& note : summary["notes"]) out << "\nnote: " << note.get<std::string>() << "\n";
   for (const auto& warning : summary["warnings"]) out << "warning: " << warning.get<std::string>() << "\n";
