@@ -1,7 +1,7 @@
 # Integration tests: real seaprop-server, seaprop-worker and seaprop CLI
 # processes on loopback with a temporary SQLite file (label "integration").
 # Each *_test.cc is its own executable; they share service_harness.cc.
-add_library(seaprop_service_harness STATIC service_harness.cc)
+add_library(seaprop_service_harness STATIC service_harness.cc soak.cc)
 target_link_libraries(seaprop_service_harness PUBLIC seaprop_client)
 target_compile_definitions(seaprop_service_harness PUBLIC
   SEAPROP_DATA_DIR="${SEAPROP_DATA_DIR}"
