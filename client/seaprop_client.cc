@@ -180,7 +180,11 @@ grpc::Status SeapropClient::watch_run(std::int64_t run_id, std::int64_t from_ste
     grpc::Status status = reader->Finish();
     if (status.ok() && got_final) return status;
     if (status.ok()) status = grpc::Status(grpc::UNAVAILABLE, "stream ended before the final state");
-    if (!is_transient(status) || std::chrono::steady_clock::now() - last_progress > retry_.watch_reconnect_window)
+    // CANCELLED here is the server's doing (gRPC cancels calls still open at
+    // its shutdown deadline; our own cancel returned above): watch again.
+    const bool server_cancelled = status.error_code() == grpc::CANCELLED;
+    if ((!is_transient(status) && !server_cancelled) ||
+        std::chrono::steady_clock::now() - last_progress > retry_.watch_reconnect_window)
       return status;
     handler.on_reconnect(next_step, status);
     std::this_thread::sleep_for(backoff.next());

@@ -73,6 +73,10 @@ Result<std::shared_ptr<grpc::ServerCredentials>> credentials(const ServerConfig&
   return grpc::SslServerCredentials(ssl);
 }
 
+// How long calls in flight at SIGTERM may run on before gRPC cancels them;
+// with the shutdown of the fan-out the server exits within about this time.
+constexpr auto kShutdownGrace = std::chrono::milliseconds(500);
+
 int serve(const ServerConfig& cfg) {
   auto creds = credentials(cfg);
   if (!creds.is_ok()) {
@@ -121,8 +125,17 @@ int serve(const ServerConfig& cfg) {
   sigaddset(&set, SIGTERM);
   sigwait(&set, &sig);
   spdlog::info("event=shutdown signal={}", sig);
+  const auto shutdown_start = std::chrono::steady_clock::now();
+  // Watches end at once with UNAVAILABLE (their clients resume from their
+  // last step); no new call is accepted from here on. Unary calls in flight
+  // finish; a worker's PushSamples stream is cancelled at the deadline, after
+  // the batch it is committing (nothing acknowledged is lost, and the worker
+  // resends from its last acknowledged step).
+  fanout.shutdown();
   reaper.stop();
-  server->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(5));
+  server->Shutdown(std::chrono::system_clock::now() + kShutdownGrace);
+  spdlog::info("event=shutdown_complete ms={}", std::chrono::duration_cast<std::chrono::milliseconds>(
+                                                     std::chrono::steady_clock::now() - shutdown_start).count());
   return 0;
 }
 

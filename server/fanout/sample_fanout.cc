@@ -6,6 +6,7 @@ namespace seaprop::server {
 
 Result<std::unique_ptr<Watcher>> SampleFanout::subscribe(int64_t run_id, int64_t from_step) {
   std::lock_guard lock(mu_);
+  if (shutting_down_) return Status::unavailable("server shutting down: watch again when it is back");
   auto& list = watchers_[run_id];
   if (static_cast<int>(list.size()) >= options_.max_watchers_per_run) {
     return Status::resource_exhausted("limits.watchers_per_run: run " + std::to_string(run_id) + " already has " +
@@ -14,6 +15,14 @@ Result<std::unique_ptr<Watcher>> SampleFanout::subscribe(int64_t run_id, int64_t
   std::unique_ptr<Watcher> w(new Watcher(*this, run_id, std::max<int64_t>(0, from_step)));
   list.push_back(w.get());
   return w;
+}
+
+void SampleFanout::shutdown() {
+  std::lock_guard lock(mu_);
+  shutting_down_ = true;
+  for (auto& [run_id, list] : watchers_) {
+    for (Watcher* w : list) w->push_shutdown();
+  }
 }
 
 void SampleFanout::unsubscribe(int64_t run_id, Watcher* w) {
@@ -96,6 +105,14 @@ void Watcher::cancel() {
   cv_.notify_one();
 }
 
+void Watcher::push_shutdown() {
+  {
+    std::lock_guard lock(mu_);
+    shutdown_ = true;
+  }
+  cv_.notify_one();
+}
+
 int Watcher::lag_count() const {
   std::lock_guard lock(mu_);
   return lag_count_;
@@ -163,6 +180,11 @@ Result<WatchItem> Watcher::next(std::chrono::milliseconds max_wait) {
   if (final_delivered_) return WatchItem{WatchItem::Kind::kFinal, nullptr, {}};
   const auto deadline = std::chrono::steady_clock::now() + max_wait;
   for (;;) {
+    {
+      // Checked before each storage read too: a long catch-up ends at once.
+      std::lock_guard lock(mu_);
+      if (shutdown_) return WatchItem{WatchItem::Kind::kShutdown, nullptr, {}};
+    }
     if (catching_up_) {
       auto item = catch_up();
       if (!item.is_ok()) return item.status();
@@ -182,6 +204,7 @@ Result<WatchItem> Watcher::next(std::chrono::milliseconds max_wait) {
     }
     std::unique_lock lock(mu_);
     if (cancelled_) return WatchItem{WatchItem::Kind::kCancelled, nullptr, {}};
+    if (shutdown_) return WatchItem{WatchItem::Kind::kShutdown, nullptr, {}};
     if (lagging_) {
       catching_up_ = true;
       continue;
@@ -194,7 +217,7 @@ Result<WatchItem> Watcher::next(std::chrono::milliseconds max_wait) {
       continue;
     }
     if (cv_.wait_until(lock, deadline, [&] {
-          return cancelled_ || lagging_ || final_seen_ || !live_.empty() || !events_.empty();
+          return cancelled_ || shutdown_ || lagging_ || final_seen_ || !live_.empty() || !events_.empty();
         })) {
       continue;
     }

@@ -17,6 +17,10 @@
 // The final state of a run is published with publish_final(); a watcher
 // returns it after it has delivered every stored sample. Events (state
 // changes) are best-effort: a lagging watcher may skip some.
+//
+// shutdown() (the server got SIGTERM) wakes every watcher, whose next()
+// returns kShutdown at once, and refuses new subscriptions: a watch must not
+// hold the server's exit until the gRPC shutdown deadline.
 #pragma once
 
 #include <chrono>
@@ -50,7 +54,7 @@ struct FanoutOptions {
 };
 
 struct WatchItem {
-  enum class Kind { kSamples, kEvent, kFinal, kTimeout, kCancelled };
+  enum class Kind { kSamples, kEvent, kFinal, kTimeout, kCancelled, kShutdown };
   Kind kind = Kind::kTimeout;
   std::shared_ptr<const SampleRows> rows;  // kSamples
   EventRecord event;                       // kEvent
@@ -69,6 +73,7 @@ class Watcher {
   Result<WatchItem> next(std::chrono::milliseconds max_wait);
   // Wakes a blocked next(), which returns kCancelled (client went away).
   void cancel();
+  int64_t run_id() const { return run_id_; }
   int64_t next_step() const { return next_step_; }
   // Times this watcher overflowed its live buffer and fell back to storage.
   int lag_count() const;
@@ -80,6 +85,7 @@ class Watcher {
   void push(std::shared_ptr<const SampleRows> rows);
   void push_event(const EventRecord& e);
   void push_final();
+  void push_shutdown();
   Result<std::optional<WatchItem>> catch_up();
   std::optional<WatchItem> take_live();
 
@@ -97,6 +103,7 @@ class Watcher {
   bool lagging_ = false;
   bool final_seen_ = false;
   bool cancelled_ = false;
+  bool shutdown_ = false;
   int lag_count_ = 0;
 };
 
@@ -104,8 +111,11 @@ class SampleFanout {
  public:
   SampleFanout(SampleSource& source, FanoutOptions options) : source_(source), options_(options) {}
 
-  // RESOURCE_EXHAUSTED when the run already has max_watchers_per_run.
+  // RESOURCE_EXHAUSTED when the run already has max_watchers_per_run;
+  // UNAVAILABLE after shutdown().
   Result<std::unique_ptr<Watcher>> subscribe(int64_t run_id, int64_t from_step);
+  // Every watcher's next() returns kShutdown from now on; no new watchers.
+  void shutdown();
   // After a batch of run_id was committed. Never blocks on a watcher.
   void publish(int64_t run_id, std::shared_ptr<const SampleRows> rows);
   void publish_event(const EventRecord& event);
@@ -125,6 +135,7 @@ class SampleFanout {
   FanoutOptions options_;
   mutable std::mutex mu_;
   std::map<int64_t, std::vector<Watcher*>> watchers_;
+  bool shutting_down_ = false;
 };
 
 }  // namespace seaprop::server

@@ -35,6 +35,11 @@ grpc::Status RunServiceImpl::WatchRun(grpc::ServerContext* ctx, const v1::WatchR
         continue;
       case WatchItem::Kind::kCancelled:
         return grpc::Status::CANCELLED;
+      case WatchItem::Kind::kShutdown:
+        // Retryable: the client watches again from the step after the last
+        // one it received when the server is back.
+        return grpc::Status(grpc::UNAVAILABLE, "server shutting down: the watch resumes from step " +
+                                                   std::to_string((*watcher)->next_step()) + " when it is back");
       case WatchItem::Kind::kSamples:
         if (!header_sent && !send_header()) return grpc::Status::OK;
         to_proto(*item->rows, req->run_id(), msg.mutable_samples());

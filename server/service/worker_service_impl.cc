@@ -96,6 +96,14 @@ grpc::Status WorkerServiceImpl::AcquireJob(grpc::ServerContext* ctx, const v1::A
     return grpc::Status::OK;
   }
   const LeaseGrant& g = **grant;
+  if (ctx->IsCancelled()) {
+    // The worker went away while its acquire call waited (it was stopped):
+    // the run must not sit RUNNING until this lease expires. Give it back.
+    auto released = state_.queue->fail(g.run.id, g.run.lease_id,
+                                       "released: the worker's acquire call ended before the lease reached it", true);
+    if (!released.is_ok()) spdlog::warn("event=release_failed run={} error=\"{}\"", g.run.id, released.status().message());
+    return grpc::Status::CANCELLED;
+  }
   resp->set_has_job(true);
   auto* lease = resp->mutable_lease();
   lease->set_run_id(g.run.id);

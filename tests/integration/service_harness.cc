@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <regex>
@@ -133,15 +134,19 @@ void ServiceHarness::start_server() {
   port_ = std::stoi(match[1]);
 }
 
-void ServiceHarness::kill_server(int sig) {
+int ServiceHarness::kill_server(int sig) {
   server_->signal(sig);
-  server_->wait();
+  return server_->wait();
 }
 
 std::size_t ServiceHarness::start_worker(const std::string& name, std::vector<std::string> extra) {
   std::vector<std::string> argv = {binary_path("worker/seaprop-worker"), "--server", address(), "--token",
-                                   worker_token_, "--name", name, "--acquire-wait-ms", "500", "--backoff-max-ms",
-                                   "300", "--batch-max-ms", "50"};
+                                   worker_token_, "--name", name};
+  // The harness's defaults, unless `extra` sets the flag itself.
+  const std::vector<std::pair<std::string, std::string>> defaults = {
+      {"--acquire-wait-ms", "500"}, {"--backoff-max-ms", "300"}, {"--batch-max-ms", "50"}};
+  for (const auto& [flag, value] : defaults)
+    if (std::find(extra.begin(), extra.end(), flag) == extra.end()) argv.insert(argv.end(), {flag, value});
   argv.insert(argv.end(), extra.begin(), extra.end());
   workers_.push_back(std::make_unique<Process>(argv, dir_ + "/worker-" + name + ".log"));
   return workers_.size() - 1;
@@ -224,7 +229,12 @@ RunWatcher::RunWatcher(const ServiceHarness& service, std::int64_t run_id) {
       steps_seen_ = static_cast<std::int64_t>(steps_.size());
       return true;
     };
-    handler.on_reconnect = [this](std::int64_t, const grpc::Status&) { ++reconnects_; };
+    handler.on_reconnect = [this](std::int64_t, const grpc::Status& why) {
+      if (reconnects_++ == 0) {
+        std::lock_guard lock(interruption_mu_);
+        first_interruption_ = std::to_string(why.error_code()) + " " + why.error_message();
+      }
+    };
     status_ = watcher.watch_run(run_id, 0, handler, &final_);
   });
 }
@@ -236,6 +246,11 @@ RunWatcher::~RunWatcher() {
 grpc::Status RunWatcher::join() {
   if (thread_.joinable()) thread_.join();
   return status_;
+}
+
+std::string RunWatcher::first_interruption() const {
+  std::lock_guard lock(interruption_mu_);
+  return first_interruption_;
 }
 
 bool RunWatcher::saw_each_step_once(std::int64_t count) const {

@@ -62,7 +62,7 @@ class ServiceHarness {
   void start_server();        // on the same port after the first start
   // The flags of the next start_server (e.g. a restart with another cap).
   ServerFlags& server_flags() { return flags_; }
-  void kill_server(int sig);  // and wait for it
+  int kill_server(int sig);  // and waits for it; returns its exit status (Process::wait)
   pid_t server_pid() const { return server_->pid(); }
   // Starts a worker named `name`; returns its index.
   std::size_t start_worker(const std::string& name, std::vector<std::string> extra = {});
@@ -116,11 +116,15 @@ class RunWatcher {
   bool saw_each_step_once(std::int64_t count) const;
   const v1::Run& final_run() const { return final_; }  // after join()
   int reconnects() const { return reconnects_; }
+  // The status that ended the first interrupted stream ("" if none).
+  std::string first_interruption() const;
 
  private:
   std::vector<std::int64_t> steps_;
   std::atomic<std::int64_t> steps_seen_{0};
   std::atomic<int> reconnects_{0};
+  mutable std::mutex interruption_mu_;
+  std::string first_interruption_;
   v1::Run final_;
   grpc::Status status_;
   std::thread thread_;

@@ -1,7 +1,6 @@
 #include "tests/integration/soak.h"
 
 #include <csignal>
-#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -30,6 +29,73 @@ bool is_final(v1::RunState state) {
   return state == v1::SUCCEEDED || state == v1::FAILED || state == v1::CANCELLED;
 }
 
+// The soak's workers: started with the same flags, replaced when killed.
+class WorkerPool {
+ public:
+  WorkerPool(ServiceHarness& service, const SoakOptions& options) : service_(service) {
+    args_ = {"--checkpoint-samples", std::to_string(options.checkpoint_samples)};
+    if (options.max_samples_per_s > 0)
+      args_.insert(args_.end(), {"--max-samples-per-s", std::to_string(options.max_samples_per_s)});
+    for (int w = 0; w < options.workers; ++w) live_.push_back(start());
+  }
+  // SIGKILLs the next worker in turn and starts a new one in its place;
+  // returns whether the killed worker held a lease (a lease taken and not
+  // yet ended in its log).
+  bool kill_and_replace() {
+    const std::size_t slot = next_victim_++ % live_.size();
+    const std::size_t victim = live_[slot];
+    const std::string log = service_.worker_log(names_[victim]);
+    const bool mid_run = count_of(log, "event=leased") > count_of(log, "event=job_end");
+    service_.worker(victim).signal(SIGKILL);
+    service_.worker(victim).wait();
+    live_[slot] = start();
+    return mid_run;
+  }
+  int resumes() const {
+    int n = 0;
+    for (const std::string& name : names_) n += static_cast<int>(count_of(service_.worker_log(name), "event=resumed"));
+    return n;
+  }
+
+ private:
+  std::size_t start() {
+    names_.push_back("w" + std::to_string(names_.size()));
+    return service_.start_worker(names_.back(), args_);
+  }
+  ServiceHarness& service_;
+  std::vector<std::string> args_;
+  std::vector<std::size_t> live_;
+  std::vector<std::string> names_;
+  std::size_t next_victim_ = 0;
+};
+
+// Polls until every run is final (or the timeout), killing a worker every
+// kill_every and the server once half of the runs are done.
+void inject_failures_until_done(ServiceHarness& service, WorkerPool& workers, const SoakOptions& options,
+                                const std::vector<std::int64_t>& run_ids, SoakResult& result) {
+  const Clock::time_point start = Clock::now();
+  std::set<std::int64_t> pending(run_ids.begin(), run_ids.end());
+  Clock::time_point next_kill = start + options.kill_every;
+  bool restarted = !options.restart_server;
+  while (!pending.empty() && Clock::now() - start < options.timeout) {
+    for (auto it = pending.begin(); it != pending.end();) {
+      it = is_final(service.get_run(*it).state()) ? pending.erase(it) : std::next(it);
+    }
+    if (!restarted && options.runs - static_cast<int>(pending.size()) >= options.runs / 2) {
+      service.kill_server(SIGKILL);
+      service.start_server();
+      ++result.server_restarts;
+      restarted = true;
+    }
+    if (!pending.empty() && Clock::now() >= next_kill) {
+      if (workers.kill_and_replace()) ++result.kills_mid_run;
+      ++result.worker_kills;
+      next_kill = Clock::now() + options.kill_every;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+}
+
 }  // namespace
 
 SoakResult run_soak(const SoakOptions& options) {
@@ -52,62 +118,19 @@ SoakResult run_soak(const SoakOptions& options) {
   }
 
   const std::int64_t case_id = service.create_case(case_path);
-  std::vector<std::string> worker_args = {"--checkpoint-samples", std::to_string(options.checkpoint_samples)};
-  if (options.max_samples_per_s > 0)
-    worker_args.insert(worker_args.end(), {"--max-samples-per-s", std::to_string(options.max_samples_per_s)});
-  std::vector<std::size_t> live_workers;
-  std::vector<std::string> worker_names;
-  int worker_generation = 0;
-  const auto start_worker = [&] {
-    const std::string name = "w" + std::to_string(worker_generation++);
-    worker_names.push_back(name);
-    return service.start_worker(name, worker_args);
-  };
-  for (int w = 0; w < options.workers; ++w) live_workers.push_back(start_worker());
-
+  WorkerPool workers(service, options);
   const Clock::time_point start = Clock::now();
   std::vector<std::int64_t> run_ids;
-  std::map<std::int64_t, std::size_t> speed_of_run;
   for (int r = 0; r < options.runs; ++r) {
-    const std::size_t speed = static_cast<std::size_t>(r) % options.speeds_mps.size();
-    const std::int64_t id = service.submit(case_id, {duration, speed_override(options.speeds_mps[speed])});
-    run_ids.push_back(id);
-    speed_of_run[id] = speed;
+    const double speed = options.speeds_mps[static_cast<std::size_t>(r) % options.speeds_mps.size()];
+    run_ids.push_back(service.submit(case_id, {duration, speed_override(speed)}));
   }
-
-  std::set<std::int64_t> pending(run_ids.begin(), run_ids.end());
-  Clock::time_point next_kill = Clock::now() + options.kill_every;
-  std::size_t next_victim = 0;
-  bool restarted = !options.restart_server;
-  while (!pending.empty() && Clock::now() - start < options.timeout) {
-    for (auto it = pending.begin(); it != pending.end();) {
-      it = is_final(service.get_run(*it).state()) ? pending.erase(it) : std::next(it);
-    }
-    const int done = options.runs - static_cast<int>(pending.size());
-    if (!restarted && done >= options.runs / 2) {
-      service.kill_server(SIGKILL);
-      service.start_server();
-      ++result.server_restarts;
-      restarted = true;
-    }
-    if (!pending.empty() && Clock::now() >= next_kill) {
-      const std::size_t slot = next_victim++ % live_workers.size();
-      const std::size_t victim = live_workers[slot];
-      const std::string log = service.worker_log(worker_names[victim]);
-      // A lease taken and not yet ended: the kill lands mid-run.
-      if (count_of(log, "event=leased") > count_of(log, "event=job_end")) ++result.kills_mid_run;
-      service.worker(victim).signal(SIGKILL);
-      service.worker(victim).wait();
-      ++result.worker_kills;
-      live_workers[slot] = start_worker();
-      next_kill = Clock::now() + options.kill_every;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
+  inject_failures_until_done(service, workers, options, run_ids, result);
   result.wall_s = std::chrono::duration<double>(Clock::now() - start).count();
   result.runs_per_min = result.wall_s > 0 ? options.runs * 60.0 / result.wall_s : 0;
 
-  for (const std::int64_t id : run_ids) {
+  for (std::size_t r = 0; r < run_ids.size(); ++r) {
+    const std::int64_t id = run_ids[r];
     const v1::Run run = service.get_run(id);
     result.re_leases += std::max(0, run.attempt() - 1);
     result.most_attempts = std::max(result.most_attempts, run.attempt());
@@ -120,13 +143,14 @@ SoakResult run_soak(const SoakOptions& options) {
     }
     ++result.succeeded;
     std::string csv, err;
-    if (service.run_cli({"series", std::to_string(id)}, &csv, &err) != 0 || csv != local_series[speed_of_run[id]]) {
+    if (service.run_cli({"series", std::to_string(id)}, &csv, &err) != 0 ||
+        csv != local_series[r % local_series.size()]) {
       ++result.series_mismatches;
       result.problems.push_back("run " + std::to_string(id) + ": series differs from the local run (" +
                                 std::to_string(run.stored_steps()) + " steps stored) " + err);
     }
   }
-  for (const std::string& name : worker_names) result.resumes += static_cast<int>(count_of(service.worker_log(name), "event=resumed"));
+  result.resumes = workers.resumes();
   return result;
 }
 

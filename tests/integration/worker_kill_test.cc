@@ -64,5 +64,27 @@ TEST(WorkerShutdown, SigtermReleasesTheLeaseWithACheckpointAndTheNextWorkerResum
   EXPECT_EQ(csv, local.series_csv);
 }
 
+// A worker stopped while its AcquireJob long-poll waits: the server notices
+// the call ended when a run arrives, gives the lease back at once instead of
+// holding it for a worker that is gone until the lease expires (60 s here),
+// and the next worker runs it.
+TEST(WorkerShutdown, ARunGrantedToAStoppedWorkersAcquireCallIsGivenBackAtOnce) {
+  ServiceHarness service(ServerFlags{60000, 250, 100, {}});
+  const std::int64_t case_id = service.create_case(source_path("examples/propeller_open_water.yaml"));
+  // A 5 s long-poll: the server is still waiting on it after the worker exits.
+  const std::size_t idle = service.start_worker("idle", {"--acquire-wait-ms", "5000"});
+  ASSERT_TRUE(wait_until([&] { return service.worker_log("idle").find("event=start") != std::string::npos; },
+                         std::chrono::seconds(10)));
+  service.worker(idle).signal(SIGTERM);
+  EXPECT_EQ(service.worker(idle).wait(), 0);
+  const std::int64_t run_id = service.submit(case_id);
+  service.start_worker("next");
+  const v1::Run run = service.wait_final(run_id, std::chrono::seconds(30));
+  EXPECT_EQ(run.state(), v1::SUCCEEDED) << run.error();
+  std::string events, err;
+  ASSERT_EQ(service.run_cli({"show", std::to_string(run_id)}, &events, &err), 0) << err;
+  EXPECT_NE(events.find("acquire call ended before the lease reached it"), std::string::npos) << events;
+}
+
 }  // namespace
 }  // namespace seaprop::testing

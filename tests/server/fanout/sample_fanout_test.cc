@@ -143,5 +143,34 @@ TEST(SampleFanout, WatchersPerRunAreBounded) {
   EXPECT_TRUE(fanout.subscribe(kRun, 0).is_ok());
 }
 
+// SIGTERM: a watcher blocked waiting for live samples, and one in the middle
+// of a long catch-up from storage, both return kShutdown at once (the wait is
+// 60 s, so only the shutdown can end it in time); new watchers are refused.
+TEST(SampleFanout, ShutdownEndsBlockedAndCatchingUpWatchersAndRefusesNewOnes) {
+  FakeSource src;
+  SampleFanout fanout(src, FanoutOptions{1000, 10, 8});
+  src.commit(500);
+  auto live = fanout.subscribe(kRun, 500);       // nothing beyond: waits live
+  auto replaying = fanout.subscribe(kRun, 0);    // 50 reads of 10 rows to go
+  ASSERT_TRUE(live.is_ok() && replaying.is_ok());
+  auto first = (*replaying)->next(std::chrono::seconds(60));
+  ASSERT_TRUE(first.is_ok());
+  ASSERT_EQ(first->kind, WatchItem::Kind::kSamples);
+  WatchItem::Kind live_kind = WatchItem::Kind::kSamples;
+  std::thread blocked([&] {
+    auto item = (*live)->next(std::chrono::seconds(60));
+    if (item.is_ok()) live_kind = item->kind;
+  });
+  // Let the thread block in next() (if it has not yet, the flag is seen on entry).
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  fanout.shutdown();
+  blocked.join();
+  EXPECT_EQ(live_kind, WatchItem::Kind::kShutdown);
+  auto next = (*replaying)->next(std::chrono::seconds(60));
+  ASSERT_TRUE(next.is_ok());
+  EXPECT_EQ(next->kind, WatchItem::Kind::kShutdown);
+  EXPECT_EQ(fanout.subscribe(kRun, 0).status().code(), StatusCode::kUnavailable);
+}
+
 }  // namespace
 }  // namespace seaprop::server
