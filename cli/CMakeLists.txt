@@ -5,11 +5,14 @@
 # unreferenced registrations); tests link it for its helpers.
 add_library(seaprop_cli OBJECT
   analyze_command.cc
+  bash_completion.cc
   cancel_command.cc
   logs_command.cc
   case_command.cc
   case_input.cc
+  command_help.cc
   command_registry.cc
+  completion_command.cc
   compare_command.cc
   hydrostatics_command.cc
   plot_command.cc
@@ -40,3 +43,14 @@ endif()
 
 add_executable(seaprop main.cc)
 target_link_libraries(seaprop PRIVATE seaprop_cli)
+
+# The bash completion script, printed by the built binary from its registered
+# commands (cli/bash_completion.h); the Debian package installs it
+# (cmake/packaging.cmake).
+set(SEAPROP_BASH_COMPLETION ${CMAKE_CURRENT_BINARY_DIR}/seaprop.bash CACHE INTERNAL "the generated bash completion")
+add_custom_command(OUTPUT ${SEAPROP_BASH_COMPLETION}
+  COMMAND sh -c "\"$1\" completion bash > \"$2.tmp\" && mv \"$2.tmp\" \"$2\"" sh $<TARGET_FILE:seaprop> ${SEAPROP_BASH_COMPLETION}
+  DEPENDS seaprop
+  COMMENT "seaprop completion bash > cli/seaprop.bash"
+  VERBATIM)
+add_custom_target(seaprop_bash_completion ALL DEPENDS ${SEAPROP_BASH_COMPLETION})

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/command_help.h"
 #include "cli/command_registry.h"
 #if defined(SEAPROP_WITH_CLIENT)
 #include "cli/remote_common.h"
@@ -268,6 +269,9 @@ const bool registered = CommandRegistry::add("analyze", [](CLI::App& app) {
   cmd->add_flag("--savgol-te", o->savgol_te, "Savitzky-Golay with the thesis's Te/20 window (Section 6.3.2)");
   cmd->add_option("--gci", o->gci, "fine,medium,coarse solutions for the GCI (thesis Eqs. 51-56)")->delimiter(',');
   cmd->add_option("--ratio", o->ratio, "refinement ratio r for --gci");
+  set_examples(*cmd, {"seaprop analyze out/case3 --channels thrust,torque --harmonics 3 --psd --savgol-te",
+                      "seaprop analyze 17 --channels thrust --psd --out psd/",
+                      "seaprop analyze --gci 0.1708,0.1743,0.18257 --ratio 1.4142135623730951"});
   cmd->callback([o] { set_exit_code(analyze(*o)); });
 });
 

@@ -2,6 +2,7 @@
 #if defined(SEAPROP_WITH_CLIENT)
 #include <iostream>
 
+#include "cli/command_help.h"
 #include "cli/command_registry.h"
 #include "cli/remote_common.h"
 
@@ -18,6 +19,7 @@ void add_cancel_command(CLI::App& app) {
   auto* cancel = app.add_subcommand("cancel", "cancel a run (queued: at once; running: its worker stops within 1 s)");
   cancel->add_option("run", args->run_id, "run id")->required();
   add_remote_options(*cancel, args->remote);
+  set_examples(*cancel, {"seaprop cancel 17"});
   cancel->callback([args] {
     auto client = connect(args->remote);
     if (!client) return;

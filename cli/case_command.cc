@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "cli/command_help.h"
 #include "cli/command_registry.h"
 #include "cli/remote_common.h"
 #include "engine/case/case_loader.h"
@@ -115,16 +116,19 @@ void add_case_command(CLI::App& app) {
   auto args = std::make_shared<CaseArgs>();
   auto* command = app.add_subcommand("case", "create, update, show and list cases on the server");
   command->require_subcommand(1);
+  set_examples(*command, {"seaprop case create examples/dtc_waves_case3.yaml", "seaprop case list --prefix dtc"});
 
   auto* create = command->add_subcommand("create", "store a new case from a YAML/JSON file (validated first)");
   create->add_option("file", args->file, "case file")->required();
   add_remote_options(*create, args->remote);
+  set_examples(*create, {"seaprop case create examples/dtc_waves_case3.yaml"});
   create->callback([args] { create_or_update(*args, false); });
 
   auto* update = command->add_subcommand("update", "store a file as the next revision of a case");
   update->add_option("case", args->which, "case id or name")->required();
   update->add_option("file", args->file, "case file")->required();
   add_remote_options(*update, args->remote);
+  set_examples(*update, {"seaprop case update dtc-waves-case3 examples/dtc_waves_case3.yaml"});
   update->callback([args] { create_or_update(*args, true); });
 
   auto* show_cmd = command->add_subcommand("show", "print a case revision as YAML (or JSON)");
@@ -132,12 +136,14 @@ void add_case_command(CLI::App& app) {
   show_cmd->add_option("--revision", args->revision, "revision (default latest)");
   show_cmd->add_option("--format", args->format, "yaml|json")->check(CLI::IsMember({"yaml", "json"}));
   add_remote_options(*show_cmd, args->remote);
+  set_examples(*show_cmd, {"seaprop case show dtc-waves-case3 --revision 1 --format json"});
   show_cmd->callback([args] { show(*args); });
 
   auto* list_cmd = command->add_subcommand("list", "list cases: id, name, latest revision, last change");
   list_cmd->add_option("--prefix", args->prefix, "only names starting with this");
   list_cmd->add_option("--limit", args->limit, "at most this many");
   add_remote_options(*list_cmd, args->remote);
+  set_examples(*list_cmd, {"seaprop case list --prefix dtc --json"});
   list_cmd->callback([args] { list(*args); });
 }
 

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "cli/command_help.h"
 #include "cli/command_registry.h"
 #include "cli/remote_common.h"
 #include "cli/run_tables.h"
@@ -47,6 +48,8 @@ void add_compare_command(CLI::App& app) {
   compare->add_option("runs", args->run_ids, "run ids");
   compare->add_option("--study", args->study_id, "study id: its table of swept value vs summary");
   add_remote_options(*compare, args->remote);
+  set_examples(*compare, {"seaprop compare 17 18",
+                          "seaprop compare --study 3 --json"});
   compare->callback([args] {
     auto client = connect(args->remote);
     if (!client) return;

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/case_input.h"
+#include "cli/command_help.h"
 #include "cli/command_registry.h"
 #include "engine/seakeeping/frequency_domain_analysis.h"
 
@@ -160,6 +161,8 @@ const bool registered = CommandRegistry::add("hydrostatics", [](CLI::App& app) {
   cmd->add_flag("--equilibrium", options->equilibrium,
                 "Also solve for the draughts at which the hull floats its mass at rest (free sinkage and trim)");
   cmd->add_flag("--json", options->json, "Print the results as JSON instead of a table");
+  set_examples(*cmd, {"seaprop hydrostatics examples/dtc_waves_case1.yaml --equilibrium",
+                      "seaprop hydrostatics examples/dtc_calm.yaml --json"});
   cmd->callback([options] { set_exit_code(hydrostatics(*options)); });
 });
 

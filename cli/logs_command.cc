@@ -5,6 +5,7 @@
 #include <iostream>
 #include <thread>
 
+#include "cli/command_help.h"
 #include "cli/command_registry.h"
 #include "cli/remote_common.h"
 
@@ -71,6 +72,8 @@ void add_logs_command(CLI::App& app) {
   logs->add_option("--tail", args->tail_lines, "only the last N lines");
   logs->add_flag("-f,--follow", args->follow, "keep printing as the solver writes, until the run ends");
   add_remote_options(*logs, args->remote);
+  set_examples(*logs, {"seaprop logs 17 --tail 50",
+                       "seaprop logs 17 --follow"});
   logs->callback([args] { print_logs(*args); });
 }
 

@@ -1,6 +1,7 @@
 // seaprop: ship propulsion in waves, from the command line.
 #include <iostream>
 
+#include "cli/command_help.h"
 #include "cli/command_registry.h"
 #include "engine/common/version.h"
 
@@ -9,6 +10,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("seaprop ") + seaprop::engine_version_text());
   seaprop::cli::CommandRegistry::setup_all(app);
+  // Built when --help prints, from the commands' own examples (cli/command_help.h).
+  app.footer([&app] { return seaprop::cli::overview_footer(app); });
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "cli/command_help.h"
 #include "cli/command_registry.h"
 #include "cli/plot_svg.h"
 #include "cli/remote_common.h"
@@ -92,6 +93,8 @@ void add_plot_command(CLI::App& app) {
   plot_cmd->add_option("--max-points", args->max_points, "point budget (default 2000)");
   plot_cmd->add_option("-o,--output", args->output, "SVG file to write")->required();
   add_remote_options(*plot_cmd, args->remote, false);
+  set_examples(*plot_cmd, {"seaprop plot 17 --channels thrust,torque -o thrust.svg",
+                           "seaprop plot --study 3 --metric channels.thrust.mean -o study.svg"});
   plot_cmd->callback([args] {
     if (args->run_id == 0 && args->study_id == 0) {
       std::cerr << "seaprop plot: give a run id or --study\n";

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "cli/case_input.h"
+#include "cli/command_help.h"
 #include "cli/command_registry.h"
 #include "engine/common/constants.h"
 #include "engine/seakeeping/frequency_domain_analysis.h"
@@ -172,6 +173,8 @@ const bool registered = CommandRegistry::add("rao", [](CLI::App& app) {
   cmd->add_option("--omega", options->omega, "Wave frequencies a:b:n in rad/s (default λ/Lpp 3 to 0.15, 100 points)");
   cmd->add_option("--set", options->overrides, "Override a case field: field.path=value (repeatable)");
   cmd->add_option("--out", options->out_dir, "Output directory for rao.csv and rao.json")->capture_default_str();
+  set_examples(*cmd, {"seaprop rao examples/dtc_waves_case3.yaml --out out/rao",
+                      "seaprop rao examples/teu14000_sea_state.yaml --omega 0.2:1.6:50"});
   cmd->callback([options] { set_exit_code(rao(*options)); });
 });
 

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/command_help.h"
 #include "cli/command_registry.h"
 #include "cli/report_files.h"
 #include "engine/report/validation_report.h"
@@ -93,6 +94,8 @@ const bool registered = CommandRegistry::add("report", [](CLI::App& app) {
   cmd->add_option("--openfoam-run", args->openfoam_runs,
                   "an openfoam PROPELLER_BELOW_WAVES run directory (seaprop run --backend openfoam --out DIR): "
                   "its table against the built-in engine becomes a section (repeatable)");
+  set_examples(*cmd, {"seaprop report --out /tmp/report --check",
+                      "seaprop report"});
   cmd->callback([args] { set_exit_code(run_report(*args)); });
 });
 

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "cli/case_input.h"
+#include "cli/command_help.h"
 #include "cli/command_registry.h"
 #include "cli/run_openfoam.h"
 #include "cli/summary_table.h"
@@ -133,6 +134,9 @@ const bool registered = CommandRegistry::add("run", [](CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--force-field", options->force_field,
                 "Also write DIR/force_field.csv: the propeller's per-cell body forces at the last step");
+  set_examples(*cmd, {"seaprop run examples/dtc_calm.yaml --out out/dtc_calm",
+                      "seaprop run examples/dtc_waves_case3.yaml --set operation.surge=SURGE_FREE --out out/case3_free",
+                      "seaprop run examples/propeller_open_water.yaml --backend openfoam --mesh coarse --out out/ow-cfd"});
   cmd->callback([options] { set_exit_code(run(*options)); });
 });
 

@@ -2,6 +2,7 @@
 #if defined(SEAPROP_WITH_CLIENT)
 #include <iostream>
 
+#include "cli/command_help.h"
 #include "cli/command_registry.h"
 #include "cli/remote_common.h"
 #include "cli/run_tables.h"
@@ -61,6 +62,8 @@ void add_runs_command(CLI::App& app) {
   runs->add_option("--study", args->study_id, "study id");
   runs->add_option("--limit", args->limit, "at most this many");
   add_remote_options(*runs, args->remote);
+  set_examples(*runs, {"seaprop runs --state succeeded --json",
+                       "seaprop runs --case dtc-waves-case3 --limit 10"});
   runs->callback([args] { list_runs(*args); });
 }
 

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <optional>
 
+#include "cli/command_help.h"
 #include "cli/command_registry.h"
 #include "cli/remote_common.h"
 #include "cli/series_request.h"
@@ -77,6 +78,8 @@ void add_series_command(CLI::App& app) {
   cmd->add_option("--max-points", args->max_points, "decimate (min/max preserving) to this many rows; 0 = raw");
   cmd->add_option("-o,--output", args->output, "write to this file instead of stdout");
   add_remote_options(*cmd, args->remote, false);
+  set_examples(*cmd, {"seaprop series 17 --channels thrust,torque > thrust.csv",
+                      "seaprop series 17 --format json --max-points 2000 -o series.json"});
   cmd->callback([args] { series(*args); });
 
 }

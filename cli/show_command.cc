@@ -2,6 +2,7 @@
 #if defined(SEAPROP_WITH_CLIENT)
 #include <iostream>
 
+#include "cli/command_help.h"
 #include "cli/command_registry.h"
 #include "cli/remote_common.h"
 #include "cli/run_tables.h"
@@ -42,6 +43,8 @@ void add_show_command(CLI::App& app) {
   auto* show = app.add_subcommand("show", "a run and its summary");
   show->add_option("run", args->run_id, "run id")->required();
   add_remote_options(*show, args->remote);
+  set_examples(*show, {"seaprop show 17",
+                       "seaprop show 17 --json"});
   show->callback([args] { show_run(*args); });
 }
 

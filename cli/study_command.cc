@@ -2,6 +2,7 @@
 #if defined(SEAPROP_WITH_CLIENT)
 #include <iostream>
 
+#include "cli/command_help.h"
 #include "cli/command_registry.h"
 #include "cli/remote_common.h"
 #include "cli/run_request_options.h"
@@ -68,6 +69,8 @@ void add_study_command(CLI::App& app) {
   auto* models = study_cmd->add_option("--models", args->models, "sweep over models instead, e.g. ad,blade")
                      ->delimiter(',');
   sweep->excludes(models);
+  set_examples(*study_cmd, {"seaprop study dtc-waves-case3 --sweep environment.regular.wavelength_over_lpp=0.187,0.303,0.451",
+                            "seaprop study dtc-waves-case3 --models ad,blade"});
   study_cmd->callback([args] {
     if (args->sweep.empty() && args->models.empty()) {
       std::cerr << "seaprop study: give --sweep field=v1,v2,... or --models m1,m2\n";

@@ -2,6 +2,7 @@
 #if defined(SEAPROP_WITH_CLIENT)
 #include <iostream>
 
+#include "cli/command_help.h"
 #include "cli/command_registry.h"
 #include "cli/remote_common.h"
 #include "cli/run_request_options.h"
@@ -40,6 +41,8 @@ void add_submit_command(CLI::App& app) {
   add_run_request_options(*submit_cmd, *args);
   submit_cmd->add_flag("--watch", args->watch, "then watch it live to the end");
   submit_cmd->add_flag("--plain", args->plain, "with --watch: line output even on a terminal");
+  set_examples(*submit_cmd, {"seaprop submit dtc-waves-case3 --watch",
+                             "seaprop submit dtc-propeller-open-water --backend openfoam --mesh coarse --ranks 2"});
   submit_cmd->callback([args] { submit(*args); });
 }
 

@@ -14,11 +14,8 @@ struct CliOutcome {
   std::string output;
 };
 
-// `arguments` is passed to the shell as written. stderr joins the output
-// unless with_stderr is false (then it is dropped, so that --json parses).
-inline CliOutcome run_seaprop(const std::string& arguments, bool with_stderr = true) {
-  const std::string command =
-      std::string(SEAPROP_BINARY_DIR) + "/cli/seaprop " + arguments + (with_stderr ? " 2>&1" : " 2>/dev/null");
+// Runs `command` with /bin/sh and collects its stdout and exit code.
+inline CliOutcome run_shell(const std::string& command) {
   CliOutcome o;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return o;
@@ -27,6 +24,15 @@ inline CliOutcome run_seaprop(const std::string& arguments, bool with_stderr = t
   const int status = pclose(pipe);
   o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return o;
+}
+
+// The built seaprop's path.
+inline std::string seaprop_binary() { return std::string(SEAPROP_BINARY_DIR) + "/cli/seaprop"; }
+
+// `arguments` is passed to the shell as written. stderr joins the output
+// unless with_stderr is false (then it is dropped, so that --json parses).
+inline CliOutcome run_seaprop(const std::string& arguments, bool with_stderr = true) {
+  return run_shell(seaprop_binary() + " " + arguments + (with_stderr ? " 2>&1" : " 2>/dev/null"));
 }
 
 }  // namespace seaprop::testing
