@@ -63,6 +63,8 @@ add_subdirectory(bench)
 if(SEAPROP_BUILD_SERVICE)
   add_custom_target(demo_programs)
   add_dependencies(demo_programs seaprop seaprop-server seaprop-worker)
+  # The Debian package of the three (cpack -G DEB; docs/deployment.md).
+  include(cmake/packaging.cmake)
 endif()
 
 # The thesis's actuator disk as an OpenFOAM v1912 fvOption; skipped with a

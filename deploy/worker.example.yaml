@@ -1,7 +1,7 @@
 # seaprop-worker configuration (seaprop-worker --config /etc/seaprop/worker.yaml).
 # Every key is also a flag (--server, --batch-samples, ...); flags win.
 
-server: seaprop.example.org:50051   # host:port of seaprop-server
+server: 127.0.0.1:50051             # host:port of seaprop-server (here: the one on this host)
 token_file: /etc/seaprop/worker.token  # a token made with `seaprop-server token create --role worker`
 # token: sp_...                     # or inline (token_file is preferred)
 tls: false                          # true when the server has tls.cert/tls.key

@@ -1,0 +1,65 @@
+# The Debian package of the service (`cpack -G DEB` in the build directory;
+# scripts/package-test.sh builds, installs and runs it). docs/deployment.md
+# says what it installs and how an admin runs it.
+#
+# One package, seaprop, with the three programs: they link the same shared
+# libraries (gRPC, protobuf, yaml-cpp, spdlog; the server adds SQLite), so a
+# split would save no dependencies, and the server, its workers and the CLI
+# of one host are then always of one build (one API and physics version).
+#
+#   /usr/bin/seaprop, seaprop-server, seaprop-worker
+#   /lib/systemd/system/seaprop-server.service, seaprop-worker.service
+#   /etc/seaprop/server.yaml, worker.yaml (conffiles: kept on upgrade and remove)
+#   /usr/share/bash-completion/completions/seaprop (seaprop completion bash)
+#   /usr/share/seaprop/examples/, data/ (the example cases and the hull files they read)
+#   /usr/share/doc/seaprop/ (README, deployment, architecture)
+# The maintainer scripts (deploy/debian/) create the seaprop user, its
+# directories and a worker token for the local server.
+
+# `cpack` installs without building first: scripts/package-test.sh builds the
+# package_contents target, so the package never waits for the tests.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY TRUE)
+
+install(TARGETS seaprop seaprop-server seaprop-worker RUNTIME DESTINATION bin)
+install(FILES ${CMAKE_SOURCE_DIR}/deploy/seaprop-server.service ${CMAKE_SOURCE_DIR}/deploy/seaprop-worker.service
+        DESTINATION /lib/systemd/system)
+install(FILES ${CMAKE_SOURCE_DIR}/deploy/server.example.yaml DESTINATION /etc/seaprop RENAME server.yaml)
+install(FILES ${CMAKE_SOURCE_DIR}/deploy/worker.example.yaml DESTINATION /etc/seaprop RENAME worker.yaml)
+install(FILES ${SEAPROP_BASH_COMPLETION} DESTINATION share/bash-completion/completions RENAME seaprop)
+# The examples name their hull as ../data/geometry/...: the two folders stay
+# side by side. Not under /usr/share/doc, which minimal images drop.
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/examples/ DESTINATION share/seaprop/examples)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/data/ DESTINATION share/seaprop/data)
+install(FILES ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/docs/deployment.md
+              ${CMAKE_SOURCE_DIR}/docs/architecture.md
+        DESTINATION share/doc/seaprop)
+
+add_custom_target(package_contents)
+add_dependencies(package_contents seaprop seaprop-server seaprop-worker seaprop_bash_completion)
+
+# dpkg lists these as conffiles: an admin's edits survive upgrades, and only
+# purge deletes them.
+set(SEAPROP_CONFFILES ${CMAKE_BINARY_DIR}/debian/conffiles)
+file(WRITE ${SEAPROP_CONFFILES} "/etc/seaprop/server.yaml\n/etc/seaprop/worker.yaml\n")
+
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME seaprop)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "ship propulsion in waves as a service: server, worker and CLI")
+set(CPACK_PACKAGE_DESCRIPTION "seaprop computes thrust, torque, power and propulsive factors of a \
+ship's propeller in waves. seaprop-server stores cases and runs in SQLite, seaprop-worker runs \
+the propulsion engine, seaprop submits, watches and queries runs. Systemd units for server and worker.")
+set(CPACK_PACKAGE_CONTACT "seaprop maintainers <seaprop@localhost>")
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# The shared libraries' packages, found by dpkg-shlibdeps (dpkg-dev); the
+# maintainer scripts use useradd (passwd) and runuser (util-linux).
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "passwd, util-linux")
+set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA
+    ${CMAKE_SOURCE_DIR}/deploy/debian/postinst ${CMAKE_SOURCE_DIR}/deploy/debian/prerm
+    ${CMAKE_SOURCE_DIR}/deploy/debian/postrm ${SEAPROP_CONFFILES})
+set(CPACK_DEBIAN_PACKAGE_CONTROL_STRICT_PERMISSION TRUE)
+# The build keeps line tables (-g1) for backtraces; the package does not.
+set(CPACK_STRIP_FILES TRUE)
+include(CPack)
