@@ -43,14 +43,14 @@ const std::vector<std::string>& examples_of(const CLI::App& command) {
 }
 
 std::string overview_footer(const CLI::App& app) {
-  std::string text = "Examples (seaprop COMMAND --help: the command's options and more examples):\n";
+  std::string text = "Examples (seaprop COMMAND --help: the command's options and more examples):";
   for (const CLI::App* sub : app.get_subcommands([](const CLI::App* s) { return visible(s); })) {
     std::string name = sub->get_name();
     name.resize(std::max<std::size_t>(name.size() + 1, 14), ' ');
     const std::string example = first_example(*sub);
-    text += "  " + name + (example.empty() ? "(no example)" : example) + "\n";
+    text += "\n  " + name + (example.empty() ? "(no example)" : example);
   }
-  return text;
+  return text;  // CLI11 ends the help after it
 }
 
 }  // namespace seaprop::cli

@@ -12,7 +12,7 @@
 #   /etc/seaprop/server.yaml, worker.yaml (conffiles: kept on upgrade and remove)
 #   /usr/share/bash-completion/completions/seaprop (seaprop completion bash)
 #   /usr/share/seaprop/examples/, data/ (the example cases and the hull files they read)
-#   /usr/share/doc/seaprop/ (README, deployment, architecture)
+#   /usr/share/doc/seaprop/ (README, deployment, architecture; examples -> ../../seaprop/examples)
 # The maintainer scripts (deploy/debian/) create the seaprop user, its
 # directories and a worker token for the local server.
 
@@ -33,6 +33,10 @@ install(DIRECTORY ${CMAKE_SOURCE_DIR}/data/ DESTINATION share/seaprop/data)
 install(FILES ${CMAKE_SOURCE_DIR}/README.md ${CMAKE_SOURCE_DIR}/docs/deployment.md
               ${CMAKE_SOURCE_DIR}/docs/architecture.md
         DESTINATION share/doc/seaprop)
+# /usr/share/doc/seaprop/examples -> the examples, where a reader of the docs looks.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/debian)
+file(CREATE_LINK ../../seaprop/examples ${CMAKE_BINARY_DIR}/debian/examples SYMBOLIC)
+install(FILES ${CMAKE_BINARY_DIR}/debian/examples DESTINATION share/doc/seaprop)
 
 add_custom_target(package_contents)
 add_dependencies(package_contents seaprop seaprop-server seaprop-worker seaprop_bash_completion)
