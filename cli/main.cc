@@ -6,7 +6,9 @@
 #include "engine/common/version.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"seaprop: ship propulsion in waves (actuator disk and blade-resolved propeller models)"};
+  // Named, so that the usage line reads "seaprop", not the path it was run by
+  // (the man page is made from this help).
+  CLI::App app{"seaprop: ship propulsion in waves (actuator disk and blade-resolved propeller models)", "seaprop"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("seaprop ") + seaprop::engine_version_text());
   seaprop::cli::CommandRegistry::setup_all(app);

@@ -11,6 +11,7 @@
 #   /lib/systemd/system/seaprop-server.service, seaprop-worker.service
 #   /etc/seaprop/server.yaml, worker.yaml (conffiles: kept on upgrade and remove)
 #   /usr/share/bash-completion/completions/seaprop (seaprop completion bash)
+#   /usr/share/man/man1/seaprop.1.gz (help2man of seaprop --help)
 #   /usr/share/seaprop/examples/, data/ (the example cases and the hull files they read)
 #   /usr/share/doc/seaprop/ (README, deployment, architecture; examples -> ../../seaprop/examples)
 # The maintainer scripts (deploy/debian/) create the seaprop user, its
@@ -38,8 +39,22 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/debian)
 file(CREATE_LINK ../../seaprop/examples ${CMAKE_BINARY_DIR}/debian/examples SYMBOLIC)
 install(FILES ${CMAKE_BINARY_DIR}/debian/examples DESTINATION share/doc/seaprop)
 
+# seaprop(1), made by help2man from `seaprop --help` (every command with its
+# example) and --version, so that it says what the binary does.
+find_program(SEAPROP_HELP2MAN help2man REQUIRED)
+set(SEAPROP_MAN_PAGE ${CMAKE_BINARY_DIR}/debian/seaprop.1.gz)
+add_custom_command(OUTPUT ${SEAPROP_MAN_PAGE}
+  COMMAND sh -c "\"$1\" --no-info --name \"$2\" \"$3\" | gzip -9n > \"$4.tmp\" && mv \"$4.tmp\" \"$4\""
+          sh ${SEAPROP_HELP2MAN} "ship propulsion in waves: cases, runs and results from the command line"
+          $<TARGET_FILE:seaprop> ${SEAPROP_MAN_PAGE}
+  DEPENDS seaprop
+  COMMENT "help2man seaprop > seaprop.1.gz"
+  VERBATIM)
+add_custom_target(seaprop_man_page DEPENDS ${SEAPROP_MAN_PAGE})
+install(FILES ${SEAPROP_MAN_PAGE} DESTINATION share/man/man1)
+
 add_custom_target(package_contents)
-add_dependencies(package_contents seaprop seaprop-server seaprop-worker seaprop_bash_completion)
+add_dependencies(package_contents seaprop seaprop-server seaprop-worker seaprop_bash_completion seaprop_man_page)
 
 # dpkg lists these as conffiles: an admin's edits survive upgrades, and only
 # purge deletes them.

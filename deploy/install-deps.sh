@@ -18,6 +18,7 @@ packages=(
   nlohmann-json3-dev                              # summary.json and --json output
   universal-ctags                                 # tests/repo/size_limits_test.sh
   dpkg-dev                                        # dpkg-shlibdeps: the .deb's Depends (cmake/packaging.cmake)
+  help2man                                        # the package's seaprop.1, from seaprop --help
 )
 
 missing=()

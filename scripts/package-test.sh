@@ -54,6 +54,7 @@ done
 [ "$(dpkg-query -W -f='${Conffiles}' seaprop | grep -c /etc/seaprop/)" = 2 ] || fail "the configs are not conffiles"
 bash -c 'source /usr/share/bash-completion/completions/seaprop && complete -p seaprop' >/dev/null ||
   fail "the bash completion does not load"
+zcat /usr/share/man/man1/seaprop.1.gz | grep -q 'seaprop submit' || fail "seaprop(1) lacks the commands' examples"
 
 # The units' command lines, run as systemd would: as the seaprop user, from /.
 exec_start() {
