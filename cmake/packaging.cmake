@@ -41,17 +41,25 @@ install(FILES ${CMAKE_BINARY_DIR}/debian/examples DESTINATION share/doc/seaprop)
 
 # seaprop(1), made by help2man from `seaprop --help` (every command with its
 # example) and --version, so that it says what the binary does.
-find_program(SEAPROP_HELP2MAN help2man REQUIRED)
-set(SEAPROP_MAN_PAGE ${CMAKE_BINARY_DIR}/debian/seaprop.1.gz)
-add_custom_command(OUTPUT ${SEAPROP_MAN_PAGE}
-  COMMAND sh -c "\"$1\" --no-info --name \"$2\" \"$3\" | gzip -9n > \"$4.tmp\" && mv \"$4.tmp\" \"$4\""
-          sh ${SEAPROP_HELP2MAN} "ship propulsion in waves: cases, runs and results from the command line"
-          $<TARGET_FILE:seaprop> ${SEAPROP_MAN_PAGE}
-  DEPENDS seaprop
-  COMMENT "help2man seaprop > seaprop.1.gz"
-  VERBATIM)
-add_custom_target(seaprop_man_page DEPENDS ${SEAPROP_MAN_PAGE})
-install(FILES ${SEAPROP_MAN_PAGE} DESTINATION share/man/man1)
+# Without help2man (deploy/install-deps.sh installs it) the package has no
+# man page, and scripts/package-test.sh fails on that.
+find_program(SEAPROP_HELP2MAN help2man)
+add_custom_target(seaprop_man_page)
+if(SEAPROP_HELP2MAN)
+  set(SEAPROP_MAN_PAGE ${CMAKE_BINARY_DIR}/debian/seaprop.1.gz)
+  add_custom_command(OUTPUT ${SEAPROP_MAN_PAGE}
+    COMMAND sh -c "\"$1\" --no-info --name \"$2\" \"$3\" | gzip -9n > \"$4.tmp\" && mv \"$4.tmp\" \"$4\""
+            sh ${SEAPROP_HELP2MAN} "ship propulsion in waves: cases, runs and results from the command line"
+            $<TARGET_FILE:seaprop> ${SEAPROP_MAN_PAGE}
+    DEPENDS seaprop
+    COMMENT "help2man seaprop > seaprop.1.gz"
+    VERBATIM)
+  add_custom_target(seaprop_man_page_file DEPENDS ${SEAPROP_MAN_PAGE})
+  add_dependencies(seaprop_man_page seaprop_man_page_file)
+  install(FILES ${SEAPROP_MAN_PAGE} DESTINATION share/man/man1)
+else()
+  message(STATUS "help2man not found: the Debian package gets no seaprop(1) (deploy/install-deps.sh installs it)")
+endif()
 
 add_custom_target(package_contents)
 add_dependencies(package_contents seaprop seaprop-server seaprop-worker seaprop_bash_completion seaprop_man_page)
