@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <thread>
 
 namespace seaprop::server {
 namespace {
@@ -160,8 +161,16 @@ Result<std::unique_ptr<Database>> Database::open(const DatabaseOptions& options)
                              s.message() + ")");
   }
   if (!s.is_ok()) return s;
+  // Switching a new file to WAL needs an exclusive lock, and SQLite does not
+  // wait for it (no busy handler): when a second process opens the file at
+  // the same moment, try again until the busy timeout.
+  const auto wal_deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(options.busy_timeout_ms);
+  while (sqlite3_exec(db->writer_->raw(), "PRAGMA journal_mode=WAL", nullptr, nullptr, nullptr) == SQLITE_BUSY &&
+         std::chrono::steady_clock::now() < wal_deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   s = db->writer_->exec("PRAGMA journal_mode=WAL; PRAGMA foreign_keys=ON; PRAGMA synchronous=" +
-                               options.synchronous + ";");
+                        options.synchronous + ";");
   if (!s.is_ok()) return s;
   if (options.max_page_count > 0) {
     s = db->writer_->exec("PRAGMA max_page_count=" + std::to_string(options.max_page_count) + ";");
@@ -227,7 +236,12 @@ Status Database::write(const Work& work) {
 
 Status Database::with_writer(const Work& work) {
   std::lock_guard lock(write_mu_);
-  return describe_storage_full(work(*writer_));
+  Status s = work(*writer_);
+  // A cached SELECT left on a row keeps a read snapshot open on the writer;
+  // once another process (`token create`) commits, every later BEGIN
+  // IMMEDIATE of this connection fails "database is locked" (BUSY_SNAPSHOT).
+  writer_->reset_all();
+  return describe_storage_full(std::move(s));
 }
 
 Status Database::read(const Work& work) {

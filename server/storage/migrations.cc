@@ -19,7 +19,12 @@ Status apply_one(Connection& c, const Migration& m) {
   c.reset_all();  // an unfinished cached SELECT would lock tables a migration drops
   Status s = c.exec("BEGIN IMMEDIATE");
   if (!s.is_ok()) return s;
-  s = c.exec(m.sql);
+  // Another process (a second server, `token create`) may have applied it
+  // since this one read the version: checked again under the write lock.
+  auto applied = current_version(c);
+  c.reset_all();
+  if (applied.is_ok() && *applied >= m.version) return c.exec("COMMIT");
+  s = applied.is_ok() ? c.exec(m.sql) : applied.status();
   if (s.is_ok()) {
     auto st = c.prepare("INSERT INTO schema_version(version, name, applied_ms) VALUES(?, ?, ?)");
     s = st.is_ok() ? (*st)->bind(1, int64_t{m.version}).bind_text(2, m.name).bind(3, now_ms()).run() : st.status();

@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <thread>
+
 #include "server/storage/migrations.h"
 #include "tests/server/server_test_db.h"
 
@@ -93,6 +96,48 @@ TEST(Migrations, RunsStoredBeforeBackendsAreBuiltinRunsOnOneRank) {
   EXPECT_EQ(run.backend, (RunBackend{"builtin", "", 1}));
   db->reset();
   std::filesystem::remove_all(dir);
+}
+
+// Two processes on one file (a server and `seaprop-server token create`):
+// after the second commits, the first must still write. Before the fix the
+// first's writer kept the read snapshot of the version query open, and every
+// write failed "database is locked" for as long as it ran.
+TEST(Migrations, AWriteByAnotherConnectionDoesNotLockTheServerOut) {
+  testing::TempDatabase server;  // opened and migrated, as serve() does
+  auto version = schema_version(server.db());
+  ASSERT_TRUE(version.is_ok());
+  {
+    auto other = Database::open(DatabaseOptions{server.path()});
+    ASSERT_TRUE(other.is_ok()) << other.status().message();
+    ASSERT_TRUE(apply_migrations(**other, builtin_migrations()).is_ok());
+    Status written = (*other)->write([](Connection& c) { return create_case(c, "by-the-other", "spec", "{}", 1).status(); });
+    ASSERT_TRUE(written.is_ok()) << written.message();
+  }
+  EXPECT_GT(server.make_case("after-the-other-process"), 0);
+}
+
+// Two processes migrating a new file at once: each migration is applied once
+// (the version is read again under the write lock), neither start fails.
+TEST(Migrations, ConcurrentStartsOnANewFileApplyEachMigrationOnce) {
+  for (int round = 0; round < 10; ++round) {
+    char tmpl[] = "/tmp/seaprop_migration_race_XXXXXX";
+    const std::string dir = mkdtemp(tmpl);
+    const std::string path = dir + "/race.db";
+    Result<int> results[2] = {0, 0};
+    std::thread starts[2];
+    for (int i = 0; i < 2; ++i) {
+      starts[i] = std::thread([&, i] {
+        auto db = Database::open(DatabaseOptions{path});
+        results[i] = db.is_ok() ? apply_migrations(**db, builtin_migrations()) : Result<int>(db.status());
+      });
+    }
+    for (auto& t : starts) t.join();
+    for (const auto& r : results) {
+      ASSERT_TRUE(r.is_ok()) << "round " << round << ": " << r.status().message();
+      EXPECT_EQ(*r, builtin_migrations().back().version);
+    }
+    std::filesystem::remove_all(dir);
+  }
 }
 
 }  // namespace
