@@ -6,28 +6,17 @@
 #include <utility>
 
 #include "engine/analysis/fft.h"
+#include "engine/analysis/series_checks.h"
 #include "engine/common/constants.h"
 
 namespace seaprop {
 namespace {
 
-Status check_record(const std::vector<double>& x, double dt_s) {
-  char buf[160];
-  if (x.size() < 8) {
-    std::snprintf(buf, sizeof buf, "elevation record: %zu samples; need at least 8", x.size());
-    return Status::invalid_argument(buf);
-  }
-  if (!(std::isfinite(dt_s) && dt_s > 0.0)) {
-    std::snprintf(buf, sizeof buf, "elevation record: dt_s = %.6g; must be positive and finite", dt_s);
-    return Status::invalid_argument(buf);
-  }
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    if (!std::isfinite(x[i])) {
-      std::snprintf(buf, sizeof buf, "elevation record: sample %zu = %.6g; must be finite", i, x[i]);
-      return Status::invalid_argument(buf);
-    }
-  }
-  return Status::ok();
+Status check_elevation_record(const std::vector<double>& x, double dt_s) {
+  constexpr const char* kWhat = "elevation record";
+  RETURN_IF_ERROR(check_min_samples(kWhat, x.size(), 8));
+  RETURN_IF_ERROR(check_sample_interval(kWhat, dt_s));
+  return check_finite_samples(kWhat, x);
 }
 
 // Mean and variance (about the mean) by two passes, to avoid cancellation.
@@ -58,7 +47,7 @@ std::vector<double> time_derivative(const std::vector<double>& x, double dt_s) {
 }  // namespace
 
 Result<RecordStatistics> record_statistics(const std::vector<double>& x, double dt_s) {
-  RETURN_IF_ERROR(check_record(x, dt_s));
+  RETURN_IF_ERROR(check_elevation_record(x, dt_s));
   RecordStatistics r;
   r.sample_count = x.size();
   r.duration_s = static_cast<double>(x.size() - 1) * dt_s;
@@ -70,7 +59,7 @@ Result<RecordStatistics> record_statistics(const std::vector<double>& x, double 
 }
 
 Result<Periodogram> periodogram(const std::vector<double>& x, double dt_s) {
-  RETURN_IF_ERROR(check_record(x, dt_s));
+  RETURN_IF_ERROR(check_elevation_record(x, dt_s));
   const double mean = mean_and_variance(x).first;
   std::vector<double> centred(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) centred[i] = x[i] - mean;

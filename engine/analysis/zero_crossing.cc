@@ -11,7 +11,7 @@
 namespace seaprop {
 namespace {
 
-Status check_record(const std::vector<double>& x, double dt_s) {
+Status check_crossing_record(const std::vector<double>& x, double dt_s) {
   constexpr const char* kWhat = "zero crossings";
   RETURN_IF_ERROR(check_min_samples(kWhat, x.size(), 3));
   RETURN_IF_ERROR(check_sample_interval(kWhat, dt_s));
@@ -41,7 +41,7 @@ double wave_height(const std::vector<double>& y, std::size_t first, std::size_t 
 
 Result<ZeroCrossingStatistics> zero_crossing_statistics(const std::vector<double>& x, double dt_s,
                                                         const ZeroCrossingOptions& options) {
-  RETURN_IF_ERROR(check_record(x, dt_s));
+  RETURN_IF_ERROR(check_crossing_record(x, dt_s));
   ZeroCrossingStatistics z;
   if (options.remove_mean) z.reference_level = std::accumulate(x.begin(), x.end(), 0.0) / static_cast<double>(x.size());
   std::vector<double> y(x.size());

@@ -21,7 +21,7 @@ constexpr double kReynoldsBlendEnd = 3e6;  // bseries_open_water.h: bseries_reyn
 constexpr double kMaxReynolds = 2e9;
 // Zero-thrust J lies below 2 for every series member (about 1.6 at P/D 1.4).
 constexpr double kZeroThrustSearchMax = 2.0;
-constexpr int kScanIntervals = 400;
+constexpr int kRootScanIntervals = 400;
 constexpr double kRootTolerance = 1e-13;
 
 Status out_of_validity(const char* name, double value, double lo, double hi) {
@@ -128,7 +128,7 @@ Result<std::unique_ptr<BSeriesOpenWater>> BSeriesOpenWater::create(const BSeries
   std::unique_ptr<BSeriesOpenWater> curve(new BSeriesOpenWater(p));
   auto kt = [&p](double j) { return corrected(p, j).kt; };
   const std::optional<RootBracket> bracket =
-      find_sign_change(kt, 0.0, kZeroThrustSearchMax, kScanIntervals);
+      find_sign_change(kt, 0.0, kZeroThrustSearchMax, kRootScanIntervals);
   if (!(kt(0.0) > 0) || !bracket) {
     return Status::internal("B-series: no zero-thrust advance ratio in (0, 2] for " +
                             curve->source());
@@ -220,7 +220,7 @@ Result<double> bseries_pitch_ratio_for_kt(int blade_count, double expanded_area_
   };
   auto residual = [&](double pitch_ratio) { return kt_at(pitch_ratio) - kt; };
   const std::optional<RootBracket> bracket =
-      find_sign_change(residual, kMinPitchRatio, kMaxPitchRatio, kScanIntervals);
+      find_sign_change(residual, kMinPitchRatio, kMaxPitchRatio, kRootScanIntervals);
   if (!bracket) {
     std::ostringstream msg;
     msg << "B-series pitch search: KT = " << kt << " at J = " << advance_ratio

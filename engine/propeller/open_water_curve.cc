@@ -14,7 +14,7 @@ namespace {
 // Grid used to bracket the thrust identity. KT(J) is smooth and, over the
 // useful range, monotone; 400 intervals resolve any non-monotone excursion
 // of a measured table or a B-series polynomial far below its point spacing.
-constexpr int kScanIntervals = 400;
+constexpr int kThrustIdentityScanIntervals = 400;
 // Target accuracy in J; far below any physical resolution, so the round trip
 // J → KT → J is exact to plotting and statistics precision.
 constexpr double kAdvanceRatioTolerance = 1e-13;
@@ -48,7 +48,7 @@ Result<double> OpenWaterCurve::advance_ratio_for_kt(double kt) const {
     kt_max = std::max(kt_max, p->kt);
     return p->kt - kt;
   };
-  const std::optional<RootBracket> bracket = find_sign_change(residual, j_lo, j_hi, kScanIntervals);
+  const std::optional<RootBracket> bracket = find_sign_change(residual, j_lo, j_hi, kThrustIdentityScanIntervals);
   if (!failure.is_ok()) {
     return Status::internal("thrust identity on " + source() + ": " + failure.message());
   }

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "engine/common/format_number.h"
 #include "engine/hull/hull_mesh.h"
 #include "engine/hull/offsets_table.h"
 #include "engine/seakeeping/strip_theory.h"
@@ -10,12 +11,6 @@
 
 namespace seaprop {
 namespace {
-
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 Result<CaseHullSurface> stl_surface(const v1::CaseSpec& spec, const v1::StlHull& stl,
                                     const ShipResponseContext& context) {
@@ -49,9 +44,9 @@ Result<CaseHullSurface> stl_surface(const v1::CaseSpec& spec, const v1::StlHull&
   const bool half = box.min.y() >= -tol && is_half_hull(out.keel_mesh, analyse_topology(out.keel_mesh, tol), tol);
   if (half) out.keel_mesh = with_mirrored_half(out.keel_mesh);
   out.note = "geometry: STL " + source + ", " + std::to_string(triangles) + " triangles, scaled ×" +
-             fmt("%.6g", factor) + " (1:" + fmt("%.6g", stl.scale_ratio()) + " → 1:" +
-             fmt("%.6g", spec.hull().scale_ratio()) + ")" + (half ? ", one side mirrored" : "") +
-             ", AP at STL x = " + fmt("%.6g", ap_x) +
+             format_number("%.6g", factor) + " (1:" + format_number("%.6g", stl.scale_ratio()) + " → 1:" +
+             format_number("%.6g", spec.hull().scale_ratio()) + ")" + (half ? ", one side mirrored" : "") +
+             ", AP at STL x = " + format_number("%.6g", ap_x) +
              (stl.has_keel_z_m() ? ", keel at the given z" : ", keel at the mesh's lowest z");
   return out;
 }
@@ -68,8 +63,8 @@ Result<CaseHullSurface> offsets_surface(const v1::CaseSpec& spec, const v1::Offs
   const double factor = offsets.scale_ratio() / spec.hull().scale_ratio();
   CaseHullSurface out;
   out.keel_mesh = scaled(std::move(hull->mesh), factor);
-  out.note = "geometry: " + hull->description + ", scaled ×" + fmt("%.6g", factor) + " (1:" +
-             fmt("%.6g", offsets.scale_ratio()) + " → 1:" + fmt("%.6g", spec.hull().scale_ratio()) + ")";
+  out.note = "geometry: " + hull->description + ", scaled ×" + format_number("%.6g", factor) + " (1:" +
+             format_number("%.6g", offsets.scale_ratio()) + " → 1:" + format_number("%.6g", spec.hull().scale_ratio()) + ")";
   return out;
 }
 

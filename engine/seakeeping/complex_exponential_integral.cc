@@ -4,28 +4,18 @@
 #include <cmath>
 
 #include "engine/common/constants.h"
+#include "engine/seakeeping/plain_complex.h"
 
 namespace seaprop {
 namespace {
 
 using Complex = std::complex<double>;
 
-constexpr double kEulerGamma = 0.57721566490153286061;
 constexpr double kTolerance = 1e-16;
 constexpr int kMaxTerms = 500;
 
-// Complex product and quotient in plain real arithmetic: std::complex's
-// operators go through the C99 Annex G NaN/inf-recovering helpers
-// (__muldc3/__divdc3), which dominate the cost of these loops. The arguments
-// here are finite and of moderate size, so the textbook formulas are exact
-// enough.
-inline Complex mul(Complex a, Complex b) {
-  return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
-}
-inline Complex inv(Complex a) {
-  const double d = a.real() * a.real() + a.imag() * a.imag();
-  return {a.real() / d, -a.imag() / d};
-}
+using plain_complex::inv;
+using plain_complex::mul;
 
 // Upper side of the cut for Im w == 0 (either sign of zero), Re w < 0.
 Complex upper_side(Complex w) { return (w.imag() == 0.0) ? Complex(w.real(), 0.0) : w; }

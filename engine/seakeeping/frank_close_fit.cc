@@ -6,6 +6,7 @@
 
 #include "engine/common/constants.h"
 #include "engine/seakeeping/frank_close_fit_linear_system.h"
+#include "engine/seakeeping/plain_complex.h"
 #include "engine/seakeeping/pulsating_source.h"
 
 namespace seaprop {
@@ -33,9 +34,7 @@ inline Complex point_factor(double nu, double y, double z) {
   const double decay = std::exp(nu * z);
   return {decay * std::cos(nu * y), decay * std::sin(nu * y)};
 }
-inline Complex mul(Complex a, Complex b) {
-  return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
-}
+using plain_complex::mul;
 
 // Gauss–Legendre nodes and weights on [−1, 1] by Newton on P_n.
 void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {

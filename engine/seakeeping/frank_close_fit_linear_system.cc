@@ -5,22 +5,17 @@
 #include <cstring>
 #include <utility>
 
+#include "engine/seakeeping/plain_complex.h"
+
 namespace seaprop {
 namespace {
 
 using Complex = std::complex<double>;
 
-inline Complex mul(Complex a, Complex b) {
-  return {a.real() * b.real() - a.imag() * b.imag(), a.real() * b.imag() + a.imag() * b.real()};
-}
-inline Complex mul_conj(Complex a, Complex b) {  // conj(a)·b
-  return {a.real() * b.real() + a.imag() * b.imag(), a.real() * b.imag() - a.imag() * b.real()};
-}
-inline Complex divide(Complex a, Complex b) {
-  const double d = b.real() * b.real() + b.imag() * b.imag();
-  return {(a.real() * b.real() + a.imag() * b.imag()) / d, (a.imag() * b.real() - a.real() * b.imag()) / d};
-}
-inline double modulus(Complex a) { return std::sqrt(a.real() * a.real() + a.imag() * a.imag()); }
+using plain_complex::divide;
+using plain_complex::modulus;
+using plain_complex::mul;
+using plain_complex::mul_conj;
 
 // a_j[i] −= l[i]·f for i in [begin, end): the LU inner loop, two rows per
 // step in GCC/Clang vector types (plain SSE2 on x86-64; -O2 does not

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "engine/common/fluid.h"
+#include "engine/common/format_number.h"
 #include "engine/hull/hull_mesh.h"
 #include "engine/hull/parametric_hull.h"
 #include "engine/seakeeping/case_hull_surface.h"
@@ -13,12 +14,6 @@
 
 namespace seaprop {
 namespace {
-
-std::string fmt(const char* format, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, format, v);
-  return buf;
-}
 
 Status with_field(const std::string& field, const Status& s) { return with_context(s, field); }
 
@@ -85,8 +80,8 @@ struct FrequencyDomainBuilder {
     parametric = std::move(*ph);
     keel_mesh = parametric->mesh();
     out.notes_.push_back("geometry: parametric hull from particulars (SAC + Lewis sections; CM " +
-                         fmt("%.3f", mp.midship_coefficient) + ", CWP " + fmt("%.3f", mp.waterplane_coefficient) +
-                         ", LCB " + fmt("%.4f", mp.lcb_m) + " m), even keel at the mean draught");
+                         format_number("%.3f", mp.midship_coefficient) + ", CWP " + format_number("%.3f", mp.waterplane_coefficient) +
+                         ", LCB " + format_number("%.4f", mp.lcb_m) + " m), even keel at the mean draught");
     return Status::ok();
   }
 
@@ -109,9 +104,9 @@ struct FrequencyDomainBuilder {
     if (!first.is_ok()) return with_field("motions.geometry", first.status());
     const double lcg = h.has_lcg_m() ? h.lcg_m() : first->centre_of_buoyancy_m.x();
     const double vcg = h.has_vcg_m() ? h.vcg_m() : t_mean;
-    if (!h.has_lcg_m()) out.notes_.push_back("hull.lcg_m estimated at the computed LCB, " + fmt("%.4f m", lcg));
+    if (!h.has_lcg_m()) out.notes_.push_back("hull.lcg_m estimated at the computed LCB, " + format_number("%.4f m", lcg));
     if (!h.has_vcg_m())
-      out.notes_.push_back("hull.vcg_m estimated at the waterline (mean draught), " + fmt("%.4f m", vcg));
+      out.notes_.push_back("hull.vcg_m estimated at the waterline (mean draught), " + format_number("%.4f m", vcg));
     in.reference_point_m = {lcg, 0, vcg};
     Result<Hydrostatics> hs = compute_hydrostatics(keel_mesh, in);
     if (!hs.is_ok()) return with_field("motions.geometry", hs.status());
@@ -130,12 +125,12 @@ struct FrequencyDomainBuilder {
     else if (h.has_displacement_volume_m3())
       m = out.density_kgpm3_ * h.displacement_volume_m3();
     else
-      out.notes_.push_back("mass: the displacement of the geometry at the given draughts, " + fmt("%.6g kg", m));
+      out.notes_.push_back("mass: the displacement of the geometry at the given draughts, " + format_number("%.6g kg", m));
     const double imbalance = displaced / m - 1.0;
-    out.notes_.push_back("hydrostatics: displacement " + fmt("%.6g kg", displaced) + " (" +
-                         fmt("%+.2f", 100 * imbalance) + " % of the mass), LCB " +
-                         fmt("%.4f m", out.hydrostatics_.centre_of_buoyancy_m.x()) + ", GM_L " +
-                         fmt("%.4g m", out.hydrostatics_.gm_longitudinal_m));
+    out.notes_.push_back("hydrostatics: displacement " + format_number("%.6g kg", displaced) + " (" +
+                         format_number("%+.2f", 100 * imbalance) + " % of the mass), LCB " +
+                         format_number("%.4f m", out.hydrostatics_.centre_of_buoyancy_m.x()) + ", GM_L " +
+                         format_number("%.4g m", out.hydrostatics_.gm_longitudinal_m));
     return m;
   }
 
@@ -144,9 +139,9 @@ struct FrequencyDomainBuilder {
   void imbalance_note(double mass) {
     const EquilibriumCheck c = check_equilibrium(out.hydrostatics_, hydrostatics_input, mass);
     if (std::abs(c.imbalance_fraction) <= 0.01 && std::abs(c.lever_m) <= 0.005 * placement.lpp_m) return;
-    out.notes_.push_back("hydrostatics: displacement " + fmt("%.6g kg", c.displacement_kg) + " vs mass " +
-                         fmt("%.6g kg", c.mass_kg) + " (" + fmt("%+.2f", 100 * c.imbalance_fraction) +
-                         " %), LCB − LCG " + fmt("%+.4g m", c.lever_m) +
+    out.notes_.push_back("hydrostatics: displacement " + format_number("%.6g kg", c.displacement_kg) + " vs mass " +
+                         format_number("%.6g kg", c.mass_kg) + " (" + format_number("%+.2f", 100 * c.imbalance_fraction) +
+                         " %), LCB − LCG " + format_number("%+.4g m", c.lever_m) +
                          " at the case's draughts; `seaprop hydrostatics --equilibrium` gives the floating draughts");
   }
 
@@ -248,7 +243,7 @@ struct FrequencyDomainBuilder {
     out.liu_.density_kgpm3 = out.density_kgpm3_;
     out.liu_.gravity_mps2 = out.gravity_mps2_;
     out.bow_integral_m_ = bow_reflection_integral_m(out.strip_->input().sections);
-    out.notes_.push_back("entrance length LE " + fmt("%.4f m", out.liu_.entrance_length_m) +
+    out.notes_.push_back("entrance length LE " + format_number("%.4f m", out.liu_.entrance_length_m) +
                          (parametric ? " (parametric hull)" : " (bow to 99 % of the largest beam)"));
   }
 
@@ -332,9 +327,9 @@ Result<CaseHydrostatics> FrequencyDomainBuilder::case_at_rest(const v1::CaseSpec
     const double deck = r.draughts.aft_m;
     if (r.check.imbalance_kg <= 0) {
       return Status::failed_precondition(
-          "equilibrium draughts: the mass " + fmt("%.6g kg", r.mass_kg) + " exceeds the displacement " +
-          fmt("%.6g kg", r.check.displacement_kg) + " at the mean draught, and the parametric hull ends at its deck " +
-          "there (z = " + fmt("%.4f m", deck) + "): it cannot sink; give motions.geometry (stl or offsets) " +
+          "equilibrium draughts: the mass " + format_number("%.6g kg", r.mass_kg) + " exceeds the displacement " +
+          format_number("%.6g kg", r.check.displacement_kg) + " at the mean draught, and the parametric hull ends at its deck " +
+          "there (z = " + format_number("%.4f m", deck) + "): it cannot sink; give motions.geometry (stl or offsets) " +
           "reaching above the water");
     }
     const double rise = r.check.imbalance_kg / (r.density_kgpm3 * r.hydrostatics.waterplane_area_m2);
@@ -353,9 +348,9 @@ Result<CaseHydrostatics> FrequencyDomainBuilder::case_at_rest(const v1::CaseSpec
   const double highest = std::max(waterline_z(box.min.x()), waterline_z(box.max.x()));
   if (highest >= box.max.z()) {
     return Status::failed_precondition(
-        "equilibrium draughts: TA " + fmt("%.4f m", floating->aft_m) + ", TF " + fmt("%.4f m", floating->fore_m) +
-        " put the waterline at z = " + fmt("%.4f m", highest) + ", above the top of the geometry (z = " +
-        fmt("%.4f m", box.max.z()) + ")" +
+        "equilibrium draughts: TA " + format_number("%.4f m", floating->aft_m) + ", TF " + format_number("%.4f m", floating->fore_m) +
+        " put the waterline at z = " + format_number("%.4f m", highest) + ", above the top of the geometry (z = " +
+        format_number("%.4f m", box.max.z()) + ")" +
         (b.parametric ? "; the parametric hull ends at its deck at the mean draught, give motions.geometry "
                         "(stl or offsets) reaching above the water"
                       : ""));

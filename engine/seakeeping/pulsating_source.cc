@@ -9,7 +9,6 @@ namespace seaprop {
 namespace {
 
 using Complex = std::complex<double>;
-constexpr double kEulerGamma = 0.57721566490153286061;
 
 }  // namespace
 

@@ -20,6 +20,7 @@
 #include <complex>
 #include <limits>
 
+#include "engine/common/constants.h"
 #include "engine/seakeeping/complex_exponential_integral.h"
 
 namespace seaprop {
@@ -62,18 +63,16 @@ SourcePairGeometry source_pair_geometry(double y_m, double z_m, double eta_m, do
 [[gnu::always_inline]] inline SourceInfluence pulsating_source_regular_part(
     const SourcePairGeometry& pair, double nu_radpm, double log_nu, std::complex<double> e_w,
     const ScaledE1PlusLogTable& table = ScaledE1PlusLogTable::instance()) {
-  constexpr double kPiValue = 3.14159265358979323846;
-  constexpr double kEulerGamma = 0.57721566490153286061;
   if (pair.log_r1 == -std::numeric_limits<double>::infinity()) {
-    return {std::complex<double>(2.0 * kEulerGamma + 2.0 * log_nu, -2.0 * kPiValue), 0.0, 0.0};
+    return {std::complex<double>(2.0 * kEulerGamma + 2.0 * log_nu, -2.0 * kPi), 0.0, 0.0};
   }
   const double s = log_nu + pair.log_r1;
   const std::complex<double> h = table.evaluate(s, pair.argument);
-  const double p = h.real() - s - kPiValue * e_w.imag();
-  const double q_abs = h.imag() - pair.argument.theta + kPiValue * e_w.real();
-  const double wave = 2.0 * kPiValue * nu_radpm;
+  const double p = h.real() - s - kPi * e_w.imag();
+  const double q_abs = h.imag() - pair.argument.theta + kPi * e_w.real();
+  const double wave = 2.0 * kPi * nu_radpm;
   SourceInfluence out;
-  out.potential = {-2.0 * h.real() + 2.0 * log_nu + 2.0 * kPiValue * e_w.imag(), -2.0 * kPiValue * e_w.real()};
+  out.potential = {-2.0 * h.real() + 2.0 * log_nu + 2.0 * kPi * e_w.imag(), -2.0 * kPi * e_w.real()};
   out.d_dy = {pair.sign_y * 2.0 * nu_radpm * q_abs, pair.sign_y * wave * e_w.imag()};
   out.d_dz = {-2.0 * nu_radpm * p, -wave * e_w.real()};
   return out;
