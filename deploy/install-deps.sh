@@ -16,6 +16,7 @@ packages=(
   libgtest-dev libgmock-dev                       # tests
   libssl-dev                                      # token hashing (SHA-256)
   nlohmann-json3-dev                              # summary.json and --json output
+  prometheus-cpp-dev                              # server metrics endpoint (server/metrics/)
   universal-ctags                                 # tests/repo/size_limits_test.sh
 )
 

@@ -4,6 +4,8 @@ find_package(SQLite3 REQUIRED)
 find_package(OpenSSL REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nlohmann_json REQUIRED)
+# The metrics endpoint (server/metrics/): Debian's prometheus-cpp-dev.
+find_package(prometheus-cpp CONFIG REQUIRED)
 
 # Migrations are embedded in the binary (no source tree needed at run time).
 file(GLOB migration_files CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/migrations/*.sql)
@@ -19,6 +21,10 @@ add_library(seaprop_server_lib STATIC
   auth/token_store.cc
   config/server_config.cc
   fanout/sample_fanout.cc
+  metrics/metrics_endpoint.cc
+  metrics/rpc_metrics.cc
+  metrics/server_metrics.cc
+  metrics/state_collector.cc
   queue/job_queue.cc
   queue/lease_reaper.cc
   queue/worker_roster.cc
@@ -42,7 +48,8 @@ add_library(seaprop_server_lib STATIC
   ${embedded_migrations})
 target_link_libraries(seaprop_server_lib PUBLIC
   seaprop_engine seaprop_openfoam seaprop_api_proto SQLite::SQLite3 OpenSSL::Crypto spdlog::spdlog
-  nlohmann_json::nlohmann_json gRPC::grpc++ gRPC::grpc++_reflection yaml-cpp CLI11::CLI11)
+  nlohmann_json::nlohmann_json gRPC::grpc++ gRPC::grpc++_reflection yaml-cpp CLI11::CLI11
+  prometheus-cpp::core prometheus-cpp::pull)
 
 add_executable(seaprop-server main.cc)
 target_link_libraries(seaprop-server PRIVATE seaprop_server_lib)

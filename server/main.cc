@@ -8,7 +8,7 @@
 // --help and deploy/server.example.yaml. Exit codes: 0 after a clean
 // shutdown (SIGINT/SIGTERM), 1 bad configuration, 2 storage/migration error
 // (a corrupt database file among them: PRAGMA quick_check runs at every
-// start), 3 the listen address could not be bound.
+// start), 3 the listen address (or metrics.listen) could not be bound.
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
@@ -25,6 +25,8 @@
 #include "server/auth/token_store.h"
 #include "server/config/server_config.h"
 #include "server/fanout/sample_fanout.h"
+#include "server/metrics/metrics_endpoint.h"
+#include "server/metrics/server_metrics.h"
 #include "server/queue/job_queue.h"
 #include "server/queue/lease_reaper.h"
 #include "server/service/case_service_impl.h"
@@ -73,6 +75,23 @@ Result<std::shared_ptr<grpc::ServerCredentials>> credentials(const ServerConfig&
   return grpc::SslServerCredentials(ssl);
 }
 
+// The metrics endpoint when metrics.listen is set: bound before the gRPC
+// listener so that a bad address stops the start-up before anything is
+// served. Null without metrics.listen or when binding failed (*failed set).
+std::unique_ptr<MetricsEndpoint> start_metrics(const ServerConfig& cfg, const ServerMetrics* metrics, bool* failed) {
+  *failed = false;
+  if (metrics == nullptr) return nullptr;
+  auto endpoint = MetricsEndpoint::start(cfg.metrics_listen, *metrics);
+  if (!endpoint.is_ok()) {
+    spdlog::critical("event=listen_failed metrics.listen={} error=\"{}\"", cfg.metrics_listen,
+                     endpoint.status().message());
+    *failed = true;
+    return nullptr;
+  }
+  spdlog::info("event=metrics_listening listen={} port={} path=/metrics", cfg.metrics_listen, (*endpoint)->port());
+  return std::move(*endpoint);
+}
+
 int serve(const ServerConfig& cfg) {
   auto creds = credentials(cfg);
   if (!creds.is_ok()) {
@@ -91,7 +110,13 @@ int serve(const ServerConfig& cfg) {
   fopts.max_watchers_per_run = cfg.limits.watchers_per_run;
   SampleFanout fanout(source, fopts);
   connect_queue_to_fanout(queue, fanout);
+  std::unique_ptr<ServerMetrics> metrics;
+  if (!cfg.metrics_listen.empty()) metrics = std::make_unique<ServerMetrics>(**db, fanout);
+  bool metrics_failed = false;
+  std::unique_ptr<MetricsEndpoint> metrics_endpoint = start_metrics(cfg, metrics.get(), &metrics_failed);
+  if (metrics_failed) return 3;
   ServerState state{cfg, db->get(), &queue, &fanout};
+  state.metrics = metrics.get();
   CaseServiceImpl cases(state);
   RunServiceImpl runs(state);
   WorkerServiceImpl workers(state);
@@ -106,12 +131,13 @@ int serve(const ServerConfig& cfg) {
   builder.RegisterService(&cases);
   builder.RegisterService(&runs);
   builder.RegisterService(&workers);
+  if (metrics) builder.experimental().SetInterceptorCreators(metrics->rpc().interceptor_creators());
   std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
   if (!server || port == 0) {
     spdlog::critical("event=listen_failed listen={}", cfg.listen);
     return 3;
   }
-  LeaseReaper reaper(queue, cfg.reaper_interval_ms);
+  LeaseReaper reaper(queue, cfg.reaper_interval_ms, metrics.get());
   spdlog::info("event=listening listen={} port={} tls={}", cfg.listen, port, !cfg.tls_cert.empty());
 
   int sig = 0;
@@ -265,6 +291,9 @@ int main(int argc, char** argv) {
   auto* o_pages = app.add_option("--max-page-count", flags.max_page_count,
                                  "cap of the database file in 64 KiB pages, 0 = none; beyond it writes fail "
                                  "RESOURCE_EXHAUSTED (config: storage.max_page_count)")->capture_default_str();
+  auto* o_metrics = app.add_option("--metrics-listen", flags.metrics_listen,
+                                   "serve Prometheus metrics on http://ADDR/metrics (host:port; off when unset; a "
+                                   "non-loopback address needs --allow-insecure) (config: metrics.listen)");
   app.footer("Limits (limits.*) are set in the config file; see deploy/server.example.yaml.");
   Maintenance maintenance;
   add_maintenance_commands(app, maintenance);
@@ -290,6 +319,7 @@ int main(int argc, char** argv) {
   if (o_reap->count()) cfg.reaper_interval_ms = flags.reaper_interval_ms;
   if (o_att->count()) cfg.default_max_attempts = flags.default_max_attempts;
   if (o_pages->count()) cfg.max_page_count = flags.max_page_count;
+  if (o_metrics->count()) cfg.metrics_listen = flags.metrics_listen;
   spdlog::set_level(spdlog::level::from_str(cfg.log_level));
   spdlog::set_default_logger(spdlog::stderr_color_mt("seaprop-server"));
   spdlog::set_level(spdlog::level::from_str(cfg.log_level));

@@ -33,7 +33,7 @@ seaprop_add_tests(cli unit seaprop_cli)
 add_dependencies(run_command_test seaprop)
 add_dependencies(hydrostatics_command_test seaprop)
 if(SEAPROP_BUILD_SERVICE)
-  foreach(folder auth fanout queue series service storage)
+  foreach(folder auth fanout metrics queue series service storage)
     seaprop_add_tests(server/${folder} unit seaprop_server_lib)
   endforeach()
   # The worker's JobRunner against the in-process services.

@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <map>
+#include <regex>
 
 namespace seaprop::server {
 namespace {
@@ -39,6 +40,7 @@ std::map<std::string, Setter> setters(ServerConfig* c) {
   add("queue.heartbeat_interval_ms", &c->heartbeat_interval_ms);
   add("queue.reaper_interval_ms", &c->reaper_interval_ms);
   add("queue.default_max_attempts", &c->default_max_attempts);
+  add("metrics.listen", &c->metrics_listen);
   add("limits.case_bytes", &l->case_bytes);
   add("limits.artifact_bytes", &l->artifact_bytes);
   add("limits.batch_samples", &l->batch_samples);
@@ -76,6 +78,30 @@ Status apply_node(const YAML::Node& node, const std::string& prefix, std::map<st
   return Status::ok();
 }
 
+// metrics.listen goes to civetweb as its listening_ports, which would also
+// take a list ("a,b"), ports alone (all interfaces) and suffixes (443s = TLS,
+// r = redirect); only one host:port with a numeric IPv4 address, [IPv6] or
+// localhost passes, so that the loopback check sees the whole address.
+Status check_metrics_listen(const ServerConfig& c) {
+  static const std::regex form(
+      R"(^(localhost|\[[0-9A-Fa-f:.]+\]|([0-9]{1,3})\.([0-9]{1,3})\.([0-9]{1,3})\.([0-9]{1,3})):([0-9]{1,5})$)");
+  std::smatch m;
+  const auto bad = [&](const std::string& why) {
+    return Status::invalid_argument("metrics.listen: must be host:port (IPv4, [IPv6] or localhost), " + why +
+                                    ", got '" + c.metrics_listen + "'");
+  };
+  if (!std::regex_match(c.metrics_listen, m, form)) return bad("one address");
+  for (int i = 2; i <= 5; ++i)
+    if (m[i].matched && std::stoi(m[i]) > 255) return bad("each IPv4 part 0..255");
+  if (std::stoi(m[6]) > 65535) return bad("port 0..65535");
+  if (!c.allow_insecure && !is_loopback_address(c.metrics_listen)) {
+    return Status::invalid_argument("metrics.listen: '" + c.metrics_listen +
+                                    "' is not a loopback address; the metrics endpoint is plain HTTP without a token, "
+                                    "serving it there needs --allow-insecure");
+  }
+  return Status::ok();
+}
+
 }  // namespace
 
 Status load_config_file(const std::string& path, ServerConfig* config) {
@@ -107,6 +133,7 @@ Status check_config(const ServerConfig& c) {
     return Status::invalid_argument("listen: '" + c.listen +
                                     "' is not a loopback address; plain text there needs --allow-insecure (or TLS)");
   }
+  if (!c.metrics_listen.empty()) RETURN_IF_ERROR(check_metrics_listen(c));
   if (c.lease_ms < 500) return Status::invalid_argument("queue.lease_ms: must be >= 500, got " + std::to_string(c.lease_ms));
   if (c.default_max_attempts < 1 || c.default_max_attempts > 20) {
     return Status::invalid_argument("queue.default_max_attempts: must be 1..20");

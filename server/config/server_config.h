@@ -51,6 +51,8 @@ struct ServerConfig {
   int heartbeat_interval_ms = 3000;
   int reaper_interval_ms = 1000;
   int default_max_attempts = 3;
+  // host:port of the Prometheus endpoint (plain HTTP GET /metrics); "" = none.
+  std::string metrics_listen;
   Limits limits;
 };
 
@@ -59,7 +61,8 @@ struct ServerConfig {
 Status load_config_file(const std::string& path, ServerConfig* config);
 
 // Checks ranges and the listen/TLS policy: a non-loopback address without
-// TLS needs allow_insecure.
+// TLS needs allow_insecure, and so does a non-loopback metrics.listen (it is
+// never TLS).
 Status check_config(const ServerConfig& config);
 
 bool is_loopback_address(const std::string& listen);

@@ -4,14 +4,14 @@
 
 namespace seaprop::server {
 
-Result<std::unique_ptr<Watcher>> SampleFanout::subscribe(int64_t run_id, int64_t from_step) {
+Result<std::unique_ptr<Watcher>> SampleFanout::subscribe(int64_t run_id, int64_t from_step, int64_t stored_steps) {
   std::lock_guard lock(mu_);
   auto& list = watchers_[run_id];
   if (static_cast<int>(list.size()) >= options_.max_watchers_per_run) {
     return Status::resource_exhausted("limits.watchers_per_run: run " + std::to_string(run_id) + " already has " +
                                       std::to_string(list.size()) + " watchers");
   }
-  std::unique_ptr<Watcher> w(new Watcher(*this, run_id, std::max<int64_t>(0, from_step)));
+  std::unique_ptr<Watcher> w(new Watcher(*this, run_id, std::max<int64_t>(0, from_step), stored_steps));
   list.push_back(w.get());
   return w;
 }
@@ -52,9 +52,33 @@ int SampleFanout::watcher_count(int64_t run_id) const {
   return it == watchers_.end() ? 0 : static_cast<int>(it->second.size());
 }
 
+WatcherStats SampleFanout::watcher_stats() const {
+  WatcherStats stats;
+  stats.buffer_overflows = buffer_overflows_.load(std::memory_order_relaxed);
+  std::lock_guard lock(mu_);
+  for (const auto& [run_id, list] : watchers_) {
+    stats.watchers += static_cast<int>(list.size());
+    for (const Watcher* w : list) stats.max_lag_steps = std::max(stats.max_lag_steps, w->lag_steps());
+  }
+  return stats;
+}
+
 Watcher::~Watcher() { fanout_.unsubscribe(run_id_, this); }
 
+void Watcher::advance_to(int64_t step) {
+  next_step_ = step;
+  sent_step_.store(step, std::memory_order_relaxed);
+}
+
+int64_t Watcher::lag_steps() const {
+  return std::max<int64_t>(0, newest_step_.load(std::memory_order_relaxed) - sent_step_.load(std::memory_order_relaxed));
+}
+
 void Watcher::push(std::shared_ptr<const SampleRows> rows) {
+  // Publishes of a run are serialized by SampleFanout::mu_; max() because a
+  // retried batch may end before the newest.
+  if (rows->end_step() > newest_step_.load(std::memory_order_relaxed))
+    newest_step_.store(rows->end_step(), std::memory_order_relaxed);
   {
     std::lock_guard lock(mu_);
     if (lagging_) return;  // reading from storage; live rows are not needed
@@ -63,6 +87,7 @@ void Watcher::push(std::shared_ptr<const SampleRows> rows) {
       live_rows_ = 0;
       lagging_ = true;
       ++lag_count_;
+      fanout_.buffer_overflows_.fetch_add(1, std::memory_order_relaxed);
     } else {
       live_rows_ += rows->rows();
       live_.push_back(std::move(rows));
@@ -112,7 +137,7 @@ Result<std::optional<WatchItem>> Watcher::catch_up() {
   }
   ASSIGN_OR_RETURN(auto rows, fanout_.source().read(run_id_, next_step_, fanout_.options().replay_rows));
   if (rows.rows() == 0) return std::optional<WatchItem>();
-  next_step_ = rows.end_step();
+  advance_to(rows.end_step());
   WatchItem item;
   item.kind = WatchItem::Kind::kSamples;
   item.rows = std::make_shared<const SampleRows>(std::move(rows));
@@ -150,7 +175,7 @@ std::optional<WatchItem> Watcher::take_live() {
       trimmed->values.assign(rows->values.begin() + skip * rows->channel_count, rows->values.end());
       rows = std::move(trimmed);
     }
-    next_step_ = rows->end_step();
+    advance_to(rows->end_step());
     WatchItem item;
     item.kind = WatchItem::Kind::kSamples;
     item.rows = std::move(rows);

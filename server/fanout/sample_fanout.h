@@ -17,8 +17,14 @@
 // The final state of a run is published with publish_final(); a watcher
 // returns it after it has delivered every stored sample. Events (state
 // changes) are best-effort: a lagging watcher may skip some.
+//
+// watcher_stats() is what the metrics endpoint shows (server/metrics/): the
+// open watchers and how far the slowest is behind its run's newest step.
+// Each watcher keeps both steps as relaxed atomics, so reading them costs
+// publish() and the reading thread nothing beyond a store.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -56,6 +62,19 @@ struct WatchItem {
   EventRecord event;                       // kEvent
 };
 
+// The fan-out's watchers at one moment (SampleFanout::watcher_stats).
+struct WatcherStats {
+  int watchers = 0;
+  // The largest (newest step of a watcher's run) - (the next step it sends),
+  // over all watchers; 0 when none is behind. The newest step is the run's
+  // stored steps when the watcher subscribed, then the end of each batch
+  // published since.
+  int64_t max_lag_steps = 0;
+  // Times a watcher's live buffer overflowed and it fell back to storage,
+  // since the fan-out was made.
+  int64_t buffer_overflows = 0;
+};
+
 class SampleFanout;
 
 class Watcher {
@@ -72,10 +91,16 @@ class Watcher {
   int64_t next_step() const { return next_step_; }
   // Times this watcher overflowed its live buffer and fell back to storage.
   int lag_count() const;
+  // Steps between the run's newest known step and next_step() (>= 0); any
+  // thread may ask.
+  int64_t lag_steps() const;
 
  private:
   friend class SampleFanout;
-  Watcher(SampleFanout& fanout, int64_t run_id, int64_t from_step) : fanout_(fanout), run_id_(run_id), next_step_(from_step) {}
+  Watcher(SampleFanout& fanout, int64_t run_id, int64_t from_step, int64_t newest_step)
+      : fanout_(fanout), run_id_(run_id), next_step_(from_step), sent_step_(from_step), newest_step_(newest_step) {}
+  // next_step_ = step, mirrored for lag_steps().
+  void advance_to(int64_t step);
   // Called by SampleFanout under no lock of its own.
   void push(std::shared_ptr<const SampleRows> rows);
   void push_event(const EventRecord& e);
@@ -86,6 +111,8 @@ class Watcher {
   SampleFanout& fanout_;
   const int64_t run_id_;
   int64_t next_step_;       // only touched by the reading thread
+  std::atomic<int64_t> sent_step_;    // next_step_ for other threads
+  std::atomic<int64_t> newest_step_;  // end of the newest batch published (or stored at subscribe)
   bool catching_up_ = true; // only touched by the reading thread
   bool final_delivered_ = false;
 
@@ -105,13 +132,17 @@ class SampleFanout {
   SampleFanout(SampleSource& source, FanoutOptions options) : source_(source), options_(options) {}
 
   // RESOURCE_EXHAUSTED when the run already has max_watchers_per_run.
-  Result<std::unique_ptr<Watcher>> subscribe(int64_t run_id, int64_t from_step);
+  // stored_steps (the run's, as the caller read them) is where the watcher's
+  // lag is counted from until the next publish.
+  Result<std::unique_ptr<Watcher>> subscribe(int64_t run_id, int64_t from_step, int64_t stored_steps = 0);
   // After a batch of run_id was committed. Never blocks on a watcher.
   void publish(int64_t run_id, std::shared_ptr<const SampleRows> rows);
   void publish_event(const EventRecord& event);
   void publish_final(int64_t run_id);
 
   int watcher_count(int64_t run_id) const;
+  // Every run's watchers together, for the metrics endpoint.
+  WatcherStats watcher_stats() const;
   const FanoutOptions& options() const { return options_; }
   SampleSource& source() { return source_; }
 
@@ -125,6 +156,7 @@ class SampleFanout {
   FanoutOptions options_;
   mutable std::mutex mu_;
   std::map<int64_t, std::vector<Watcher*>> watchers_;
+  std::atomic<int64_t> buffer_overflows_{0};
 };
 
 }  // namespace seaprop::server

@@ -118,7 +118,12 @@ Result<std::optional<LeaseGrant>> JobQueue::try_acquire(const WorkerOffer& offer
     run = load_run(c, run_id);  // with this attempt's versions (and no samples when restarted)
     if (!run.is_ok()) return run.status();
     ASSIGN_OR_RETURN(auto spec, load_run_spec(c, run_id));
-    grant = LeaseGrant{*run, spec, cp};
+    // The first attempt waited since submission; no event query for it.
+    int64_t queued_since = run->created_ms;
+    if (run->attempt > 1) {
+      ASSIGN_OR_RETURN(queued_since, queued_since_ms(c, *run));
+    }
+    grant = LeaseGrant{*run, spec, cp, queued_since, now};
     return add_event(c, {run_id, now, "leased", run->attempt, offer.worker_id});
   });
   if (!s.is_ok()) return s;

@@ -62,6 +62,8 @@ struct LeaseGrant {
   RunRecord run;               // RUNNING, with the new attempt and lease
   std::string resolved_spec;   // serialized CaseSpec
   std::optional<CheckpointRecord> checkpoint;
+  int64_t queued_since_ms = 0; // when the run last entered QUEUED (submission or requeue)
+  int64_t leased_ms = 0;       // when this lease was granted
 };
 
 struct HeartbeatResult {

@@ -4,8 +4,8 @@
 
 namespace seaprop::server {
 
-LeaseReaper::LeaseReaper(JobQueue& queue, int interval_ms)
-    : queue_(queue), interval_ms_(interval_ms), thread_([this] { loop(); }) {}
+LeaseReaper::LeaseReaper(JobQueue& queue, int interval_ms, ServerMetrics* metrics)
+    : queue_(queue), interval_ms_(interval_ms), metrics_(metrics), thread_([this] { loop(); }) {}
 
 LeaseReaper::~LeaseReaper() { stop(); }
 
@@ -29,6 +29,7 @@ void LeaseReaper::loop() {
       spdlog::error("event=reap_failed error=\"{}\"", r.status().message());
     } else {
       for (int64_t id : *r) spdlog::warn("event=lease_expired run={}", id);
+      if (metrics_) metrics_->leases_expired(static_cast<int64_t>(r->size()));
     }
     lock.lock();
   }

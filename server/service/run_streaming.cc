@@ -13,7 +13,7 @@ grpc::Status RunServiceImpl::WatchRun(grpc::ServerContext* ctx, const v1::WatchR
   auto run = load(req->run_id());
   if (!run.is_ok()) return to_grpc(run.status());
   // Subscribe before anything is read from storage (see SampleFanout).
-  auto watcher = state_.fanout->subscribe(req->run_id(), req->from_step());
+  auto watcher = state_.fanout->subscribe(req->run_id(), req->from_step(), run->stored_steps);
   if (!watcher.is_ok()) return to_grpc(watcher.status());
   bool header_sent = false;
   auto send_header = [&]() -> bool {

@@ -10,6 +10,7 @@
 #include "server/auth/token_store.h"
 #include "server/config/server_config.h"
 #include "server/fanout/sample_fanout.h"
+#include "server/metrics/server_metrics.h"
 #include "server/queue/job_queue.h"
 #include "server/queue/worker_roster.h"
 #include "server/storage/database.h"
@@ -34,6 +35,8 @@ struct ServerState {
   SampleFanout* fanout = nullptr;
   // Shared by the services (copies of this state): who offered what lately.
   std::shared_ptr<WorkerRoster> roster = std::make_shared<WorkerRoster>();
+  // What the services count for the metrics endpoint; null when it is off.
+  ServerMetrics* metrics = nullptr;
 };
 
 // seaprop::Status -> grpc::Status with the matching code and the message.

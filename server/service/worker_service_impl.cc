@@ -96,6 +96,7 @@ grpc::Status WorkerServiceImpl::AcquireJob(grpc::ServerContext* ctx, const v1::A
     return grpc::Status::OK;
   }
   const LeaseGrant& g = **grant;
+  if (state_.metrics) state_.metrics->leased(static_cast<double>(g.leased_ms - g.queued_since_ms) / 1000.0);
   resp->set_has_job(true);
   auto* lease = resp->mutable_lease();
   lease->set_run_id(g.run.id);
@@ -171,6 +172,7 @@ grpc::Status WorkerServiceImpl::PushSamples(
     v1::PushSamplesResponse ack;
     ack.set_run_id(run_id);
     const AppendResult& appended = ingested.appended;
+    if (state_.metrics) state_.metrics->ingested_batch(appended.accepted_rows, appended.duplicate_rows);
     ack.set_durable_steps(appended.stored_steps);
     ack.set_accepted_rows(static_cast<int32_t>(appended.accepted_rows));
     ack.set_duplicate_rows(static_cast<int32_t>(appended.duplicate_rows));

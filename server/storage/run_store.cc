@@ -164,6 +164,27 @@ Result<std::vector<RunRecord>> list_runs(Connection& c, const RunFilter& f) {
   return out;
 }
 
+Result<std::map<RunState, int64_t>> count_runs_by_state(Connection& c) {
+  std::map<RunState, int64_t> out;
+  for (RunState s : {RunState::kQueued, RunState::kRunning, RunState::kSucceeded, RunState::kFailed,
+                     RunState::kCancelled})
+    out[s] = 0;
+  ASSIGN_OR_RETURN(auto st, c.prepare("SELECT state, COUNT(*) FROM runs GROUP BY state"));
+  for (;;) {
+    ASSIGN_OR_RETURN(auto row, st->step());
+    if (!row) break;
+    out[static_cast<RunState>(st->column_int(0))] = st->column_int(1);
+  }
+  return out;
+}
+
+Result<int64_t> queued_since_ms(Connection& c, const RunRecord& run) {
+  ASSIGN_OR_RETURN(auto st, c.prepare("SELECT MAX(at_ms) FROM events WHERE run_id = ? AND kind = 'requeued'"));
+  ASSIGN_OR_RETURN(auto row, st->bind(1, run.id).step());
+  if (!row || st->column_is_null(0)) return run.created_ms;
+  return st->column_int(0);
+}
+
 Status add_event(Connection& c, const EventRecord& e) {
   ASSIGN_OR_RETURN(auto st, c.prepare("INSERT INTO events(run_id, at_ms, kind, attempt, message) VALUES(?, ?, ?, ?, ?)"));
   return st->bind(1, e.run_id).bind(2, e.at_ms).bind_text(3, e.kind).bind(4, int64_t{e.attempt}).bind_text(5, e.message).run();

@@ -4,6 +4,7 @@
 // transaction (Database::write / Database::read). They know nothing of gRPC.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +42,12 @@ struct RunFilter {
 };
 // Newest first.
 Result<std::vector<RunRecord>> list_runs(Connection& c, const RunFilter& filter);
+// The number of runs in each state (every state present, 0 when none): what
+// list_runs with a state filter would page through.
+Result<std::map<RunState, int64_t>> count_runs_by_state(Connection& c);
+// When `run` last entered QUEUED: its creation, or the newest "requeued"
+// event of an earlier attempt.
+Result<int64_t> queued_since_ms(Connection& c, const RunRecord& run);
 
 Status add_event(Connection& c, const EventRecord& event);
 Result<std::vector<EventRecord>> list_events(Connection& c, int64_t run_id);

@@ -1,6 +1,8 @@
 // The fixture of the service tests: the three gRPC services over an
 // in-process channel (no network) on a temporary database, with a user and a
 // worker token and helpers to create cases, submit runs and lease them.
+// Metrics are on as in a server with metrics.listen (the services count into
+// metrics_, the RPC interceptor times every call); no HTTP port.
 #pragma once
 
 #include <grpcpp/grpcpp.h>
@@ -26,13 +28,16 @@ class Services : public ::testing::Test {
  protected:
   Services()
       : queue_(t_.db(), QueueOptions{}), source_(t_.db()), fanout_(source_, FanoutOptions{}),
-        state_{ServerConfig{}, &t_.db(), &queue_, &fanout_}, cases_(state_), runs_(state_), workers_(state_) {
+        metrics_(t_.db(), fanout_), state_{ServerConfig{}, &t_.db(), &queue_, &fanout_}, cases_(state_),
+        runs_(state_), workers_(state_) {
     state_.config.limits.batch_samples = 100;
+    state_.metrics = &metrics_;
     connect_queue_to_fanout(queue_, fanout_);
     grpc::ServerBuilder b;
     b.RegisterService(&cases_);
     b.RegisterService(&runs_);
     b.RegisterService(&workers_);
+    b.experimental().SetInterceptorCreators(metrics_.rpc().interceptor_creators());
     server_ = b.BuildAndStart();
     auto ch = server_->InProcessChannel(grpc::ChannelArguments());
     case_stub_ = v1::CaseService::NewStub(ch);
@@ -117,6 +122,7 @@ class Services : public ::testing::Test {
   JobQueue queue_;
   DatabaseSampleSource source_;
   SampleFanout fanout_;
+  ServerMetrics metrics_;
   ServerState state_;
   CaseServiceImpl cases_;
   RunServiceImpl runs_;
