@@ -1,7 +1,11 @@
 #include "tests/integration/service_harness.h"
 
+#include <arpa/inet.h>
 #include <fcntl.h>
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
+#include <sys/time.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -131,6 +135,45 @@ void ServiceHarness::start_server() {
   }, std::chrono::seconds(20));
   if (!up || !std::regex_search(text, match, listening)) throw std::runtime_error("server did not start: " + text);
   port_ = std::stoi(match[1]);
+}
+
+std::string ServiceHarness::server_log() const {
+  return read_file(dir_ + "/server-" + std::to_string(server_starts_ - 1) + ".log");
+}
+
+int ServiceHarness::metrics_port() const {
+  static const std::regex listening("event=metrics_listening .*port=([0-9]+)");
+  const std::string text = server_log();
+  std::smatch match;
+  return std::regex_search(text, match, listening) ? std::stoi(match[1]) : 0;
+}
+
+HttpResponse http_get(int port, const std::string& path) {
+  HttpResponse response;
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) return response;
+  timeval timeout{10, 0};  // a stuck server fails the test instead of hanging it
+  setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
+  setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &timeout, sizeof timeout);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_port = htons(static_cast<uint16_t>(port));
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const std::string request = "GET " + path + " HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n";
+  std::string raw;
+  if (connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0 &&
+      send(fd, request.data(), request.size(), 0) == static_cast<ssize_t>(request.size())) {
+    char buffer[16384];
+    for (ssize_t n; (n = recv(fd, buffer, sizeof buffer, 0)) > 0;) raw.append(buffer, static_cast<size_t>(n));
+  }
+  close(fd);
+  // "HTTP/1.1 200 OK\r\n...headers...\r\n\r\nbody"; HTTP/1.0 ends the body at close.
+  const std::size_t space = raw.find(' ');
+  const std::size_t body = raw.find("\r\n\r\n");
+  if (raw.rfind("HTTP/", 0) != 0 || space == std::string::npos || body == std::string::npos) return response;
+  response.status = std::atoi(raw.c_str() + space + 1);
+  response.body = raw.substr(body + 4);
+  return response;
 }
 
 void ServiceHarness::kill_server(int sig) {

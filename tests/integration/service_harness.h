@@ -70,6 +70,11 @@ class ServiceHarness {
   std::string worker_log(const std::string& name) const { return read_file(dir_ + "/worker-" + name + ".log"); }
 
   const std::string& dir() const { return dir_; }
+  // The log of the server's latest start.
+  std::string server_log() const;
+  // The port of the metrics endpoint (the server started with
+  // --metrics-listen; read back from its log as the gRPC port is); 0 without.
+  int metrics_port() const;
   std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
   const std::string& user_token() const { return user_token_; }
   const std::string& worker_token() const { return worker_token_; }
@@ -125,6 +130,14 @@ class RunWatcher {
   grpc::Status status_;
   std::thread thread_;
 };
+
+// A plain HTTP/1.0 GET of http://127.0.0.1:port/path (as a Prometheus
+// scrape); status 0 when the connection failed.
+struct HttpResponse {
+  int status = 0;
+  std::string body;
+};
+HttpResponse http_get(int port, const std::string& path);
 
 // The series.csv and summary.json of a local `seaprop run` of `case_path`
 // with `overrides` applied (written to dir/local).
