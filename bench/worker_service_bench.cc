@@ -9,7 +9,11 @@
 //              watchers (client library) record receipt − send; p50/p99/max.
 //   memory   — 50 watchers of which 10 never read while a 20-channel run is
 //              ingested; the server's peak resident set (VmHWM).
-// Usage: worker_service_bench [ingest|latency|memory]... (default all)
+//   ingest-metrics — ingest with the metrics endpoint on (--metrics-listen),
+//              scraped over HTTP every 100 ms meanwhile: the counters' cost
+//              (compare with ingest) and the scrape time (p50, max).
+// Usage: worker_service_bench [ingest|latency|memory|ingest-metrics]...
+// (default the first three)
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
@@ -68,8 +72,45 @@ std::vector<std::string> synthetic_overrides(long samples) {
           "numerics.duration_s=" + std::to_string(double(samples - 1) / 1000.0)};
 }
 
-void bench_ingest() {
-  ServiceHarness service(ServerFlags{15000, 3000, 1000, {}});
+// Scrapes /metrics every 100 ms until stopped; the times and the last body.
+class Scraper {
+ public:
+  explicit Scraper(int port)
+      : thread_([this, port] {
+          while (!stop_) {
+            const auto t0 = std::chrono::steady_clock::now();
+            HttpResponse r = http_get(port, "/metrics");
+            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+            if (r.status == 200) {
+              times_ms_.push_back(ms);
+              last_ = std::move(r.body);
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(100));
+          }
+        }) {}
+  // Stops; prints the scrape figures.
+  void report() {
+    stop_ = true;
+    thread_.join();
+    std::sort(times_ms_.begin(), times_ms_.end());
+    if (times_ms_.empty()) return void(std::printf("scrape: no successful scrape\n"));
+    std::printf("scrape: %zu scrapes of /metrics during ingest: p50 %.2f ms, max %.2f ms, %zu bytes\n",
+                times_ms_.size(), times_ms_[times_ms_.size() / 2], times_ms_.back(), last_.size());
+  }
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::vector<double> times_ms_;
+  std::string last_;
+  std::thread thread_;
+};
+
+void bench_ingest(bool metrics) {
+  ServerFlags flags{15000, 3000, 1000, {}};
+  if (metrics) flags.extra = {"--metrics-listen", "127.0.0.1:0"};
+  ServiceHarness service(flags);
+  std::unique_ptr<Scraper> scraper;
+  if (metrics) scraper = std::make_unique<Scraper>(service.metrics_port());
   const std::int64_t case_id = service.create_case(source_path("examples/dtc_calm.yaml"));
   const long samples = 1'000'000;
   const std::int64_t run_id = service.submit(case_id, synthetic_overrides(samples));
@@ -77,12 +118,14 @@ void bench_ingest() {
   service.start_worker("bench", {"--run-model-as", "ad=synthetic", "--batch-samples", "10000",
                                  "--max-in-flight-batches", "8", "--log-level", "warn"});
   const v1::Run run = service.wait_final(run_id, std::chrono::seconds(600));
+  if (scraper) scraper->report();
   const double wall_s = seconds_between(run.started_at(), run.finished_at());
   // CPU used, so that a figure from a busy machine can be judged.
   std::printf("ingest: server CPU %.2f s, worker CPU %.2f s (processes' totals)\n",
               process_cpu_s(service.server_pid()), process_cpu_s(service.worker(0).pid()));
-  std::printf("ingest: %lld samples x %d channels in %.2f s = %.0f samples/s (%s, state %s)\n",
-              static_cast<long long>(run.stored_steps()), kChannels, wall_s, double(run.stored_steps()) / wall_s,
+  std::printf("ingest%s: %lld samples x %d channels in %.2f s = %.0f samples/s (%s, state %s)\n",
+              metrics ? " (metrics on, scraped)" : "", static_cast<long long>(run.stored_steps()), kChannels, wall_s,
+              double(run.stored_steps()) / wall_s,
               "seaprop-worker --run-model-as ad=synthetic --batch-samples 10000 --max-in-flight-batches 8",
               v1::RunState_Name(run.state()).c_str());
 }
@@ -278,7 +321,8 @@ int main(int argc, char** argv) {
   std::vector<std::string> which(argv + 1, argv + argc);
   if (which.empty()) which = {"ingest", "latency", "memory"};
   for (const auto& w : which) {
-    if (w == "ingest") seaprop::testing::bench_ingest();
+    if (w == "ingest") seaprop::testing::bench_ingest(false);
+    else if (w == "ingest-metrics") seaprop::testing::bench_ingest(true);
     else if (w == "latency") seaprop::testing::bench_latency();
     else if (w == "memory") seaprop::testing::bench_memory();
     else std::cerr << "unknown benchmark " << w << "\n";

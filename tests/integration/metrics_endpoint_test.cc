@@ -1,15 +1,8 @@
 // seaprop-server --metrics-listen: /metrics scraped over HTTP while a watcher
 // follows a run that a real worker executes; its figures are checked against
-// what the run stored and the calls this test made. Start-up refuses a taken
-// or exposed metrics address, as it does for the gRPC one.
-#include <arpa/inet.h>
+// what the run stored and the calls this test made. (Start-up with a taken
+// or exposed metrics address: server_startup_test.)
 #include <gtest/gtest.h>
-#include <netinet/in.h>
-#include <stdlib.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
-#include <filesystem>
 
 #include "tests/integration/service_harness.h"
 #include "tests/support/prometheus_text.h"
@@ -104,62 +97,6 @@ TEST(MetricsEndpoint, OffUnlessConfigured) {
   ServiceHarness service;
   EXPECT_EQ(service.metrics_port(), 0);
   EXPECT_EQ(service.server_log().find("metrics"), std::string::npos) << service.server_log();
-}
-
-class MetricsStartup : public ::testing::Test {
- protected:
-  void SetUp() override {
-    char tmpl[] = "/tmp/seaprop_metrics_startup_XXXXXX";
-    dir_ = mkdtemp(tmpl);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  int start(const std::vector<std::string>& flags, std::string* log) {
-    std::vector<std::string> argv = {binary_path("server/seaprop-server"), "--listen", "127.0.0.1:0", "--db",
-                                     dir_ + "/seaprop.db"};
-    argv.insert(argv.end(), flags.begin(), flags.end());
-    const std::string log_path = dir_ + "/server-" + std::to_string(starts_++) + ".log";
-    Process server(argv, log_path);
-    // A server that started anyway would wait for a signal.
-    if (!wait_until([&] { return !server.running(); }, std::chrono::seconds(20))) server.signal(SIGTERM);
-    const int status = server.wait();
-    *log = read_file(log_path);
-    return status;
-  }
-  std::string dir_;
-  int starts_ = 0;
-};
-
-TEST_F(MetricsStartup, ATakenMetricsPortIsExitCode3NamingTheAddress) {
-  const int taken = socket(AF_INET, SOCK_STREAM, 0);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t len = sizeof addr;
-  ASSERT_EQ(bind(taken, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
-  ASSERT_EQ(listen(taken, 1), 0);
-  ASSERT_EQ(getsockname(taken, reinterpret_cast<sockaddr*>(&addr), &len), 0);
-  const std::string address = "127.0.0.1:" + std::to_string(ntohs(addr.sin_port));
-  std::string log;
-  EXPECT_EQ(start({"--metrics-listen", address}, &log), 3);
-  close(taken);
-  EXPECT_NE(log.find("event=listen_failed metrics.listen=" + address), std::string::npos) << log;
-  EXPECT_NE(log.find("cannot listen on " + address), std::string::npos) << log;
-  EXPECT_EQ(log.find("event=listening"), std::string::npos) << log;
-}
-
-TEST_F(MetricsStartup, ANonLoopbackOrMalformedAddressIsRefusedWithExitCode1) {
-  std::string log;
-  EXPECT_EQ(start({"--metrics-listen", "0.0.0.0:9464"}, &log), 1);
-  EXPECT_NE(log.find("metrics.listen: '0.0.0.0:9464' is not a loopback address"), std::string::npos) << log;
-  EXPECT_NE(log.find("--allow-insecure"), std::string::npos) << log;
-  // civetweb would take a list, and bind the second address to every interface.
-  EXPECT_EQ(start({"--metrics-listen", "127.0.0.1:9464,0.0.0.0:9465"}, &log), 1);
-  EXPECT_NE(log.find("metrics.listen: must be host:port"), std::string::npos) << log;
-  EXPECT_EQ(start({"--metrics-listen", "9464"}, &log), 1);
-  EXPECT_NE(log.find("metrics.listen: must be host:port"), std::string::npos) << log;
-  EXPECT_EQ(start({"--metrics-listen", "127.0.0.1:70000"}, &log), 1);
-  EXPECT_NE(log.find("port 0..65535"), std::string::npos) << log;
-  EXPECT_FALSE(std::filesystem::exists(dir_ + "/seaprop.db"));
 }
 
 }  // namespace

@@ -1,8 +1,14 @@
 // seaprop-server refuses to start on configuration it cannot use, naming the
-// key and the file, before it touches the database (nothing is created).
+// key and the file, before it touches the database (nothing is created); and
+// on a metrics address it cannot bind, naming it (exit 3, as for listen).
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
 #include <stdlib.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 
@@ -18,17 +24,21 @@ class ServerStartup : public ::testing::Test {
     dir_ = mkdtemp(tmpl);
   }
   void TearDown() override { std::filesystem::remove_all(dir_); }
-  // Runs the server with `flags`; returns its exit status, log in *log.
+  // Runs the server with `flags`; returns its exit status, this start's log
+  // in *log. A server that starts anyway is stopped after 20 s (exit 0).
   int start(const std::vector<std::string>& flags, std::string* log) {
     std::vector<std::string> argv = {binary_path("server/seaprop-server"), "--listen", "127.0.0.1:0", "--db",
                                      dir_ + "/seaprop.db"};
     argv.insert(argv.end(), flags.begin(), flags.end());
-    Process server(argv, dir_ + "/server.log");
+    const std::string log_path = dir_ + "/server-" + std::to_string(starts_++) + ".log";
+    Process server(argv, log_path);
+    if (!wait_until([&] { return !server.running(); }, std::chrono::seconds(20))) server.signal(SIGTERM);
     const int status = server.wait();
-    *log = read_file(dir_ + "/server.log");
+    *log = read_file(log_path);
     return status;
   }
   std::string dir_;
+  int starts_ = 0;
 };
 
 TEST_F(ServerStartup, UnreadableTlsCertificateIsNamedAndNothingIsCreated) {
@@ -66,6 +76,39 @@ TEST_F(ServerStartup, DatabaseWithADamagedPageIsRefusedWithExitCode2) {
   EXPECT_NE(log.find("database corrupt: '" + db + "' fails PRAGMA quick_check"), std::string::npos) << log;
   EXPECT_NE(log.find("refusing to serve it"), std::string::npos) << log;
   EXPECT_EQ(log.find("event=listening"), std::string::npos) << log;
+}
+
+TEST_F(ServerStartup, ATakenMetricsPortIsExitCode3NamingTheAddress) {
+  const int taken = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof addr;
+  ASSERT_EQ(bind(taken, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  ASSERT_EQ(listen(taken, 1), 0);
+  ASSERT_EQ(getsockname(taken, reinterpret_cast<sockaddr*>(&addr), &len), 0);
+  const std::string address = "127.0.0.1:" + std::to_string(ntohs(addr.sin_port));
+  std::string log;
+  EXPECT_EQ(start({"--metrics-listen", address}, &log), 3);
+  close(taken);
+  EXPECT_NE(log.find("event=listen_failed metrics.listen=" + address), std::string::npos) << log;
+  EXPECT_NE(log.find("cannot listen on " + address), std::string::npos) << log;
+  EXPECT_EQ(log.find("event=listening"), std::string::npos) << log;
+}
+
+TEST_F(ServerStartup, ANonLoopbackOrMalformedMetricsAddressIsRefusedWithExitCode1) {
+  std::string log;
+  EXPECT_EQ(start({"--metrics-listen", "0.0.0.0:9464"}, &log), 1);
+  EXPECT_NE(log.find("metrics.listen: '0.0.0.0:9464' is not a loopback address"), std::string::npos) << log;
+  EXPECT_NE(log.find("--allow-insecure"), std::string::npos) << log;
+  // civetweb would take a list, and bind the second address to every interface.
+  EXPECT_EQ(start({"--metrics-listen", "127.0.0.1:9464,0.0.0.0:9465"}, &log), 1);
+  EXPECT_NE(log.find("metrics.listen: must be host:port"), std::string::npos) << log;
+  EXPECT_EQ(start({"--metrics-listen", "9464"}, &log), 1);
+  EXPECT_NE(log.find("metrics.listen: must be host:port"), std::string::npos) << log;
+  EXPECT_EQ(start({"--metrics-listen", "127.0.0.1:70000"}, &log), 1);
+  EXPECT_NE(log.find("port 0..65535"), std::string::npos) << log;
+  EXPECT_FALSE(std::filesystem::exists(dir_ + "/seaprop.db"));
 }
 
 }  // namespace
