@@ -15,6 +15,10 @@ storage:
   max_page_count: 0          # cap of the database file in 64 KiB pages (0 = none);
                              # beyond it writes fail RESOURCE_EXHAUSTED as on a full
                              # disk, workers keep their samples and retry
+metrics:
+  listen: ""                 # host:port of a Prometheus endpoint (GET /metrics, plain HTTP,
+                             # no token), e.g. 127.0.0.1:9464; "" = off. A non-loopback
+                             # address needs allow_insecure (docs/architecture.md, Metrics)
 queue:
   lease_ms: 15000            # a lease expires this long after the last heartbeat
   heartbeat_interval_ms: 3000
