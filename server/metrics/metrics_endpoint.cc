@@ -10,13 +10,13 @@ namespace seaprop::server {
 MetricsEndpoint::~MetricsEndpoint() = default;
 
 Result<std::unique_ptr<MetricsEndpoint>> MetricsEndpoint::start(const std::string& listen,
-                                                                 const ServerMetrics& metrics) {
+                                                                const ServerMetrics& metrics) {
   std::unique_ptr<MetricsEndpoint> endpoint(new MetricsEndpoint());
   try {
     // A scrape is one short GET; a client that stalls mid-request gives its
     // thread back after request_timeout_ms.
-    endpoint->exposer_ = std::make_unique<prometheus::Exposer>(std::vector<std::string>{
-        "listening_ports", listen, "num_threads", "2", "request_timeout_ms", "10000"});
+    endpoint->exposer_ = std::make_unique<prometheus::Exposer>(
+        std::vector<std::string>{"listening_ports", listen, "num_threads", "2", "request_timeout_ms", "10000"});
   } catch (const std::exception& e) {
     // civetweb says only "null context ... Possible problem binding to port".
     return Status::unavailable("metrics.listen: cannot listen on " + listen +

@@ -9,8 +9,8 @@ namespace {
 
 // From a worker picking a run up at once to runs queued behind a day of
 // others.
-const prometheus::Histogram::BucketBoundaries kQueueWaitBuckets = {
-    0.1, 0.5, 1, 5, 10, 30, 60, 300, 900, 3600, 14400, 86400};
+const prometheus::Histogram::BucketBoundaries kQueueWaitBuckets = {0.1, 0.5, 1,   5,    10,    30,
+                                                                   60,  300, 900, 3600, 14400, 86400};
 
 prometheus::Counter& counter(prometheus::Registry& r, const char* name, const char* help) {
   return prometheus::BuildCounter().Name(name).Help(help).Register(r).Add({});
@@ -48,9 +48,7 @@ void ServerMetrics::leases_expired(int64_t count) {
   if (count > 0) lease_expiries_.Increment(static_cast<double>(count));
 }
 
-std::vector<std::weak_ptr<prometheus::Collectable>> ServerMetrics::collectables() const {
-  return {registry_, state_};
-}
+std::vector<std::weak_ptr<prometheus::Collectable>> ServerMetrics::collectables() const { return {registry_, state_}; }
 
 std::string ServerMetrics::text() const {
   std::vector<prometheus::MetricFamily> families = registry_->Collect();

@@ -31,9 +31,8 @@ std::vector<prometheus::MetricFamily> StateCollector::Collect() const {
     return Status::ok();
   });
   if (s.is_ok()) {
-    prometheus::MetricFamily runs =
-        family("seaprop_runs", "Runs in each state, read from the database at scrape time",
-               prometheus::MetricType::Gauge);
+    prometheus::MetricFamily runs = family("seaprop_runs", "Runs in each state, read from the database at scrape time",
+                                           prometheus::MetricType::Gauge);
     for (const auto& [state, count] : counts) {
       prometheus::ClientMetric& m = runs.metric.emplace_back();
       m.label.push_back({"state", run_state_name(state)});
@@ -44,7 +43,8 @@ std::vector<prometheus::MetricFamily> StateCollector::Collect() const {
     spdlog::warn("event=metrics_runs_unavailable error=\"{}\"", s.message());
   }
   const WatcherStats w = fanout_.watcher_stats();
-  out.push_back(gauge("seaprop_watchers", "Open watchers: WatchRun streams subscribed to the live fan-out", w.watchers));
+  out.push_back(
+      gauge("seaprop_watchers", "Open watchers: WatchRun streams subscribed to the live fan-out", w.watchers));
   out.push_back(gauge("seaprop_watcher_max_lag_steps",
                       "Largest number of steps a watcher is behind the newest step of its run "
                       "(stored when it subscribed, or published since)",

@@ -88,8 +88,7 @@ TEST(MetricsEndpoint, ScrapeShowsTheRunItsSamplesWatcherQueueWaitAndCalls) {
   // Exactly the GetRun calls made between two scrapes.
   const double get_runs = *prom_value(text, "seaprop_rpc_duration_seconds_count", method("RunService/GetRun"));
   for (int i = 0; i < 5; ++i) service.get_run(run_id);
-  EXPECT_EQ(prom_value(scrape(port), "seaprop_rpc_duration_seconds_count", method("RunService/GetRun")),
-            get_runs + 5);
+  EXPECT_EQ(prom_value(scrape(port), "seaprop_rpc_duration_seconds_count", method("RunService/GetRun")), get_runs + 5);
   EXPECT_EQ(http_get(port, "/nothing-here").status, 404);
 }
 

@@ -44,8 +44,8 @@ TEST_F(RpcMetricsTest, EachCallIsTimedAndCountedByItsStatusCode) {
   const std::string text = metrics_.text();
   EXPECT_EQ(prom_value(text, "seaprop_rpc_duration_seconds_count", method("RunService/GetRun")), 4);
   EXPECT_EQ(prom_value(text, "seaprop_rpc_handled_total", {{"method", "RunService/GetRun"}, {"code", "NOT_FOUND"}}), 3);
-  EXPECT_EQ(prom_value(text, "seaprop_rpc_handled_total",
-                       {{"method", "RunService/GetRun"}, {"code", "UNAUTHENTICATED"}}), 1);
+  EXPECT_EQ(
+      prom_value(text, "seaprop_rpc_handled_total", {{"method", "RunService/GetRun"}, {"code", "UNAUTHENTICATED"}}), 1);
   EXPECT_EQ(prom_value(text, "seaprop_rpc_handled_total", {{"method", "RunService/SubmitRun"}, {"code", "OK"}}), 1);
   EXPECT_EQ(prom_value(text, "seaprop_rpc_handled_total", {{"method", "CaseService/CreateCase"}, {"code", "OK"}}), 1);
   // In-process calls of a small database: well under a second each.
@@ -61,7 +61,8 @@ TEST_F(RpcMetricsTest, PushSamplesCountsStoredSamplesDuplicatesAndBatches) {
   const auto before_submit = std::chrono::steady_clock::now();
   const v1::Run run = submit_calm_run();
   const v1::AcquireJobResponse job = acquire("w1");
-  const double waited_at_most_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - before_submit).count();
+  const double waited_at_most_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - before_submit).count();
   ASSERT_TRUE(job.has_job());
   const std::string lease = job.lease().lease_id();
   auto ctx = as(worker_);
@@ -82,7 +83,8 @@ TEST_F(RpcMetricsTest, PushSamplesCountsStoredSamplesDuplicatesAndBatches) {
   EXPECT_EQ(prom_value(text, "seaprop_ingested_batches_total"), 2);
   // One stream: timed once, at its first acknowledgement.
   EXPECT_EQ(prom_value(text, "seaprop_rpc_duration_seconds_count", method("WorkerService/PushSamples")), 1);
-  EXPECT_EQ(prom_value(text, "seaprop_rpc_handled_total", {{"method", "WorkerService/PushSamples"}, {"code", "OK"}}), 1);
+  EXPECT_EQ(prom_value(text, "seaprop_rpc_handled_total", {{"method", "WorkerService/PushSamples"}, {"code", "OK"}}),
+            1);
   // The lease: one queue wait, no longer than submit-to-lease took here.
   EXPECT_EQ(prom_value(text, "seaprop_queue_wait_seconds_count"), 1);
   const auto wait_s = prom_value(text, "seaprop_queue_wait_seconds_sum");

@@ -1,13 +1,14 @@
 // ServerMetrics without a port: runs by state from a test database (as
 // ListRuns pages them), the fan-out's watchers and their lag, lease expiries
 // counted by the reaper and the queue wait of a requeued run.
+#include "server/metrics/server_metrics.h"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
 #include <thread>
 
-#include "server/metrics/server_metrics.h"
 #include "server/queue/job_queue.h"
 #include "server/queue/lease_reaper.h"
 #include "tests/server/server_test_db.h"
@@ -32,6 +33,20 @@ class EmptySource : public SampleSource {
 
 WorkerOffer ad_worker(const std::string& id) { return WorkerOffer{id, {"ad"}, "test physics 1", 1, {}}; }
 
+// The runs ListRuns would page through with a state filter.
+std::vector<RunRecord> runs_in(testing::TempDatabase& t, RunState state) {
+  RunFilter f;
+  f.state = state;
+  f.limit = 1000;
+  std::vector<RunRecord> out;
+  Status s = t.db().read([&](Connection& conn) {
+    ASSIGN_OR_RETURN(out, list_runs(conn, f));
+    return Status::ok();
+  });
+  EXPECT_TRUE(s.is_ok()) << s.message();
+  return out;
+}
+
 bool wait_for(const std::function<bool()>& condition) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
   while (!condition()) {
@@ -54,30 +69,16 @@ TEST(ServerMetrics, RunsByStateAgreeWithListRunsPerState) {
   auto second = queue.try_acquire(ad_worker("w2"));
   ASSERT_TRUE(first.is_ok() && first->has_value() && second.is_ok() && second->has_value());
   ASSERT_TRUE(queue.complete((*first)->run.id, (*first)->run.lease_id, "{}", std::nullopt).is_ok());
-  RunFilter queued_runs;
-  queued_runs.state = RunState::kQueued;
-  int64_t to_cancel = 0;
-  ASSERT_TRUE(t.db().read([&](Connection& conn) {
-    ASSIGN_OR_RETURN(auto runs, list_runs(conn, queued_runs));
-    to_cancel = runs.front().id;
-    return Status::ok();
-  }).is_ok());
-  ASSERT_TRUE(queue.cancel(to_cancel).is_ok());
+  ASSERT_TRUE(queue.cancel(runs_in(t, RunState::kQueued).front().id).is_ok());
 
   const std::string text = metrics.text();
-  const std::map<RunState, int> expected = {{RunState::kQueued, 2}, {RunState::kRunning, 1},
-                                            {RunState::kSucceeded, 1}, {RunState::kFailed, 0},
+  const std::map<RunState, int> expected = {{RunState::kQueued, 2},
+                                            {RunState::kRunning, 1},
+                                            {RunState::kSucceeded, 1},
+                                            {RunState::kFailed, 0},
                                             {RunState::kCancelled, 1}};
   for (const auto& [state, count] : expected) {
-    RunFilter f;
-    f.state = state;
-    f.limit = 1000;
-    size_t listed = 0;
-    ASSERT_TRUE(t.db().read([&](Connection& conn) {
-      ASSIGN_OR_RETURN(auto runs, list_runs(conn, f));
-      listed = runs.size();
-      return Status::ok();
-    }).is_ok());
+    const size_t listed = runs_in(t, state).size();
     const auto shown = prom_value(text, "seaprop_runs", {{"state", run_state_name(state)}});
     ASSERT_TRUE(shown) << run_state_name(state) << "\n" << text;
     EXPECT_EQ(*shown, count) << run_state_name(state);
