@@ -21,7 +21,9 @@ std::string scrape(int port) {
 
 TEST(MetricsEndpoint, ScrapeShowsTheRunItsSamplesWatcherQueueWaitAndCalls) {
   const auto test_start = std::chrono::steady_clock::now();
-  ServiceHarness service(ServerFlags{1500, 250, 100, {"--metrics-listen", "127.0.0.1:0"}});
+  // A 5 s lease: a loaded machine's late heartbeat must not add a second
+  // lease (and queue wait) to the counts checked below.
+  ServiceHarness service(ServerFlags{5000, 250, 100, {"--metrics-listen", "127.0.0.1:0"}});
   const int port = service.metrics_port();
   ASSERT_GT(port, 0) << service.server_log();
   std::string text = scrape(port);
