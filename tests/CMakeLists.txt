@@ -35,7 +35,7 @@ add_dependencies(hydrostatics_command_test seaprop)
 add_dependencies(completion_command_test seaprop)
 add_dependencies(command_help_test seaprop)
 if(SEAPROP_BUILD_SERVICE)
-  foreach(folder auth fanout queue series service storage)
+  foreach(folder auth fanout metrics queue series service storage)
     seaprop_add_tests(server/${folder} unit seaprop_server_lib)
   endforeach()
   # The worker's JobRunner against the in-process services.

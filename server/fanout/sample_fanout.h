@@ -21,8 +21,14 @@
 // shutdown() (the server got SIGTERM) wakes every watcher, whose next()
 // returns kShutdown at once, and refuses new subscriptions: a watch must not
 // hold the server's exit until the gRPC shutdown deadline.
+//
+// watcher_stats() is what the metrics endpoint shows (server/metrics/): the
+// open watchers and how far the slowest is behind its run's newest step.
+// Each watcher keeps both steps as relaxed atomics, so reading them costs
+// publish() and the reading thread nothing beyond a store.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -60,6 +66,19 @@ struct WatchItem {
   EventRecord event;                       // kEvent
 };
 
+// The fan-out's watchers at one moment (SampleFanout::watcher_stats).
+struct WatcherStats {
+  int watchers = 0;
+  // The largest (newest step of a watcher's run) - (the next step it sends),
+  // over all watchers; 0 when none is behind. The newest step is the run's
+  // stored steps when the watcher subscribed, then the end of each batch
+  // published since.
+  int64_t max_lag_steps = 0;
+  // Times a watcher's live buffer overflowed and it fell back to storage,
+  // since the fan-out was made.
+  int64_t buffer_overflows = 0;
+};
+
 class SampleFanout;
 
 class Watcher {
@@ -77,10 +96,16 @@ class Watcher {
   int64_t next_step() const { return next_step_; }
   // Times this watcher overflowed its live buffer and fell back to storage.
   int lag_count() const;
+  // Steps between the run's newest known step and next_step() (>= 0); any
+  // thread may ask.
+  int64_t lag_steps() const;
 
  private:
   friend class SampleFanout;
-  Watcher(SampleFanout& fanout, int64_t run_id, int64_t from_step) : fanout_(fanout), run_id_(run_id), next_step_(from_step) {}
+  Watcher(SampleFanout& fanout, int64_t run_id, int64_t from_step, int64_t newest_step)
+      : fanout_(fanout), run_id_(run_id), next_step_(from_step), sent_step_(from_step), newest_step_(newest_step) {}
+  // next_step_ = step, mirrored for lag_steps().
+  void advance_to(int64_t step);
   // Called by SampleFanout under no lock of its own.
   void push(std::shared_ptr<const SampleRows> rows);
   void push_event(const EventRecord& e);
@@ -92,6 +117,8 @@ class Watcher {
   SampleFanout& fanout_;
   const int64_t run_id_;
   int64_t next_step_;       // only touched by the reading thread
+  std::atomic<int64_t> sent_step_;    // next_step_ for other threads
+  std::atomic<int64_t> newest_step_;  // end of the newest batch published (or stored at subscribe)
   bool catching_up_ = true; // only touched by the reading thread
   bool final_delivered_ = false;
 
@@ -112,8 +139,10 @@ class SampleFanout {
   SampleFanout(SampleSource& source, FanoutOptions options) : source_(source), options_(options) {}
 
   // RESOURCE_EXHAUSTED when the run already has max_watchers_per_run;
-  // UNAVAILABLE after shutdown().
-  Result<std::unique_ptr<Watcher>> subscribe(int64_t run_id, int64_t from_step);
+  // UNAVAILABLE after shutdown(). stored_steps (the run's, as the caller
+  // read them) is where the watcher's lag is counted from until the next
+  // publish.
+  Result<std::unique_ptr<Watcher>> subscribe(int64_t run_id, int64_t from_step, int64_t stored_steps = 0);
   // Every watcher's next() returns kShutdown from now on; no new watchers.
   void shutdown();
   // After a batch of run_id was committed. Never blocks on a watcher.
@@ -122,6 +151,8 @@ class SampleFanout {
   void publish_final(int64_t run_id);
 
   int watcher_count(int64_t run_id) const;
+  // Every run's watchers together, for the metrics endpoint.
+  WatcherStats watcher_stats() const;
   const FanoutOptions& options() const { return options_; }
   SampleSource& source() { return source_; }
 
@@ -136,6 +167,7 @@ class SampleFanout {
   mutable std::mutex mu_;
   std::map<int64_t, std::vector<Watcher*>> watchers_;
   bool shutting_down_ = false;
+  std::atomic<int64_t> buffer_overflows_{0};
 };
 
 }  // namespace seaprop::server

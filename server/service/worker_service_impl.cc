@@ -104,6 +104,7 @@ grpc::Status WorkerServiceImpl::AcquireJob(grpc::ServerContext* ctx, const v1::A
     if (!released.is_ok()) spdlog::warn("event=release_failed run={} error=\"{}\"", g.run.id, released.status().message());
     return grpc::Status::CANCELLED;
   }
+  if (state_.metrics) state_.metrics->leased(static_cast<double>(g.leased_ms - g.queued_since_ms) / 1000.0);
   resp->set_has_job(true);
   auto* lease = resp->mutable_lease();
   lease->set_run_id(g.run.id);
@@ -179,6 +180,7 @@ grpc::Status WorkerServiceImpl::PushSamples(
     v1::PushSamplesResponse ack;
     ack.set_run_id(run_id);
     const AppendResult& appended = ingested.appended;
+    if (state_.metrics) state_.metrics->ingested_batch(appended.accepted_rows, appended.duplicate_rows);
     ack.set_durable_steps(appended.stored_steps);
     ack.set_accepted_rows(static_cast<int32_t>(appended.accepted_rows));
     ack.set_duplicate_rows(static_cast<int32_t>(appended.duplicate_rows));
