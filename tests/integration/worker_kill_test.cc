@@ -71,17 +71,24 @@ TEST(WorkerShutdown, SigtermReleasesTheLeaseWithACheckpointAndTheNextWorkerResum
 TEST(WorkerShutdown, ARunGrantedToAStoppedWorkersAcquireCallIsGivenBackAtOnce) {
   ServiceHarness service(ServerFlags{60000, 250, 100, {}});
   const std::int64_t case_id = service.create_case(source_path("examples/propeller_open_water.yaml"));
+  // A probe no worker here can run (openfoam, 64 ranks): its waiting_for
+  // names the workers the server has seen, which it records when an
+  // AcquireJob call arrives, so it tells when the idle worker's call waits.
+  std::string probe_id, err;
+  ASSERT_EQ(service.run_cli({"submit", std::to_string(case_id), "--backend", "openfoam", "--ranks", "64"}, &probe_id,
+                            &err), 0) << err;
   // A 5 s long-poll: the server is still waiting on it after the worker exits.
   const std::size_t idle = service.start_worker("idle", {"--acquire-wait-ms", "5000"});
-  ASSERT_TRUE(wait_until([&] { return service.worker_log("idle").find("event=start") != std::string::npos; },
-                         std::chrono::seconds(10)));
+  ASSERT_TRUE(wait_until([&] {
+    return service.get_run(std::stoll(probe_id)).waiting_for().find("none of the 1 worker") != std::string::npos;
+  }, std::chrono::seconds(10))) << service.get_run(std::stoll(probe_id)).waiting_for();
   service.worker(idle).signal(SIGTERM);
   EXPECT_EQ(service.worker(idle).wait(), 0);
   const std::int64_t run_id = service.submit(case_id);
   service.start_worker("next");
   const v1::Run run = service.wait_final(run_id, std::chrono::seconds(30));
   EXPECT_EQ(run.state(), v1::SUCCEEDED) << run.error();
-  std::string events, err;
+  std::string events;
   ASSERT_EQ(service.run_cli({"show", std::to_string(run_id)}, &events, &err), 0) << err;
   EXPECT_NE(events.find("acquire call ended before the lease reached it"), std::string::npos) << events;
 }
