@@ -18,7 +18,7 @@ function(seaprop_add_tests dir label)
 endfunction()
 
 # The folders mirror the source tree: tests/engine/<module>/ tests engine/<module>/.
-foreach(module analysis case common hull propeller resistance seakeeping simulation waves)
+foreach(module analysis case common hull io propeller resistance seakeeping simulation waves)
   seaprop_add_tests(engine/${module} unit seaprop_engine)
 endforeach()
 seaprop_add_tests(engine/openfoam unit seaprop_engine seaprop_openfoam)

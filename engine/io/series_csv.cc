@@ -1,5 +1,6 @@
 #include "engine/io/series_csv.h"
 
+#include <algorithm>
 #include <charconv>
 #include <sstream>
 
@@ -51,7 +52,9 @@ ChannelInfo channel_from_column(const std::string& column) {
 Result<Series> read_series_csv(const std::string& text, std::size_t max_rows) {
   std::istringstream in(text);
   std::string line;
-  if (!std::getline(in, line) || line.rfind("t_s", 0) != 0)
+  const bool has_line = static_cast<bool>(std::getline(in, line));
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  if (!has_line || (line != "t_s" && line.rfind("t_s,", 0) != 0))
     return Status::invalid_argument("series.csv line 1: expected a header starting with t_s");
   Series series;
   std::istringstream header(line.substr(3));
@@ -62,6 +65,7 @@ Result<Series> read_series_csv(const std::string& text, std::size_t max_rows) {
   std::size_t number = 1;
   while (std::getline(in, line)) {
     ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();  // a CRLF file
     if (line.empty()) continue;
     if (series.rows() >= max_rows) return Status::invalid_argument("series.csv: more than " + std::to_string(max_rows) + " rows");
     const char* p = line.data();
@@ -69,11 +73,15 @@ Result<Series> read_series_csv(const std::string& text, std::size_t max_rows) {
     for (std::size_t field = 0; field < width; ++field) {
       double v = 0;
       auto r = std::from_chars(p, end, v);
-      if (r.ec != std::errc() || (field + 1 < width && (r.ptr == end || *r.ptr != ',')))
+      // Each number ends at the next comma, the last at the end of the line:
+      // "1,2x" or a fourth number in a three-column file is an error, not
+      // silently the first numbers.
+      const char* const expected_end = field + 1 < width ? std::find(p, end, ',') : end;
+      if (r.ec != std::errc() || r.ptr != expected_end || (field + 1 < width && r.ptr == end))
         return Status::invalid_argument("series.csv line " + std::to_string(number) + ": expected " + std::to_string(width) +
-                                        " numbers");
+                                        " comma-separated numbers");
       (field == 0 ? series.times_s : series.values).push_back(v);
-      p = r.ptr + 1;
+      if (r.ptr != end) p = r.ptr + 1;
     }
   }
   return series;
