@@ -213,6 +213,10 @@ bool is_gzip(std::string_view bytes) {
          static_cast<unsigned char>(bytes[1]) == 0x8b;
 }
 
+// Deflate expands its input at most 1032:1 (zlib's technical details,
+// "Maximum compression factor"); more per input byte is a lying trailer.
+constexpr std::size_t kMaxDeflateRatio = 1032;
+
 // One gzip input (RFC 1952) inflated piece by piece into the caller's memory;
 // concatenated members (gzip -c a b) are one stream.
 class GzipInflater {
@@ -238,10 +242,14 @@ class GzipInflater {
 
   // The last member's length mod 2³² from its trailer (RFC 1952 §2.3): the
   // whole length for a single member under 4 GiB, 0 when there is no trailer.
+  // It is the input's claim (a cut or crafted stream has any bytes there),
+  // so it is bounded by what deflate can expand `in` to: it sizes buffers.
   static std::size_t trailer_size(std::string_view in) {
     if (in.size() < 18) return 0;
     const auto* t = reinterpret_cast<const unsigned char*>(in.data() + in.size() - 4);
-    return std::size_t(t[0]) | std::size_t(t[1]) << 8 | std::size_t(t[2]) << 16 | std::size_t(t[3]) << 24;
+    const std::size_t claimed =
+        std::size_t(t[0]) | std::size_t(t[1]) << 8 | std::size_t(t[2]) << 16 | std::size_t(t[3]) << 24;
+    return std::min(claimed, kMaxDeflateRatio * in.size());
   }
 
  private:
@@ -287,8 +295,8 @@ std::size_t GzipInflater::inflate_into(char* out, std::size_t room) {
 }
 
 // Decompressed bytes without zero fill: the output buffer is sized once from
-// the gzip trailer's ISIZE, and grown only when that is short (several
-// members, or ≥ 4 GiB).
+// the gzip trailer's ISIZE (bounded by kMaxDeflateRatio), and grown only when
+// that is short (several members, or ≥ 4 GiB).
 class Inflated {
  public:
   std::string_view view() const { return {data_.get(), size_}; }
