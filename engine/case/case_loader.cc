@@ -3,6 +3,8 @@
 #include <google/protobuf/descriptor.h>
 #include <google/protobuf/util/json_util.h>
 #include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
@@ -235,15 +237,54 @@ bool check_tree(const YAML::Node& root, const CaseLoadLimits& limits, std::vecto
   return true;
 }
 
+// Where the documents of a YAML stream start; nothing else is kept.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> marks;
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// The number of documents in `text`, counted up to two. yaml-cpp 0.7 (Debian
+// 12) does not consume a token it cannot start a node with (a ',' outside a
+// flow collection): it reports an empty document there again and again, and
+// YAML::LoadAll() loops forever, collecting them (found by
+// fuzz/case_loader_fuzzer.cc; fixed upstream by jbeder/yaml-cpp#1319). A
+// second document that starts where the previous one did is that token: a
+// syntax error at its place.
+int count_documents(const std::string& text, std::vector<FieldError>* errors) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  DocumentStarts starts;
+  while (starts.marks.size() < 3 && parser.HandleNextDocument(starts)) {
+    const std::vector<YAML::Mark>& m = starts.marks;
+    if (m.size() >= 2 && m[m.size() - 1].pos == m[m.size() - 2].pos) {
+      errors->push_back({"", "", "YAML syntax error at line " + std::to_string(m.back().line + 1) + ", column " +
+                                     std::to_string(m.back().column + 1) + ": unexpected character"});
+      return -1;
+    }
+  }
+  return static_cast<int>(starts.marks.size());
+}
+
 // Parses exactly one YAML document; syntax errors carry their line.
 bool parse_document(std::string_view text, YAML::Node* root, std::vector<FieldError>* errors) {
   try {
-    std::vector<YAML::Node> docs = YAML::LoadAll(std::string(text));
-    if (docs.size() > 1) {
-      errors->push_back({"", std::to_string(docs.size()) + " documents", "a case file holds one YAML document"});
+    const std::string copy(text);
+    const int documents = count_documents(copy, errors);
+    if (documents < 0) return false;
+    if (documents > 1) {
+      errors->push_back({"", "more than one document", "a case file holds one YAML document"});
       return false;
     }
-    *root = docs.empty() ? YAML::Node() : docs.front();
+    *root = YAML::Load(copy);
   } catch (const YAML::DeepRecursion& e) {
     errors->push_back({"", "", "nesting is deeper than the YAML parser allows (" + std::to_string(e.depth()) +
                                    " levels at line " + std::to_string(e.mark.line + 1) + ")"});

@@ -5,8 +5,13 @@
 #include <google/protobuf/util/message_differencer.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdlib>
 #include <fstream>
+#include <future>
+#include <memory>
 #include <sstream>
+#include <thread>
 
 #include "engine/case/case_validation.h"
 
@@ -237,6 +242,47 @@ TEST(CaseLoader, BinaryBytesAreReportedAsNotTextWithTheirOffset) {
   // Well-formed UTF-8 text (2-, 3- and 4-byte sequences) still loads.
   EXPECT_EQ(load_ok("name: \"Modell \xc3\xa4 \xe2\x80\x94 \xf0\x9f\x9a\xa2\"\n").name(),
             "Modell \xc3\xa4 \xe2\x80\x94 \xf0\x9f\x9a\xa2");
+}
+
+// load_case_text on a thread, waited for with a deadline: the bug below was
+// an endless loop, which must fail the test rather than hang it.
+std::vector<FieldError> load_errors_within(const std::string& text, std::chrono::seconds deadline) {
+  auto done = std::make_shared<std::promise<std::vector<FieldError>>>();
+  std::future<std::vector<FieldError>> result = done->get_future();
+  std::thread([text, done] {
+    v1::CaseSpec spec;
+    std::vector<FieldError> errors;
+    (void)load_case_text(text, &spec, &errors);
+    done->set_value(std::move(errors));
+  }).detach();
+  if (result.wait_for(deadline) != std::future_status::ready) {
+    ADD_FAILURE() << "load_case_text did not return within " << deadline.count() << " s: '" << text << "'";
+    std::_Exit(1);  // the thread cannot be stopped
+  }
+  return result.get();
+}
+
+// Found by fuzz/case_loader_fuzzer.cc (a 5 s timeout on "- a\n-\n,\n\n",
+// fuzz/corpus/case_loader/regression-stray-comma): yaml-cpp 0.7's LoadAll()
+// loops forever, collecting empty documents, on a ',' outside a flow
+// collection (jbeder/yaml-cpp#1319), so `seaprop case create` hung and
+// grew without bound on such a file.
+TEST(CaseLoader, StrayCommaIsASyntaxErrorNamingItsLineNotAnEndlessLoop) {
+  const struct {
+    std::string text;
+    std::string line;
+  } cases[] = {{"- a\n-\n,\n\n", "line 3"}, {",\n", "line 1"}, {"name: x\nhull: {lpp_m: 1}\n,\n", "line 3"}};
+  for (const auto& c : cases) {
+    const std::vector<FieldError> errors = load_errors_within(c.text, std::chrono::seconds(20));
+    ASSERT_EQ(errors.size(), 1u) << c.text;
+    EXPECT_NE(errors[0].rule.find("YAML syntax error at " + c.line), std::string::npos) << errors[0].to_string();
+  }
+}
+
+TEST(CaseLoader, SecondDocumentIsStillRefusedAsOneTooMany) {
+  const std::vector<FieldError> errors = load_errors("name: a\n---\nname: b\n---\nname: c\n");
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_EQ(errors[0].rule, "a case file holds one YAML document");
 }
 
 }  // namespace
