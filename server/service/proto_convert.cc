@@ -13,7 +13,17 @@ void to_timestamp(int64_t ms, google::protobuf::Timestamp* out) {
   out->set_nanos(static_cast<int32_t>((ms % 1000) * 1000000));
 }
 
-int64_t from_timestamp(const google::protobuf::Timestamp& ts) { return ts.seconds() * 1000 + ts.nanos() / 1000000; }
+Result<int64_t> from_timestamp(const google::protobuf::Timestamp& ts, const std::string& field) {
+  // timestamp.proto's range: 0001-01-01T00:00:00Z .. 9999-12-31T23:59:59Z.
+  constexpr int64_t kMinSeconds = -62'135'596'800, kMaxSeconds = 253'402'300'799;
+  if (ts.seconds() < kMinSeconds || ts.seconds() > kMaxSeconds || ts.nanos() < 0 || ts.nanos() > 999'999'999) {
+    return Status::invalid_argument(field + ": must be a timestamp in 0001-01-01..9999-12-31 (seconds " +
+                                    std::to_string(kMinSeconds) + ".." + std::to_string(kMaxSeconds) +
+                                    ", nanos 0..999999999), got seconds " + std::to_string(ts.seconds()) +
+                                    ", nanos " + std::to_string(ts.nanos()));
+  }
+  return ts.seconds() * 1000 + ts.nanos() / 1000000;
+}
 
 void to_proto(const RunRecord& r, v1::Run* out) {
   out->set_id(r.id);

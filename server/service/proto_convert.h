@@ -14,7 +14,10 @@
 namespace seaprop::server {
 
 void to_timestamp(int64_t ms, google::protobuf::Timestamp* out);
-int64_t from_timestamp(const google::protobuf::Timestamp& ts);  // ms
+// Unix ms of a request's timestamp. INVALID_ARGUMENT naming `field` unless
+// it is a valid google.protobuf.Timestamp (0001-01-01..9999-12-31, nanos
+// 0..999 999 999, timestamp.proto): any int64 seconds overflowed the ms.
+Result<int64_t> from_timestamp(const google::protobuf::Timestamp& ts, const std::string& field);
 void to_proto(const RunRecord& run, v1::Run* out);
 // The same with waiting_for: what a QUEUED run waits for, from the roster.
 void to_proto(const RunRecord& run, const WorkerRoster& roster, v1::Run* out);

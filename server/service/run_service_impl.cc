@@ -166,8 +166,16 @@ grpc::Status RunServiceImpl::ListRuns(grpc::ServerContext* ctx, const v1::ListRu
     f.labels.emplace_back(l.substr(0, eq), l.substr(eq + 1));
   }
   if (f.labels.size() > 16) return to_grpc(Status::invalid_argument("labels: at most 16 label filters"));
-  if (req->has_created_after()) f.created_after_ms = from_timestamp(req->created_after());
-  if (req->has_created_before()) f.created_before_ms = from_timestamp(req->created_before());
+  if (req->has_created_after()) {
+    auto ms = from_timestamp(req->created_after(), "created_after");
+    if (!ms.is_ok()) return to_grpc(ms.status());
+    f.created_after_ms = *ms;
+  }
+  if (req->has_created_before()) {
+    auto ms = from_timestamp(req->created_before(), "created_before");
+    if (!ms.is_ok()) return to_grpc(ms.status());
+    f.created_before_ms = *ms;
+  }
   f.study_id = req->study_id();
   auto before = parse_page_token(req->page_token());
   if (!before.is_ok()) return to_grpc(before.status());
