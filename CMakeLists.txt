@@ -20,6 +20,9 @@ option(SEAPROP_WERROR "Treat warnings as errors" ON)
 option(SEAPROP_SANITIZE "Build with ASan + UBSan" OFF)
 option(SEAPROP_BUILD_SERVICE "Build the gRPC server, worker and client" ON)
 option(SEAPROP_BUILD_OPENFOAM "Build the OpenFOAM plugin (openfoam/) when OpenFOAM and its headers are installed" ON)
+# libFuzzer targets of the input parsers (fuzz/, docs/fuzzing.md); clang only,
+# in a build directory of its own (scripts/fuzz.sh makes build-fuzz).
+option(SEAPROP_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SEAPROP_WERROR)
@@ -27,6 +30,17 @@ if(SEAPROP_WERROR)
 endif()
 if(SEAPROP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(SEAPROP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "SEAPROP_FUZZ needs clang (CXX=clang++): libFuzzer is part of clang's runtime")
+  endif()
+  # Every library the fuzzers link carries libFuzzer's coverage hooks and the
+  # sanitizers; the fuzzers add -fsanitize=fuzzer (its main) at link time.
+  # A UBSan finding aborts, so that libFuzzer sees it as a crash.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -57,6 +71,9 @@ endif()
 # After client/: the CLI links seaprop_client when it exists.
 add_subdirectory(cli)
 add_subdirectory(bench)
+if(SEAPROP_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # The three programs scripts/demo.sh runs, as one target so that a parallel
 # build interleaves them (`--target a b c` builds the three one after another).

@@ -17,6 +17,7 @@ packages=(
   libssl-dev                                      # token hashing (SHA-256)
   nlohmann-json3-dev                              # summary.json and --json output
   universal-ctags                                 # tests/repo/size_limits_test.sh
+  clang libclang-rt-14-dev                        # scripts/fuzz.sh: libFuzzer, ASan + UBSan runtimes
 )
 
 missing=()

@@ -39,7 +39,8 @@ TEST(SeriesCsv, CrLfLinesAreRead) {
 // number too many read as its first numbers (fuzz/corpus/series_csv/
 // trailing_junk.csv, long_row.csv).
 TEST(SeriesCsv, RowWithTrailingTextOrAnExtraNumberIsAnErrorNamingTheLine) {
-  for (const char* text : {"t_s,a\n0,1\n0.1,2x\n", "t_s,a\n0,1\n0.1,2,3\n", "t_s,a\n0,1\n0.1,2 \n", "t_s,a\n0,1\n0.1,\n"}) {
+  for (const char* text :
+       {"t_s,a\n0,1\n0.1,2x\n", "t_s,a\n0,1\n0.1,2,3\n", "t_s,a\n0,1\n0.1,2 \n", "t_s,a\n0,1\n0.1,\n"}) {
     const Result<Series> read = read_series_csv(text);
     ASSERT_FALSE(read.is_ok()) << text;
     EXPECT_EQ(read.status().message(), "series.csv line 3: expected 2 comma-separated numbers") << text;

@@ -1,0 +1,1 @@
+propeller: {blade_count: 99999999999999999999}

@@ -1,0 +1,1 @@
+hull: {lppM: 5.5, scaleRatio: 63.65}

@@ -1,0 +1,2 @@
+model: {kind: blade}
+operation: {surge: free}

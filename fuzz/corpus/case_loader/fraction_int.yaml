@@ -1,0 +1,1 @@
+propeller: {blade_count: 4.5}

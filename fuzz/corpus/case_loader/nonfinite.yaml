@@ -1,0 +1,1 @@
+hull: {lpp_m: .inf, beam_m: .nan}

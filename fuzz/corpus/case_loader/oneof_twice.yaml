@@ -1,0 +1,1 @@
+environment: {calm: {}, regular: {height_m: 1}}

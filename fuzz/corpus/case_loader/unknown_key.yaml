@@ -1,0 +1,2 @@
+nmae: x
+hull: {lpp_m: 1}

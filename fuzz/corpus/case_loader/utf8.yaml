@@ -1,0 +1,2 @@
+name: båt
+description: 海
