@@ -2,10 +2,10 @@
 // meshes a case's motions.geometry.offsets: validate, fair (PCHIP), mesh,
 // analyse the topology. Sizes stay within the case validator's bounds (400
 // stations × 100 waterlines, engine/case/case_validation_parts.h), which is
-// what reaches the mesher.
+// what reaches the mesher: 2..257 stations (one count byte) × 2..100.
 //
-// Input: byte 0 the station count (2 + b % 399), byte 1 the waterline count
-// (2 + b % 99), byte 2 the encoding of the values that follow (bit 0) and
+// Input: byte 0 the station count (2 + b % 399, so at most 257), byte 1 the
+// waterline count (2 + b % 99), byte 2 the encoding of the values that follow (bit 0) and
 // the mesh options (bit 1):
 //   bit 0 clear  one byte per value: the axes rise by b/8 from a start of
 //                (b - 128)/4 (b = 0 repeats a value), half-breadths are b/16,
@@ -13,12 +13,14 @@
 //                validation's cases);
 //   bit 0 set    eight bytes per value, a raw double (any bit pattern);
 //   bit 1 clear  the worker's mesh options (faired to >= 161 × 41 points);
-//   bit 1 set    no fairing (linear between the offsets): ~50 times faster
-//                under the sanitizers, so most inputs reach more of the mesher.
-// Missing bytes read as 0. A table that meshes must give a non-empty mesh,
-// with finite vertices when its values are within the validator's bound
-// (|value| <= 1e4 m, case_ranges.h kMaxCoordinateM: beyond it a span of two
-// coordinates may overflow, and no case gets there).
+//   bit 1 set    no fairing (linear between the offsets): a small table
+//                meshes a few quads instead of 160 × 40, so more inputs per
+//                second reach the mesher's branches.
+// Missing bytes read as 0. A table that meshes and whose values are within
+// the validator's bound (|value| <= 1e4 m, case_ranges.h kMaxCoordinateM)
+// must give a non-empty mesh with finite vertices; beyond the bound a span
+// or a fairing may overflow (half-breadths of 1e300 faired to nothing), and
+// no case gets there.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -96,9 +98,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   table.half_breadth_m.resize(stations * waterlines);
   for (double& y : table.half_breadth_m) y = half_breadth(in, raw);
   const seaprop::Result<seaprop::OffsetsHullMesh> hull = seaprop::mesh_offsets_table(table, options);
-  if (!hull.is_ok()) return 0;
+  if (!hull.is_ok() || !within_validator_bound(table)) return 0;
   if (hull->mesh.triangle_count() == 0) std::abort();
-  if (!within_validator_bound(table)) return 0;
   for (const Eigen::Vector3d& p : hull->mesh.vertices) {
     if (!p.allFinite()) std::abort();
   }

@@ -22,7 +22,7 @@ targets=(case_loader case_overrides stl_reader offsets_table series_csv case_ser
 # few KB, so a single allocation over 256 MB is one sized from the input's
 # content rather than its length (an unbounded allocation); 2 GB of RSS in
 # all, 5 s for one input (the slowest legitimate input, an offsets table of
-# 400 × 100, takes well under a second).
+# 257 × 100 faired and meshed, takes 0.9 s).
 limits=(-rss_limit_mb=2048 -malloc_limit_mb=256 -timeout=5)
 
 bash deploy/install-deps.sh
