@@ -157,27 +157,6 @@ class NodeMapper {
   std::vector<FieldError>* errors_;
 };
 
-// Length of the well-formed UTF-8 sequence at text[i] (RFC 3629 §4: no
-// overlong forms, no surrogates, at most U+10FFFF), or 0 when it is not one.
-size_t utf8_sequence_length(std::string_view text, size_t i) {
-  const auto byte = [&](size_t k) { return i + k < text.size() ? static_cast<unsigned char>(text[i + k]) : 0; };
-  const unsigned char b0 = byte(0);
-  const auto continuation = [&](size_t k, unsigned char lo = 0x80, unsigned char hi = 0xbf) {
-    return byte(k) >= lo && byte(k) <= hi;
-  };
-  if (b0 < 0x80) return 1;
-  if (b0 >= 0xc2 && b0 <= 0xdf) return continuation(1) ? 2 : 0;
-  if (b0 >= 0xe0 && b0 <= 0xef) {
-    const unsigned char lo = b0 == 0xe0 ? 0xa0 : 0x80, hi = b0 == 0xed ? 0x9f : 0xbf;
-    return continuation(1, lo, hi) && continuation(2) ? 3 : 0;
-  }
-  if (b0 >= 0xf0 && b0 <= 0xf4) {
-    const unsigned char lo = b0 == 0xf0 ? 0x90 : 0x80, hi = b0 == 0xf4 ? 0x8f : 0xbf;
-    return continuation(1, lo, hi) && continuation(2) && continuation(3) ? 4 : 0;
-  }
-  return 0;
-}
-
 FieldError not_text_error(std::string_view text, size_t i, const char* what) {
   char byte[8];
   std::snprintf(byte, sizeof byte, "0x%02x", static_cast<unsigned char>(text[i]));

@@ -202,13 +202,42 @@ std::string set_enum(Message* m, const FieldDescriptor* f, std::string_view text
   return "";
 }
 
+// A proto3 string must be UTF-8: a message holding other bytes serializes
+// to bytes that do not parse (found by fuzz/case_overrides_fuzzer.cc with
+// `name=` and two 0xff bytes; a case file's text is checked whole).
 std::string set_string(Message* m, const FieldDescriptor* f, std::string_view text) {
+  for (std::size_t i = 0; i < text.size();) {
+    const std::size_t length = utf8_sequence_length(text, i);
+    if (length == 0) return "must be UTF-8 text (byte " + std::to_string(i) + " is not)";
+    i += length;
+  }
   const Reflection* r = m->GetReflection();
   f->is_repeated() ? r->AddString(m, f, std::string(text)) : r->SetString(m, f, std::string(text));
   return "";
 }
 
 }  // namespace
+
+std::size_t utf8_sequence_length(std::string_view text, std::size_t i) {
+  const auto byte = [&](std::size_t k) {
+    return i + k < text.size() ? static_cast<unsigned char>(text[i + k]) : 0;
+  };
+  const unsigned char b0 = byte(0);
+  const auto continuation = [&](std::size_t k, unsigned char lo = 0x80, unsigned char hi = 0xbf) {
+    return byte(k) >= lo && byte(k) <= hi;
+  };
+  if (b0 < 0x80) return 1;
+  if (b0 >= 0xc2 && b0 <= 0xdf) return continuation(1) ? 2 : 0;
+  if (b0 >= 0xe0 && b0 <= 0xef) {
+    const unsigned char lo = b0 == 0xe0 ? 0xa0 : 0x80, hi = b0 == 0xed ? 0x9f : 0xbf;
+    return continuation(1, lo, hi) && continuation(2) ? 3 : 0;
+  }
+  if (b0 >= 0xf0 && b0 <= 0xf4) {
+    const unsigned char lo = b0 == 0xf0 ? 0x90 : 0x80, hi = b0 == 0xf4 ? 0x8f : 0xbf;
+    return continuation(1, lo, hi) && continuation(2) && continuation(3) ? 4 : 0;
+  }
+  return 0;
+}
 
 std::string_view trim_whitespace(std::string_view s) {
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);

@@ -21,6 +21,7 @@
 // - string: the text as is.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -40,6 +41,10 @@ std::string set_field_from_text(google::protobuf::Message* message,
 
 // `s` without leading and trailing white space.
 std::string_view trim_whitespace(std::string_view s);
+
+// Length of the well-formed UTF-8 sequence at text[i] (RFC 3629 §4: no
+// overlong forms, no surrogates, at most U+10FFFF), or 0 when it is not one.
+std::size_t utf8_sequence_length(std::string_view text, std::size_t i);
 
 // "a number", "an integer", "true or false", "one of A, B", "text": what the
 // field expects, for messages about a wrong YAML node kind.

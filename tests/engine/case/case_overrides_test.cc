@@ -114,5 +114,22 @@ TEST(CaseOverrides, ErrorsNameThePathAndLeaveTheCaseUnchanged) {
   }
 }
 
+// Found by fuzz/case_overrides_fuzzer.cc (fuzz/corpus/case_overrides/
+// regression-name-not-utf8): `name=` with two 0xff bytes was set, and the
+// case then serialized to bytes that do not parse (a proto3 string must be
+// UTF-8; a case file's text was already checked, an override was not).
+TEST(CaseOverrides, StringThatIsNotUtf8IsRefusedAndTheCaseStillRoundTrips) {
+  const v1::CaseSpec original = minimal();
+  v1::CaseSpec spec = original;
+  const Status s = apply_override(&spec, "name=ab\xff\xff");
+  EXPECT_EQ(s.code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(s.message().rfind("name: must be UTF-8 text (byte 2 is not), got ab", 0), 0u) << s.message();
+  EXPECT_TRUE(MessageDifferencer::Equals(spec, original));
+  ASSERT_TRUE(apply_override(&spec, "name=b\xc3\xa5t \xe6\xb5\xb7").is_ok());  // "båt 海"
+  v1::CaseSpec parsed;
+  ASSERT_TRUE(parsed.ParseFromString(spec.SerializeAsString()));
+  EXPECT_EQ(parsed.name(), "b\xc3\xa5t \xe6\xb5\xb7");
+}
+
 }  // namespace
 }  // namespace seaprop
