@@ -20,6 +20,7 @@ packages=(
   universal-ctags                                 # tests/repo/size_limits_test.sh
   dpkg-dev                                        # dpkg-shlibdeps: the .deb's Depends (cmake/packaging.cmake)
   help2man                                        # the package's seaprop.1, from seaprop --help
+  clang libclang-rt-14-dev                        # scripts/fuzz.sh: libFuzzer, ASan + UBSan runtimes
 )
 
 missing=()
