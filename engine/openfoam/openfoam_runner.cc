@@ -204,7 +204,11 @@ std::string default_openfoam_plugin_path() {
   if (const char* env = std::getenv("SEAPROP_OPENFOAM_PLUGIN"); env != nullptr && *env != '\0')
     return std::filesystem::absolute(env).lexically_normal().string();
 #ifdef SEAPROP_BUILT_OPENFOAM_PLUGIN
-  if (std::filesystem::exists(SEAPROP_BUILT_OPENFOAM_PLUGIN)) return SEAPROP_BUILT_OPENFOAM_PLUGIN;
+  // Non-throwing: an installed copy of this build run by another user (the
+  // Debian package's seaprop) may not even see into the build tree; it then
+  // looks where the plugin is installed.
+  std::error_code unreadable;
+  if (std::filesystem::exists(SEAPROP_BUILT_OPENFOAM_PLUGIN, unreadable)) return SEAPROP_BUILT_OPENFOAM_PLUGIN;
 #endif
   return kInstalledPluginPath;
 }
