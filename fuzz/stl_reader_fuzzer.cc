@@ -20,22 +20,9 @@
 #include <string_view>
 
 #include "engine/hull/stl_reader.h"
+#include "tests/support/gzip_text.h"
 
 namespace {
-
-std::string gzip(std::string_view in) {
-  z_stream z{};
-  if (deflateInit2(&z, Z_BEST_SPEED, Z_DEFLATED, 16 + MAX_WBITS, 8, Z_DEFAULT_STRATEGY) != Z_OK) std::abort();
-  std::string out(deflateBound(&z, in.size()) + 32, '\0');
-  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
-  z.avail_in = static_cast<uInt>(in.size());
-  z.next_out = reinterpret_cast<Bytef*>(out.data());
-  z.avail_out = static_cast<uInt>(out.size());
-  if (deflate(&z, Z_FINISH) != Z_STREAM_END) std::abort();
-  out.resize(z.total_out);
-  deflateEnd(&z);
-  return out;
-}
 
 void check_mesh(const seaprop::TriangleMesh& mesh) {
   if (mesh.vertices.size() % 3 != 0) std::abort();
@@ -60,7 +47,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // gzip inside gzip is refused by design, while the plain gzip reads.
   const bool content_is_gzip = content.size() >= 2 && content[0] == '\x1f' && content[1] == '\x8b';
   if (form == 0 || content_is_gzip) return 0;
-  const seaprop::Result<seaprop::TriangleMesh> zipped = seaprop::parse_stl(gzip(content), "fuzz", options);
+  const std::string gz = seaprop::testing::gzip_text(content, Z_BEST_SPEED);
+  if (gz.empty()) std::abort();
+  const seaprop::Result<seaprop::TriangleMesh> zipped = seaprop::parse_stl(gz, "fuzz", options);
   if (zipped.is_ok() != plain.is_ok() || (plain.is_ok() && zipped->vertices != plain->vertices)) {
     std::fprintf(stderr, "stl_reader_fuzzer: plain %s, gzip %s\n",
                  plain.is_ok() ? "ok" : plain.status().message().c_str(),

@@ -205,11 +205,8 @@ Result<WatchItem> Watcher::next(std::chrono::milliseconds max_wait) {
   if (final_delivered_) return WatchItem{WatchItem::Kind::kFinal, nullptr, {}};
   const auto deadline = std::chrono::steady_clock::now() + max_wait;
   for (;;) {
-    {
-      // Checked before each storage read too: a long catch-up ends at once.
-      std::lock_guard lock(mu_);
-      if (shutdown_) return WatchItem{WatchItem::Kind::kShutdown, nullptr, {}};
-    }
+    // Checked before each storage read too: a long catch-up ends at once.
+    if (shutdown_) return WatchItem{WatchItem::Kind::kShutdown, nullptr, {}};
     if (catching_up_) {
       auto item = catch_up();
       if (!item.is_ok()) return item.status();

@@ -130,7 +130,7 @@ class Watcher {
   bool lagging_ = false;
   bool final_seen_ = false;
   bool cancelled_ = false;
-  bool shutdown_ = false;
+  std::atomic<bool> shutdown_{false};  // read without mu_ at each next() step
   int lag_count_ = 0;
 };
 

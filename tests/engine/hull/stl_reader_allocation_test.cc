@@ -10,6 +10,7 @@
 #include <string>
 
 #include "engine/hull/stl_reader.h"
+#include "tests/support/gzip_text.h"
 
 namespace {
 std::atomic<std::size_t> largest_allocation{0};
@@ -37,19 +38,7 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace seaprop {
 namespace {
 
-std::string gzip(const std::string& text) {
-  z_stream z{};
-  EXPECT_EQ(deflateInit2(&z, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 16 + MAX_WBITS, 8, Z_DEFAULT_STRATEGY), Z_OK);
-  std::string out(deflateBound(&z, text.size()) + 32, '\0');
-  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
-  z.avail_in = static_cast<uInt>(text.size());
-  z.next_out = reinterpret_cast<Bytef*>(out.data());
-  z.avail_out = static_cast<uInt>(out.size());
-  EXPECT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
-  out.resize(z.total_out);
-  deflateEnd(&z);
-  return out;
-}
+using testing::gzip_text;
 
 // Found by fuzz/stl_reader_fuzzer.cc under -malloc_limit_mb=256, on its
 // seed fuzz/corpus/stl_reader/gzip_truncated: the buffer for a gzip stream
@@ -63,9 +52,9 @@ TEST(StlAllocation, GzipTrailerDoesNotSizeTheBufferBeyondWhatDeflateCanGive) {
   const std::string facets =
       "solid a\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n"
       "facet normal 0 0 1\nouter loop\nvertex 1 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid a\n";
-  std::string claims_4_gib = gzip("not an STL at all");
+  std::string claims_4_gib = gzip_text("not an STL at all");
   for (int k = 1; k <= 4; ++k) claims_4_gib[claims_4_gib.size() - k] = '\xff';  // ISIZE = 2^32 - 1
-  const std::string cut = gzip(facets).substr(0, gzip(facets).size() - 10);
+  const std::string cut = gzip_text(facets).substr(0, gzip_text(facets).size() - 10);
   for (const std::string& bytes : {claims_4_gib, cut}) {
     largest_allocation = 0;
     const Result<TriangleMesh> mesh = parse_stl(bytes, "bad.stl.gz");
@@ -83,7 +72,7 @@ TEST(StlAllocation, GzipMembersLargerThanTheLastTrailerSaysAreStillRead) {
   const std::uint32_t n = 2000;
   for (int k = 0; k < 4; ++k) stl.push_back(static_cast<char>((n >> (8 * k)) & 0xff));
   stl.append(50 * n, '\0');  // all-zero facets: finite vertices at the origin
-  const std::string bytes = gzip(stl.substr(0, 90'000)) + gzip(stl.substr(90'000));
+  const std::string bytes = gzip_text(stl.substr(0, 90'000)) + gzip_text(stl.substr(90'000));
   const Result<TriangleMesh> mesh = parse_stl(bytes, "two-members.stl.gz");
   ASSERT_TRUE(mesh.is_ok()) << mesh.status().message();
   EXPECT_EQ(mesh->triangle_count(), n);

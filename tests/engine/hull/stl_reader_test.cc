@@ -12,9 +12,12 @@
 
 #include "engine/hull/analytic_shapes.h"
 #include "engine/hull/stl_reader.h"
+#include "tests/support/gzip_text.h"
 
 namespace seaprop {
 namespace {
+
+using testing::gzip_text;
 
 namespace fs = std::filesystem;
 
@@ -52,21 +55,6 @@ std::string ascii_stl(const TriangleMesh& mesh) {
   }
   s << "endsolid box barge\n";
   return s.str();
-}
-
-// `text` as one gzip member, in memory.
-std::string gzip(const std::string& text) {
-  z_stream z{};
-  EXPECT_EQ(deflateInit2(&z, Z_DEFAULT_COMPRESSION, Z_DEFLATED, 16 + MAX_WBITS, 8, Z_DEFAULT_STRATEGY), Z_OK);
-  std::string out(deflateBound(&z, text.size()) + 32, '\0');
-  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
-  z.avail_in = static_cast<uInt>(text.size());
-  z.next_out = reinterpret_cast<Bytef*>(out.data());
-  z.avail_out = static_cast<uInt>(out.size());
-  EXPECT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
-  out.resize(z.total_out);
-  deflateEnd(&z);
-  return out;
 }
 
 class StlFiles : public ::testing::Test {
@@ -260,7 +248,7 @@ TEST(StlParse, GzippedAsciiParsedInPiecesIsThePlainTextsMesh) {
   Result<TriangleMesh> plain = parse_stl(text, "plain");
   ASSERT_TRUE(plain.is_ok()) << plain.status().message();
   ASSERT_EQ(plain->triangle_count(), 13u);
-  const std::string gz = gzip(text);
+  const std::string gz = gzip_text(text);
   for (std::size_t piece :
        {std::size_t{1}, std::size_t{2}, std::size_t{7}, std::size_t{83}, std::size_t{4096}, std::size_t{1} << 20}) {
     StlReadOptions opt;
@@ -278,7 +266,7 @@ TEST(StlParse, GzippedAsciiParsedInPiecesIsThePlainTextsMesh) {
 // header begins with "solid": parse_stl reads it whole and decides by size.
 TEST(StlParse, GzippedBinaryIsLeftToTheWholeBufferPath) {
   const TriangleMesh box = box_mesh(1.0, 2.0, 3.0);
-  const std::string gz = gzip(binary_stl(box, "solid exported by a CAD tool"));
+  const std::string gz = gzip_text(binary_stl(box, "solid exported by a CAD tool"));
   StlReadOptions opt;
   opt.gzip_piece_bytes = 16;
   EXPECT_FALSE(parse_gzipped_ascii_stl(gz, "gz", opt).has_value());
@@ -299,7 +287,7 @@ TEST(StlParse, GzippedBadInputFailsAsThePlainText) {
     ASSERT_FALSE(plain.is_ok()) << c.name;
     for (std::size_t piece : {std::size_t{1}, std::size_t{5}, std::size_t{1} << 20}) {
       opt.gzip_piece_bytes = piece;
-      const std::string gz = gzip(c.bytes);
+      const std::string gz = gzip_text(c.bytes);
       EXPECT_FALSE(parse_gzipped_ascii_stl(gz, "test.stl", opt).has_value()) << c.name;
       const Result<TriangleMesh> m = parse_stl(gz, "test.stl", opt);
       ASSERT_FALSE(m.is_ok()) << c.name;
@@ -308,7 +296,7 @@ TEST(StlParse, GzippedBadInputFailsAsThePlainText) {
     }
   }
   // A cut stream is the gzip's fault, not the text's: the whole-buffer path says so.
-  std::string cut = gzip(ascii_stl(box_mesh(1, 1, 1)));
+  std::string cut = gzip_text(ascii_stl(box_mesh(1, 1, 1)));
   cut.resize(cut.size() / 2);
   opt.gzip_piece_bytes = 3;
   EXPECT_FALSE(parse_gzipped_ascii_stl(cut, "cut.stl.gz", opt).has_value());
