@@ -177,8 +177,17 @@ Result<std::unique_ptr<EngineBackend>> JobRunner::create_backend(const v1::Acqui
 
 JobOutcome JobRunner::run(const v1::AcquireJobResponse& job) {
   const v1::Lease& lease = job.lease();
+  JobState state;
+  state.durable_steps = job.stored_steps();
+  std::atomic<bool> done{false};
+  // The lease is renewed from the start: fetching the hull artifact and
+  // building the engine (the strip-theory solution of a fine hull; any of it
+  // on a loaded or sanitizer-slowed machine) can outlast the lease, which
+  // would then expire before the first sample (found under TSan).
+  std::thread heartbeat([&] { heartbeat_loop(state, lease, done); });
   auto created = create_backend(job);
   if (!created.is_ok()) {  // end the attempt now rather than when the lease expires
+    stop_heartbeat(state, done, heartbeat);
     // Unavailable (e.g. this worker's OpenFOAM is broken): another attempt, perhaps elsewhere, may succeed.
     fail(lease, created.status().message(), created.status().code() == StatusCode::kUnavailable);
     return {StopReason::kEngineError, created.status().message()};
@@ -193,10 +202,6 @@ JobOutcome JobRunner::run(const v1::AcquireJobResponse& job) {
     channels.push_back(channel);
   }
 
-  JobState state;
-  state.durable_steps = job.stored_steps();
-  std::atomic<bool> done{false};
-  std::thread heartbeat([&] { heartbeat_loop(state, lease, done); });
   std::thread log_shipper([&] { log_loop(state, lease, engine, done); });
   EnginePump pump(config_, engine, state, lease.run_id(), lease.lease_id(), lease.attempt());
   SampleUploader uploader(config_, token_, stub_, state, lease.run_id(), lease.lease_id(), channels);
@@ -215,15 +220,19 @@ JobOutcome JobRunner::run(const v1::AcquireJobResponse& job) {
     if (state.lease_lost || state.stop == StopReason::kServerRejected) state.request_stop(StopReason::kLeaseLost);
   }
   pump.join();
+  stop_heartbeat(state, done, heartbeat);
+  log_shipper.join();
+  watch_shutdown.join();
+  return end_attempt(state, lease, engine);
+}
+
+void JobRunner::stop_heartbeat(JobState& state, std::atomic<bool>& done, std::thread& heartbeat) {
   {
     std::lock_guard lock(state.mutex);
     done = true;
     state.cv.notify_all();
   }
   heartbeat.join();
-  log_shipper.join();
-  watch_shutdown.join();
-  return end_attempt(state, lease, engine);
 }
 
 JobOutcome JobRunner::end_attempt(JobState& state, const v1::Lease& lease, EngineBackend& engine) {

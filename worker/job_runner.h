@@ -17,6 +17,7 @@
 #include <atomic>
 #include <memory>
 #include <string>
+#include <thread>
 
 #include "seaprop/v1/case_service.grpc.pb.h"
 #include "seaprop/v1/worker_service.grpc.pb.h"
@@ -45,6 +46,8 @@ class JobRunner {
   // Reports how the attempt ended (complete or fail) and logs it.
   JobOutcome end_attempt(JobState& state, const v1::Lease& lease, EngineBackend& engine);
   void heartbeat_loop(JobState& state, const v1::Lease& lease, const std::atomic<bool>& done);
+  // Sets `done` (which also ends the log shipper and the shutdown watch) and joins the heartbeat.
+  static void stop_heartbeat(JobState& state, std::atomic<bool>& done, std::thread& heartbeat);
   // Ships the engine's solver log (AppendLog) about once a second until
   // `done`, then what is left (bounded).
   void log_loop(JobState& state, const v1::Lease& lease, const EngineBackend& engine, const std::atomic<bool>& done);

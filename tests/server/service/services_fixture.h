@@ -26,8 +26,8 @@ namespace seaprop::server {
 
 class Services : public ::testing::Test {
  protected:
-  Services()
-      : queue_(t_.db(), QueueOptions{}), source_(t_.db()), fanout_(source_, FanoutOptions{}),
+  explicit Services(QueueOptions queue_options = {})
+      : queue_(t_.db(), queue_options), source_(t_.db()), fanout_(source_, FanoutOptions{}),
         metrics_(t_.db(), fanout_), state_{ServerConfig{}, &t_.db(), &queue_, &fanout_}, cases_(state_),
         runs_(state_), workers_(state_) {
     state_.config.limits.batch_samples = 100;

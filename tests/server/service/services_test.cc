@@ -5,6 +5,7 @@
 #include "tests/server/service/services_fixture.h"
 #include "worker/engine_backend.h"
 #include "worker/job_runner.h"
+#include "worker/synthetic_backend.h"
 
 namespace seaprop::server {
 namespace {
@@ -275,6 +276,48 @@ TEST_F(Services, WorkerFailsTheAttemptWhenItCannotRecreateTheBackendAfterAReject
   ASSERT_TRUE(run_stub_->GetRun(as(user_).get(), get, &run).ok());
   EXPECT_EQ(run.state(), v1::FAILED);
   EXPECT_NE(run.error().find("refusing backend: gone"), std::string::npos) << run.error();
+}
+
+// A lease of 1 s renewed every 100 ms, and a reaper as the server's.
+class ServicesWithShortLease : public Services {
+ protected:
+  ServicesWithShortLease() : Services(QueueOptions{1000, 100}) {}
+};
+
+TEST_F(ServicesWithShortLease, TheLeaseIsRenewedWhileTheBackendIsBeingMade) {
+  // Making this backend takes 2.5 leases, as fetching a large hull and
+  // solving its strip theory may on a slow worker.
+  worker::EngineBackendRegistry::add(
+      {"slow_start", {"slow_start"}, [](const worker::BackendJob& job) {
+         std::this_thread::sleep_for(std::chrono::milliseconds(2500));
+         return worker::SyntheticBackend::create("synthetic", job.spec);
+       }});
+  const v1::Run submitted = submit_calm_run();
+  const v1::AcquireJobResponse job = acquire("w0");
+  ASSERT_TRUE(job.has_job());
+  std::atomic<bool> ended{false};
+  std::thread reaper([&] {
+    while (!ended) {
+      ASSERT_TRUE(queue_.reap_expired().is_ok());
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  });
+  worker::WorkerConfig config;
+  config.run_model_as = {"ad=slow_start"};
+  config.batch_samples = 100;  // the fixture's limits.batch_samples
+  config.artifact_cache_dir = t_.dir() + "/artifacts";
+  const std::atomic<bool> shutdown{false};
+  worker::JobRunner runner(config, worker_, *worker_stub_, *case_stub_, shutdown);
+  const worker::JobOutcome outcome = runner.run(job);
+  ended = true;
+  reaper.join();
+  EXPECT_EQ(outcome.reason, worker::StopReason::kFinished) << outcome.message;
+  v1::GetRunRequest get;
+  get.set_run_id(submitted.id());
+  v1::Run run;
+  ASSERT_TRUE(run_stub_->GetRun(as(user_).get(), get, &run).ok());
+  EXPECT_EQ(run.state(), v1::SUCCEEDED) << run.error();
+  EXPECT_EQ(run.attempt(), 1);
 }
 
 }  // namespace
