@@ -59,6 +59,7 @@ void to_proto(const RunRecord& r, v1::Run* out) {
   out->mutable_backend()->set_name(r.backend.name);
   out->mutable_backend()->set_mesh(r.backend.mesh);
   out->mutable_backend()->set_ranks(r.backend.ranks);
+  out->set_case_name(r.case_name);
 }
 
 void to_proto(const RunRecord& r, const WorkerRoster& roster, v1::Run* out) {

@@ -67,6 +67,7 @@ struct RunRecord {
   std::string engine_version;  // of the latest attempt's worker: "<build> physics <N>"
   int physics_version = 0;     // of the latest attempt's worker; 0 = unknown (before migration 0003)
   RunBackend backend;
+  std::string case_name;  // of case_id (cases.name), read with the run for listings
 };
 
 // A run to insert: everything the submitter decides.

@@ -21,7 +21,9 @@ const char* const kRunColumns =
     "id, case_id, case_revision, model, overrides, labels, priority, state, attempt, max_attempts, "
     "cancel_requested, error, created_ms, started_ms, finished_ms, study_id, study_value, channels, "
     "stored_steps, last_time_s, lease_id, lease_owner, lease_expires_ms, summary_json IS NOT NULL, "
-    "engine_version, physics_version, backend, mesh, ranks";
+    "engine_version, physics_version, backend, mesh, ranks, "
+    // The case's name, by its primary key: listings name a run's case without a lookup per run.
+    "(SELECT name FROM cases WHERE cases.id = runs.case_id)";
 
 std::string channels_to_json(const std::vector<ChannelInfo>& channels) {
   json arr = json::array();
@@ -71,6 +73,7 @@ RunRecord read_run_row(const Statement& st) {
   r.engine_version = st.column_text(24);
   r.physics_version = static_cast<int>(st.column_int(25));
   r.backend = {st.column_text(26), st.column_text(27), static_cast<int>(st.column_int(28))};
+  r.case_name = st.column_text(29);
   return r;
 }
 

@@ -211,6 +211,29 @@ TEST_F(Services, StudyOverThreeWaveLengthsCreatesThreeRunsAndATable) {
   EXPECT_EQ(study.study().field_path(), "environment.regular.wavelength_over_lpp");
 }
 
+// Listings name a run's case (issue 16 item 6): every Run the service
+// returns carries the case's name, the example file's `name:`.
+TEST_F(Services, EveryRunReturnedCarriesItsCaseName) {
+  const std::string name = example("dtc_calm.yaml").name();
+  ASSERT_FALSE(name.empty());
+  const v1::Run submitted = submit_calm_run();
+  EXPECT_EQ(submitted.case_name(), name);
+  v1::GetRunRequest get;
+  get.set_run_id(submitted.id());
+  v1::Run run;
+  ASSERT_TRUE(run_stub_->GetRun(as(user_).get(), get, &run).ok());
+  EXPECT_EQ(run.case_name(), name);
+  v1::ListRunsResponse list;
+  ASSERT_TRUE(run_stub_->ListRuns(as(user_).get(), v1::ListRunsRequest(), &list).ok());
+  ASSERT_EQ(list.runs_size(), 1);
+  EXPECT_EQ(list.runs(0).case_name(), name);
+  v1::CompareRunsRequest compare;
+  compare.add_run_ids(submitted.id());
+  v1::CompareRunsResponse compared;
+  ASSERT_TRUE(run_stub_->CompareRuns(as(user_).get(), compare, &compared).ok());
+  EXPECT_EQ(compared.runs(0).case_name(), name);
+}
+
 // A backend whose checkpoints are never accepted; the registry creates it
 // once and then fails (as a backend whose resources vanished would).
 class RefusingBackend final : public worker::EngineBackend {
