@@ -8,6 +8,7 @@ add_library(seaprop_cli OBJECT
   bash_completion.cc
   cancel_command.cc
   logs_command.cc
+  metric_table_view.cc
   case_command.cc
   case_input.cc
   command_help.cc
@@ -32,6 +33,8 @@ add_library(seaprop_cli OBJECT
   study_command.cc
   submit_command.cc
   summary_table.cc
+  text_grid.cc
+  value_format.cc
   watch_command.cc
   watch_follow.cc
   watch_view.cc)

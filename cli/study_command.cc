@@ -6,6 +6,7 @@
 #include "cli/command_registry.h"
 #include "cli/remote_common.h"
 #include "cli/run_request_options.h"
+#include "cli/run_tables.h"
 
 namespace seaprop::cli {
 namespace {
@@ -53,9 +54,11 @@ void study(RunRequestArgs& args) {
   if (auto status = client->submit_study(request, &response); !status.ok())
     return report_failure("study", status, true);
   if (args.remote.json) return void(std::cout << to_json(response) << "\n");
+  // "study N", then one line per run starting with its id (scripts read both).
   std::cout << "study " << response.study().id() << "\n";
   for (int i = 0; i < response.runs_size(); ++i)
-    std::cout << response.runs(i).id() << "\t" << response.study().values(i) << "\n";
+    std::cout << response.runs(i).id() << "\t" << response.study().values(i) << "\t" << case_label(response.runs(i))
+              << "\t" << state_name(response.runs(i).state()) << "\n";
 }
 
 void add_study_command(CLI::App& app) {

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/value_format.h"
+
 namespace seaprop::cli {
 namespace {
 
@@ -16,16 +18,18 @@ std::string number(double v) {
 
 std::string pad(const std::string& s, std::size_t width) { return s.size() >= width ? s : s + std::string(width - s.size(), ' '); }
 
+// Each statistic to its channel's precision (cli/value_format.h): the
+// std and harmonic of a constant channel are round-off, printed as 0.
 void render_channels(const nlohmann::ordered_json& channels, std::ostringstream& out) {
   const bool harmonics = !channels.empty() && channels.begin()->contains("first_harmonic");
   out << pad("channel", 28) << pad("unit", 6) << pad("mean", 14) << pad("std", 14) << pad("min", 14) << pad("max", 14)
       << pad("p2p", 14) << (harmonics ? "1st harm." : "") << "\n";
   for (auto it = channels.begin(); it != channels.end(); ++it) {
     const auto& c = *it;
-    out << pad(it.key(), 28) << pad(c["unit"].get<std::string>(), 6) << pad(number(c["mean"]), 14)
-        << pad(number(c["std"]), 14) << pad(number(c["min"]), 14) << pad(number(c["max"]), 14)
-        << pad(number(c["p2p"]), 14);
-    if (harmonics) out << number(c["first_harmonic"]["amplitude"]);
+    const double scale = channel_scale(c["min"], c["max"]);
+    out << pad(it.key(), 28) << pad(c["unit"].get<std::string>(), 6);
+    for (const char* stat : {"mean", "std", "min", "max", "p2p"}) out << pad(format_value(c[stat], scale), 14);
+    if (harmonics && c.contains("first_harmonic")) out << format_value(c["first_harmonic"]["amplitude"], scale);
     out << "\n";
   }
 }

@@ -12,6 +12,7 @@
 #include "cli/command_registry.h"
 #include "cli/remote_common.h"
 #include "cli/run_request_options.h"
+#include "cli/run_tables.h"
 #include "cli/watch_view.h"
 #include "client/grpc_channel.h"
 
@@ -52,12 +53,11 @@ double run_duration_s(const v1::Case& case_revision, const v1::Run& run) {
   return case_revision.spec().numerics().duration_s();
 }
 
-// "dtc-waves-case3 r2" (the view prefixes "case "); the id when the name
-// cannot be read.
-std::string case_label(const v1::Case& case_revision, const v1::Run& run) {
-  const std::string name =
-      case_revision.spec().name().empty() ? std::to_string(run.case_id()) : case_revision.spec().name();
-  return name + " r" + std::to_string(run.case_revision());
+// "dtc-waves-case3 r2" (the view prefixes "case "): the run's case name,
+// else (a server without Run.case_name) the revision read with GetCase.
+std::string watched_case_label(const v1::Case& case_revision, v1::Run run) {
+  if (run.case_name().empty()) run.set_case_name(case_revision.name());
+  return seaprop::cli::case_label(run);
 }
 
 }  // namespace
@@ -78,7 +78,7 @@ void follow_run(client::SeapropClient& client, std::int64_t run_id, const Follow
   handler.on_header = [&](const v1::Run& run) {
     if (!have_header) {
       const v1::Case case_revision = run_case(client, run);
-      view.set_run(run.id(), case_label(case_revision, run),
+      view.set_run(run.id(), watched_case_label(case_revision, run),
                    run.model() + (run.backend().name().empty() || run.backend().name() == "builtin"
                                       ? ""
                                       : " on " + backend_text(run.backend())));

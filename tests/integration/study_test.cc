@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "engine/analysis/verification.h"
 #include "tests/integration/service_harness.h"
@@ -45,6 +46,23 @@ TEST(Study, WaveSweepGivesThreeRunsAndATableRowPerValue) {
   // The CLI prints the table and plots a metric against the swept value.
   ASSERT_EQ(service.run_cli({"compare", "--study", std::to_string(study_id)}, &out, &err), 0) << err;
   EXPECT_NE(out.find("0.303"), std::string::npos);
+  // Issue 17 item 4: by default the table of a 3-run study fits in 120
+  // columns (it printed ~400 columns per row), names the case and holds the
+  // key outputs.
+  std::istringstream lines(out);
+  for (std::string line; std::getline(lines, line);) {
+    EXPECT_LE(line.size(), 120u) << line;
+    EXPECT_EQ(line.find('\t'), std::string::npos) << line;
+  }
+  EXPECT_NE(out.find("dtc-waves-case1 r1"), std::string::npos) << out;
+  EXPECT_NE(out.find("channels.thrust.first_harmonic.amplitude"), std::string::npos) << out;
+  EXPECT_NE(out.find("propulsive_factors.etaD"), std::string::npos) << out;
+  EXPECT_EQ(out.find("channels.heave_rate.first_harmonic.window_start_s"), std::string::npos) << out;
+  ASSERT_EQ(service.run_cli({"compare", "--study", std::to_string(study_id), "--all"}, &out, &err), 0) << err;
+  EXPECT_NE(out.find("channels.heave_rate.first_harmonic.window_start_s"), std::string::npos) << out;
+  // Issue 16 item 6: the run listing names the case, not "case 1 r1".
+  ASSERT_EQ(service.run_cli({"runs", "--study", std::to_string(study_id)}, &out, &err), 0) << err;
+  EXPECT_NE(out.find("\tdtc-waves-case1 r1\t"), std::string::npos) << out;
   const std::string svg = service.dir() + "/study.svg";
   ASSERT_EQ(service.run_cli({"plot", "--study", std::to_string(study_id), "--metric",
                              study.table().metric_names(0), "-o", svg}, &out, &err), 0) << err;
