@@ -22,7 +22,9 @@ namespace seaprop {
 //    waves' velocity at the propeller; Prohaska extrapolation below a
 //    resistance table; the irregular-sea band from m0 and m2; the B-series
 //    Reynolds correction faded in over 2e6..3e6; the disk's inflow through V0 = 0.
-inline constexpr int kPhysicsVersion = 2;
+// 3: the earth-fixed wave probe's first harmonic at the wave's absolute
+//    frequency ω (was the encounter frequency, which a probe at rest does not see).
+inline constexpr int kPhysicsVersion = 3;
 
 // "0.1.0+g1a2b3c4d5e6f", "v0.2.0-3-g1a2b3c4d5e6f-dirty", or "0.1.0+nogit".
 const char* build_version();

@@ -23,6 +23,38 @@ constexpr const char* kLimits =
     "behind the hull and vortex structures are not resolved, and the waves' velocity at the propeller is the incident "
     "one with the wake's Doppler factor at most (no diffraction by the stern)";
 
+// The channels measured at a point fixed in space, not on the ship: the
+// wave probe (docs/engine.md §7). A point at rest sees a wave of frequency ω
+// at ω itself; a point moving with the ship at speed U meets it at the
+// encounter frequency ωe = ω − ω² U cos μ / g (thesis; deep water, k = ω²/g;
+// head seas μ = 180°: ωe = ω + kU, docs/engine.md §1). Taken at ωe, the
+// probe's first harmonic is leakage of its own wave (0.0015 m for the 0.0595 m
+// amplitude of DTC case 3), so its harmonic is at ω.
+bool earth_fixed(const std::string& channel) { return channel == "wave_probe"; }
+
+// The first harmonic at `omega` over whole periods of it ending at the last sample.
+ordered_json first_harmonic_json(const Series& series, std::size_t channel, std::size_t first, double omega,
+                                 bool encounter) {
+  const double t_end = series.times_s.back();
+  const double start = whole_period_window_start(series.times_s[first], t_end, omega);
+  const std::size_t row = series.first_row_at(start - 1e-9);
+  std::vector<double> times(series.times_s.begin() + static_cast<std::ptrdiff_t>(row), series.times_s.end());
+  const Harmonic h = harmonic_at(times, series.column(channel, row), omega);
+  const double periods = std::round((t_end - start) * omega / kTwoPi);
+  ordered_json j = {{"amplitude", h.amplitude}, {"phase_deg", h.phase_rad * 180.0 / kPi}};
+  if (encounter) {
+    j["omega_e_radps"] = omega;
+    j["window_start_s"] = start;
+    j["encounter_periods"] = periods;
+  } else {
+    j["omega_radps"] = omega;
+    j["frequency"] = "absolute: the wave's own frequency, as a probe at rest sees it";
+    j["window_start_s"] = start;
+    j["periods"] = periods;
+  }
+  return j;
+}
+
 ordered_json channel_json(const Series& series, std::size_t channel, std::size_t first, const SummaryCase& model) {
   const auto values = series.column(channel, first);
   const SignalStatistics s = signal_statistics(values);
@@ -34,17 +66,9 @@ ordered_json channel_json(const Series& series, std::size_t channel, std::size_t
                     {"max", s.max},
                     {"p2p", s.peak_to_peak}};
   if (model.sea == SeaKind::kRegular) {
-    const double we = model.encounter_frequency_radps;
-    const double t_end = series.times_s.back();
-    const double start = whole_period_window_start(series.times_s[first], t_end, we);
-    const std::size_t row = series.first_row_at(start - 1e-9);
-    std::vector<double> times(series.times_s.begin() + static_cast<std::ptrdiff_t>(row), series.times_s.end());
-    const Harmonic h = harmonic_at(times, series.column(channel, row), we);
-    j["first_harmonic"] = {{"amplitude", h.amplitude},
-                           {"phase_deg", h.phase_rad * 180.0 / kPi},
-                           {"omega_e_radps", we},
-                           {"window_start_s", start},
-                           {"encounter_periods", std::round((t_end - start) * we / kTwoPi)}};
+    j["first_harmonic"] = earth_fixed(series.channels[channel].name) && model.regular
+                              ? first_harmonic_json(series, channel, first, model.regular->omega_radps(), false)
+                              : first_harmonic_json(series, channel, first, model.encounter_frequency_radps, true);
   }
   return j;
 }

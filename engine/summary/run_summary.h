@@ -1,6 +1,6 @@
 // The run summary (docs/engine.md §7) as JSON: channel statistics over the
 // analysis window, first harmonics at the encounter frequency (regular
-// waves), propulsive factors by the thrust identity method for the calm
+// waves; the earth-fixed wave probe's at the wave's own frequency), propulsive factors by the thrust identity method for the calm
 // phase and the wave window side by side, wave-record statistics against
 // theory, the events, and the source of every estimated input.
 #pragma once

@@ -165,6 +165,13 @@ TEST(Simulation, WaveRampAndFirstHarmonicOfTheElevation) {
   // ωe = ω + k U for head seas, with λ = 0.303 Lpp in deep water (g = 9.81).
   const double k = kTwoPi / (0.303 * 5.577), omega = std::sqrt(9.81 * k), u = 0.139 * std::sqrt(9.81 * 5.577);
   EXPECT_NEAR(we, omega + k * u, 1e-9);
+  // The earth-fixed probe sees the wave at its own frequency ω = √(gk), not
+  // at ωe (thesis: ωe = ω − ω²U cos μ/g): there its first harmonic is H/2 too.
+  const auto& probe = s["channels"]["wave_probe"]["first_harmonic"];
+  EXPECT_NEAR(double(probe["omega_radps"]), omega, 1e-9);
+  EXPECT_FALSE(probe.contains("omega_e_radps"));
+  EXPECT_NEAR(double(probe["amplitude"]), 0.087 / 2, 1e-4);
+  EXPECT_DOUBLE_EQ(double(probe["periods"]), std::round(double(probe["periods"])));
   std::vector<std::string> kinds;
   for (const auto& e : sink.events) kinds.push_back(e.kind);
   EXPECT_NE(std::find(kinds.begin(), kinds.end(), "wave_ramp_start"), kinds.end());
