@@ -33,9 +33,16 @@ std::optional<std::pair<std::string, std::string>> channel_statistic(const std::
   return std::nullopt;
 }
 
+// A substring, or a glob matching the whole path or its end after a dot:
+// "wave_probe.first*" finds channels.wave_probe.first_harmonic.amplitude.
 bool matches(const std::string& pattern, const std::string& name) {
   if (pattern.find_first_of("*?[") == std::string::npos) return name.find(pattern) != std::string::npos;
-  return fnmatch(pattern.c_str(), name.c_str(), 0) == 0;
+  for (std::size_t from = 0;;) {
+    if (fnmatch(pattern.c_str(), name.c_str() + from, 0) == 0) return true;
+    const std::size_t dot = name.find('.', from);
+    if (dot == std::string::npos) return false;
+    from = dot + 1;
+  }
 }
 
 // One run's cell of a metric: the channel's scale decides what is noise.

@@ -32,7 +32,9 @@ struct MetricTableText {
 };
 
 struct FieldChoice {
-  std::vector<std::string> patterns;  // --fields: globs (* ? [...]) or, without those, substrings
+  // --fields: globs (* ? [...]) matching a field's path or its end after a
+  // dot (channels.*.mean, wave_probe.first*), or, without those, substrings.
+  std::vector<std::string> patterns;
   bool all = false;                   // --all
 };
 

@@ -4,6 +4,7 @@
 #include <sys/ioctl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -87,7 +88,7 @@ std::string render_verification(const v1::GetStudyResponse& study, std::size_t w
                {"extrapolated"},
                {"GCI fine"},
                {"U range (Eq. 56)"}};
-  std::string notes;
+  std::vector<std::pair<std::string, std::string>> notes;  // note, the metrics it is about
   for (const auto& v : study.verification()) {
     std::string values;
     for (const auto& value : v.values()) values += (values.empty() ? "" : "/") + value;
@@ -104,9 +105,16 @@ std::string render_verification(const v1::GetStudyResponse& study, std::size_t w
                                  v.has_gci_fine() ? format_value(100 * v.gci_fine()) + " %" : "-",
                                  format_value(v.range_uncertainty())};
     for (std::size_t r = 0; r < grid.rows.size(); ++r) grid.rows[r].push_back(cells[r]);
-    if (!v.note().empty()) notes += wrap_text("note: " + v.metric() + ": " + v.note(), width, 6);
+    if (v.note().empty()) continue;
+    auto same = std::find_if(notes.begin(), notes.end(), [&](const auto& n) { return n.first == v.note(); });
+    if (same == notes.end())
+      notes.emplace_back(v.note(), v.metric());
+    else
+      same->second += ", " + v.metric();
   }
-  return "\nverification (thesis Eqs. 51-56; the three finest runs)\n" + render_grid(grid, width) + notes;
+  std::string text = "\nverification (thesis Eqs. 51-56; the three finest runs)\n" + render_grid(grid, width);
+  for (const auto& [note, metrics] : notes) text += wrap_text("note: " + metrics + ": " + note, width, 6);
+  return text;
 }
 
 std::size_t output_width() {

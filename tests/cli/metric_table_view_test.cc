@@ -166,6 +166,12 @@ TEST(MetricTableView, FieldsChooseByGlobOrSubstringAndAllShowsEveryField) {
   for (auto i : *heave)
     EXPECT_TRUE(names[i].find("heave") != std::string::npos || names[i].starts_with("propulsive_factors.eta"))
         << names[i];
+  // A glob matches the path or its end after a dot.
+  const auto probe = choose_metrics(names, {{"wave_probe.first*"}, false});
+  ASSERT_TRUE(probe.is_ok()) << probe.status().message();
+  EXPECT_EQ(probe->size(), 5u);  // amplitude, omega_radps, periods, phase_deg, window_start_s
+  for (auto i : *probe) EXPECT_TRUE(names[i].starts_with("channels.wave_probe.first_harmonic.")) << names[i];
+  EXPECT_FALSE(choose_metrics(names, {{"ave_probe.first*"}, false}).is_ok());  // not at a dot
   const auto all = choose_metrics(names, {{}, true});
   ASSERT_TRUE(all.is_ok());
   EXPECT_EQ(all->size(), names.size());

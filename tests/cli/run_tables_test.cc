@@ -82,7 +82,11 @@ TEST(RunTables, TheVerificationBlockOfFourOutputsFitsIn120Columns) {
     if (line.rfind("metric ", 0) == 0) ++header;
   EXPECT_EQ(header, 1u) << text;  // the four outputs side by side in one block
   EXPECT_NE(text.find("oscillatory"), std::string::npos) << text;
-  EXPECT_NE(text.find("note: channels.KQ.mean: no observed order"), std::string::npos) << text;
+  // The same note of the four outputs once, naming them.
+  EXPECT_NE(text.find("note: channels.thrust.mean, channels.torque.mean, channels.KT.mean, channels.KQ.mean: no "
+                      "observed order"),
+            std::string::npos)
+      << text;
   EXPECT_EQ(render_verification(v1::GetStudyResponse(), 120), "");
 }
 
