@@ -17,31 +17,39 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(SEAPROP_WERROR "Treat warnings as errors" ON)
-option(SEAPROP_SANITIZE "Build with ASan + UBSan" OFF)
+# Sanitizers (scripts/sanitize.sh, docs/sanitizers.md): "address" is ASan +
+# UBSan, "thread" is TSan; clang or g++. A UBSan finding aborts, so that a
+# test (or libFuzzer) sees it as a crash rather than a line in a log.
+set(SEAPROP_SANITIZER "" CACHE STRING "Sanitizer build: address (ASan + UBSan), thread (TSan) or empty")
+set_property(CACHE SEAPROP_SANITIZER PROPERTY STRINGS "" address thread)
 option(SEAPROP_BUILD_SERVICE "Build the gRPC server, worker and client" ON)
+option(SEAPROP_BUILD_BENCH "Build the benchmarks in bench/ (the sanitizer builds leave them out)" ON)
 option(SEAPROP_BUILD_OPENFOAM "Build the OpenFOAM plugin (openfoam/) when OpenFOAM and its headers are installed" ON)
 # libFuzzer targets of the input parsers (fuzz/, docs/fuzzing.md); clang only,
-# in a build directory of its own (scripts/fuzz.sh makes build-fuzz).
-option(SEAPROP_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang)" OFF)
+# in the ASan build (scripts/sanitize.sh and scripts/fuzz.sh share build-asan).
+option(SEAPROP_FUZZ "Build the libFuzzer targets in fuzz/ (needs clang and SEAPROP_SANITIZER=address)" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(SEAPROP_WERROR)
   add_compile_options(-Werror)
 endif()
-if(SEAPROP_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+if(SEAPROP_SANITIZER STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+elseif(SEAPROP_SANITIZER STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT SEAPROP_SANITIZER STREQUAL "")
+  message(FATAL_ERROR "SEAPROP_SANITIZER is '${SEAPROP_SANITIZER}': it must be address, thread or empty")
 endif()
 if(SEAPROP_FUZZ)
-  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-    message(FATAL_ERROR "SEAPROP_FUZZ needs clang (CXX=clang++): libFuzzer is part of clang's runtime")
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang" OR NOT SEAPROP_SANITIZER STREQUAL "address")
+    message(FATAL_ERROR "SEAPROP_FUZZ needs clang (CXX=clang++) and SEAPROP_SANITIZER=address: libFuzzer is part of clang's runtime")
   endif()
-  # Every library the fuzzers link carries libFuzzer's coverage hooks and the
-  # sanitizers; the fuzzers add -fsanitize=fuzzer (its main) at link time.
-  # A UBSan finding aborts, so that libFuzzer sees it as a crash.
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # Every library carries libFuzzer's coverage hooks, the fuzzers add
+  # -fsanitize=fuzzer (its main) at link time. The hooks are inert in the
+  # other programs and tests of the build (the sanitizer runtime defines them).
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -70,7 +78,9 @@ if(SEAPROP_BUILD_SERVICE)
 endif()
 # After client/: the CLI links seaprop_client when it exists.
 add_subdirectory(cli)
-add_subdirectory(bench)
+if(SEAPROP_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
 if(SEAPROP_FUZZ)
   add_subdirectory(fuzz)
 endif()

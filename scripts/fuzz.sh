@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (fuzz/, docs/fuzzing.md) in build-fuzz with
+# Builds the libFuzzer targets (fuzz/, docs/fuzzing.md) in build-asan with
 # clang and runs each for SECONDS_PER_TARGET seconds (default 30) on a copy
 # of its seed corpus, so that a run never grows the repository's corpus.
 # Prints per target the executions, exec/s and the coverage libFuzzer
@@ -9,11 +9,11 @@
 #   scripts/fuzz.sh 20         # 20 s each (CI)
 #   SEAPROP_FUZZ_TARGETS="stl_reader series_csv" scripts/fuzz.sh 60
 #   SEAPROP_FUZZ_KEEP=1 scripts/fuzz.sh   # keep the grown corpora (path printed)
-# Reproduce a crash: build-fuzz/fuzz/<target>_fuzzer <reproducer> (docs/fuzzing.md).
+# Reproduce a crash: build-asan/fuzz/<target>_fuzzer <reproducer> (docs/fuzzing.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
-build_dir=build-fuzz
+build_dir=build-asan
 targets=(case_loader case_overrides stl_reader offsets_table series_csv case_service run_service worker_service)
 [ -n "${SEAPROP_FUZZ_TARGETS:-}" ] && read -r -a targets <<< "$SEAPROP_FUZZ_TARGETS"
 
@@ -25,15 +25,11 @@ targets=(case_loader case_overrides stl_reader offsets_table series_csv case_ser
 # 257 × 100 faired and meshed, takes 0.9 s).
 limits=(-rss_limit_mb=2048 -malloc_limit_mb=256 -timeout=5)
 
-bash deploy/install-deps.sh
-launcher=()
-command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
 start=$SECONDS
-# -O1 without NDEBUG: fast to build, and assertions stay on. Clang's
-# warnings differ from g++'s, which gates -Werror; they are shown, not fatal.
-CC=clang CXX=clang++ cmake -S . -B "$build_dir" -DSEAPROP_FUZZ=ON -DSEAPROP_BUILD_OPENFOAM=OFF \
-  -DSEAPROP_WERROR=OFF -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-  "${launcher[@]}" >/dev/null
+# The ASan + UBSan build of scripts/sanitize.sh (clang, -O1, libFuzzer's
+# hooks in every library), configured by that script so that the two share
+# one build-asan: after a sanitizer pass only the fuzzers' own files compile.
+SEAPROP_SANITIZE_CONFIGURE_ONLY=1 bash scripts/sanitize.sh address
 # One target for all: `--target a b c` would build them one after another.
 build_targets=(fuzzers)
 [ -n "${SEAPROP_FUZZ_TARGETS:-}" ] && build_targets=("${targets[@]/%/_fuzzer}")

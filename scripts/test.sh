@@ -1,19 +1,14 @@
 #!/usr/bin/env bash
 # Installs the dependencies, builds seaprop and runs every test (unit,
 # validation, integration). This is the README's test command; CI runs it.
+# The sanitizer builds are scripts/sanitize.sh's (docs/sanitizers.md).
 #   scripts/test.sh              # build/ (RelWithDebInfo) + ctest
-#   SEAPROP_SANITIZE=1 scripts/test.sh   # build-asan/ with ASan + UBSan
 #   SEAPROP_OPENFOAM=OFF scripts/test.sh # without OpenFOAM and the plugin's tests
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash deploy/install-deps.sh
 build_dir=build
 extra=()
-if [ "${SEAPROP_SANITIZE:-0}" = 1 ]; then
-  build_dir=build-asan
-  extra=(-DSEAPROP_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug)
-fi
-[ "${SEAPROP_BUILD_SERVICE:-ON}" = OFF ] && extra+=(-DSEAPROP_BUILD_SERVICE=OFF)
 # OpenFOAM v1912 (Debian packages) and the headers the openfoam/ plugin is
 # compiled against, kept in the build tree.
 if [ "${SEAPROP_OPENFOAM:-ON}" = ON ]; then
