@@ -36,6 +36,7 @@ add_library(seaprop_server_lib STATIC
   service/run_streaming.cc
   service/run_submission.cc
   service/server_state.cc
+  service/study_report.cc
   service/study_verification.cc
   service/worker_service_impl.cc
   storage/backup.cc
@@ -51,5 +52,7 @@ target_link_libraries(seaprop_server_lib PUBLIC
   nlohmann_json::nlohmann_json gRPC::grpc++ gRPC::grpc++_reflection yaml-cpp CLI11::CLI11
   prometheus-cpp::core prometheus-cpp::pull)
 
+add_subdirectory(http)
+
 add_executable(seaprop-server main.cc)
-target_link_libraries(seaprop-server PRIVATE seaprop_server_lib)
+target_link_libraries(seaprop-server PRIVATE seaprop_server_lib seaprop_http)

@@ -8,7 +8,8 @@
 // --help and deploy/server.example.yaml. Exit codes: 0 after a clean
 // shutdown (SIGINT/SIGTERM), 1 bad configuration, 2 storage/migration error
 // (a corrupt database file among them: PRAGMA quick_check runs at every
-// start), 3 the listen address (or metrics.listen) could not be bound.
+// start), 3 the listen address (or metrics.listen, http.listen) could not be
+// bound.
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
@@ -20,11 +21,13 @@
 #include <ctime>
 #include <csignal>
 #include <iostream>
+#include <thread>
 
 #include "engine/common/file_reader.h"
 #include "server/auth/token_store.h"
 #include "server/config/server_config.h"
 #include "server/fanout/sample_fanout.h"
+#include "server/http/web_monitor.h"
 #include "server/metrics/metrics_endpoint.h"
 #include "server/metrics/server_metrics.h"
 #include "server/queue/job_queue.h"
@@ -96,6 +99,25 @@ std::unique_ptr<MetricsEndpoint> start_metrics(const ServerConfig& cfg, const Se
   return std::move(*endpoint);
 }
 
+// The web monitor when http.listen is set (server/http/); null without it.
+// *failed when it cannot start (exit 3 for an address, 2 for TLS files).
+std::unique_ptr<WebMonitor> start_web(ServerState& state, int* failed) {
+  *failed = 0;
+  if (state.config.http_listen.empty()) return nullptr;
+  auto web = WebMonitor::start(state);
+  if (!web.is_ok()) {
+    spdlog::critical("event=listen_failed http.listen={} error=\"{}\"", state.config.http_listen,
+                     web.status().message());
+    *failed = web.status().code() == StatusCode::kUnavailable ? 3 : 2;
+    return nullptr;
+  }
+  const char* scheme = (*web)->tls() ? "https" : "http";
+  spdlog::info("event=http_listening listen={} port={} url={}://{}/runs", state.config.http_listen, (*web)->port(),
+               scheme, state.config.http_listen.substr(0, state.config.http_listen.rfind(':')) + ":" +
+                           std::to_string((*web)->port()));
+  return std::move(*web);
+}
+
 int serve(const ServerConfig& cfg) {
   auto creds = credentials(cfg);
   if (!creds.is_ok()) {
@@ -124,6 +146,9 @@ int serve(const ServerConfig& cfg) {
   CaseServiceImpl cases(state);
   RunServiceImpl runs(state);
   WorkerServiceImpl workers(state);
+  int web_failed = 0;
+  std::unique_ptr<WebMonitor> web = start_web(state, &web_failed);
+  if (web_failed != 0) return web_failed;
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
@@ -159,7 +184,13 @@ int serve(const ServerConfig& cfg) {
   // resends from its last acknowledged step).
   fanout.shutdown();
   reaper.stop();
+  // The web monitor's streams have ended with the fan-out; its idle
+  // keep-alive connections close within 1 s, while gRPC's grace runs.
+  std::thread web_stop([&web] {
+    if (web) web->stop();
+  });
   server->Shutdown(std::chrono::system_clock::now() + kShutdownGrace);
+  web_stop.join();
   spdlog::info("event=shutdown_complete ms={}", std::chrono::duration_cast<std::chrono::milliseconds>(
                                                      std::chrono::steady_clock::now() - shutdown_start).count());
   return 0;
@@ -307,6 +338,10 @@ int main(int argc, char** argv) {
   auto* o_metrics = app.add_option("--metrics-listen", flags.metrics_listen,
                                    "serve Prometheus metrics on http://ADDR/metrics (host:port; off when unset; a "
                                    "non-loopback address needs --allow-insecure) (config: metrics.listen)");
+  auto* o_http = app.add_option("--http-listen", flags.http_listen,
+                                "serve the web monitor on http://ADDR/runs (host:port; off when unset; HTTPS with "
+                                "--tls-cert/--tls-key; plain HTTP off loopback needs --allow-insecure) "
+                                "(config: http.listen)");
   app.footer("Limits (limits.*) are set in the config file; see deploy/server.example.yaml.");
   Maintenance maintenance;
   add_maintenance_commands(app, maintenance);
@@ -333,6 +368,7 @@ int main(int argc, char** argv) {
   if (o_att->count()) cfg.default_max_attempts = flags.default_max_attempts;
   if (o_pages->count()) cfg.max_page_count = flags.max_page_count;
   if (o_metrics->count()) cfg.metrics_listen = flags.metrics_listen;
+  if (o_http->count()) cfg.http_listen = flags.http_listen;
   spdlog::set_level(spdlog::level::from_str(cfg.log_level));
   spdlog::set_default_logger(spdlog::stderr_color_mt("seaprop-server"));
   spdlog::set_level(spdlog::level::from_str(cfg.log_level));

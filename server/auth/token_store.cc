@@ -4,6 +4,7 @@
 #include <openssl/rand.h>
 
 #include <algorithm>
+#include <optional>
 
 namespace seaprop::server {
 
@@ -83,18 +84,25 @@ Status revoke_token(Database& db, int64_t id) {
   return Status::ok();
 }
 
-Result<Role> lookup_token(Database& db, std::string_view token) {
-  std::string role;
+Result<TokenRecord> find_token(Database& db, std::string_view token) {
+  std::optional<TokenRecord> found;
   const std::string hash = sha256_hex(token);
   Status s = db.read([&](Connection& c) {
-    ASSIGN_OR_RETURN(auto st, c.prepare("SELECT role FROM tokens WHERE token_sha256 = ?"));
+    ASSIGN_OR_RETURN(auto st, c.prepare("SELECT id, role, name, created_ms FROM tokens WHERE token_sha256 = ?"));
     ASSIGN_OR_RETURN(auto row, st->bind_text(1, hash).step());
-    if (row) role = st->column_text(0);
+    if (!row) return Status::ok();
+    ASSIGN_OR_RETURN(Role role, parse_role(st->column_text(1)));
+    found = TokenRecord{st->column_int(0), role, st->column_text(2), st->column_int(3)};
     return Status::ok();
   });
   if (!s.is_ok()) return s;
-  if (role.empty()) return Status::unauthenticated("authorization: unknown token");
-  return parse_role(role);
+  if (!found) return Status::unauthenticated("authorization: unknown token");
+  return *found;
+}
+
+Result<Role> lookup_token(Database& db, std::string_view token) {
+  ASSIGN_OR_RETURN(TokenRecord record, find_token(db, token));
+  return record.role;
 }
 
 Status authorize(Database& db, std::string_view header, std::initializer_list<Role> allowed) {

@@ -42,6 +42,9 @@ Status revoke_token(Database& db, int64_t id);
 
 // The role of a presented token; UNAUTHENTICATED when unknown.
 Result<Role> lookup_token(Database& db, std::string_view token);
+// The stored record of a presented token (id, role, name); UNAUTHENTICATED
+// when unknown. The web monitor ties its sessions to the token's id.
+Result<TokenRecord> find_token(Database& db, std::string_view token);
 
 // Checks the "authorization" metadata value ("Bearer <token>") against the
 // roles allowed for an RPC: UNAUTHENTICATED when missing, malformed or

@@ -41,6 +41,9 @@ std::map<std::string, Setter> setters(ServerConfig* c) {
   add("queue.reaper_interval_ms", &c->reaper_interval_ms);
   add("queue.default_max_attempts", &c->default_max_attempts);
   add("metrics.listen", &c->metrics_listen);
+  add("http.listen", &c->http_listen);
+  add("http.session_ttl_s", &c->http_session_ttl_s);
+  add("http.chartjs", &c->http_chartjs);
   add("limits.case_bytes", &l->case_bytes);
   add("limits.artifact_bytes", &l->artifact_bytes);
   add("limits.batch_samples", &l->batch_samples);
@@ -60,6 +63,9 @@ std::map<std::string, Setter> setters(ServerConfig* c) {
   add("limits.labels", &l->labels);
   add("limits.log_bytes", &l->log_bytes);
   add("limits.log_chunk_bytes", &l->log_chunk_bytes);
+  add("limits.http_sessions", &l->http_sessions);
+  add("limits.http_sse_clients", &l->http_sse_clients);
+  add("limits.http_body_bytes", &l->http_body_bytes);
   return m;
 }
 
@@ -81,23 +87,58 @@ Status apply_node(const YAML::Node& node, const std::string& prefix, std::map<st
 // metrics.listen goes to civetweb as its listening_ports, which would also
 // take a list ("a,b"), ports alone (all interfaces) and suffixes (443s = TLS,
 // r = redirect); only one host:port with a numeric IPv4 address, [IPv6] or
-// localhost passes, so that the loopback check sees the whole address.
-Status check_metrics_listen(const ServerConfig& c) {
+// localhost passes, so that the loopback check sees the whole address. The
+// web monitor's http.listen has the same form.
+Status check_http_address(const std::string& key, const std::string& value) {
   static const std::regex form(
       R"(^(localhost|\[[0-9A-Fa-f:.]+\]|([0-9]{1,3})\.([0-9]{1,3})\.([0-9]{1,3})\.([0-9]{1,3})):([0-9]{1,5})$)");
   std::smatch m;
   const auto bad = [&](const std::string& why) {
-    return Status::invalid_argument("metrics.listen: must be host:port (IPv4, [IPv6] or localhost), " + why +
-                                    ", got '" + c.metrics_listen + "'");
+    return Status::invalid_argument(key + ": must be host:port (IPv4, [IPv6] or localhost), " + why + ", got '" +
+                                    value + "'");
   };
-  if (!std::regex_match(c.metrics_listen, m, form)) return bad("one address");
+  if (!std::regex_match(value, m, form)) return bad("one address");
   for (int i = 2; i <= 5; ++i)
     if (m[i].matched && std::stoi(m[i]) > 255) return bad("each IPv4 part 0..255");
   if (std::stoi(m[6]) > 65535) return bad("port 0..65535");
+  return Status::ok();
+}
+
+Status check_metrics_listen(const ServerConfig& c) {
+  RETURN_IF_ERROR(check_http_address("metrics.listen", c.metrics_listen));
   if (!c.allow_insecure && !is_loopback_address(c.metrics_listen)) {
     return Status::invalid_argument("metrics.listen: '" + c.metrics_listen +
                                     "' is not a loopback address; the metrics endpoint is plain HTTP without a token, "
                                     "serving it there needs --allow-insecure");
+  }
+  return Status::ok();
+}
+
+// The web monitor is HTTPS with the gRPC port's certificate when TLS is
+// configured; plain HTTP would carry tokens and session cookies in clear, so
+// off loopback it needs allow_insecure, as the gRPC listener does.
+Status check_http_listen(const ServerConfig& c) {
+  RETURN_IF_ERROR(check_http_address("http.listen", c.http_listen));
+  if (c.tls_cert.empty() && !c.allow_insecure && !is_loopback_address(c.http_listen)) {
+    return Status::invalid_argument("http.listen: '" + c.http_listen +
+                                    "' is not a loopback address; plain HTTP there needs --allow-insecure (or TLS: "
+                                    "tls.cert and tls.key)");
+  }
+  if (c.http_session_ttl_s < 60 || c.http_session_ttl_s > 30LL * 24 * 3600) {
+    return Status::invalid_argument("http.session_ttl_s: must be 60..2592000 (30 days), got " +
+                                    std::to_string(c.http_session_ttl_s));
+  }
+  const Limits& l = c.limits;
+  if (l.http_sessions < 1 || l.http_sessions > 1000000) {
+    return Status::invalid_argument("limits.http_sessions: must be 1..1000000, got " + std::to_string(l.http_sessions));
+  }
+  if (l.http_sse_clients < 1 || l.http_sse_clients > 1024) {
+    return Status::invalid_argument("limits.http_sse_clients: must be 1..1024, got " +
+                                    std::to_string(l.http_sse_clients));
+  }
+  if (l.http_body_bytes < 1024 || l.http_body_bytes > (1 << 20)) {
+    return Status::invalid_argument("limits.http_body_bytes: must be 1024..1048576, got " +
+                                    std::to_string(l.http_body_bytes));
   }
   return Status::ok();
 }
@@ -134,6 +175,7 @@ Status check_config(const ServerConfig& c) {
                                     "' is not a loopback address; plain text there needs --allow-insecure (or TLS)");
   }
   if (!c.metrics_listen.empty()) RETURN_IF_ERROR(check_metrics_listen(c));
+  if (!c.http_listen.empty()) RETURN_IF_ERROR(check_http_listen(c));
   if (c.lease_ms < 500) return Status::invalid_argument("queue.lease_ms: must be >= 500, got " + std::to_string(c.lease_ms));
   if (c.default_max_attempts < 1 || c.default_max_attempts > 20) {
     return Status::invalid_argument("queue.default_max_attempts: must be 1..20");

@@ -32,6 +32,10 @@ struct Limits {
   int labels = 32;                         // per run
   int64_t log_bytes = 1 << 20;             // kept of each attempt's solver log (the last ones)
   int64_t log_chunk_bytes = 256 << 10;     // per AppendLog
+  // The web monitor (http.listen, server/http/).
+  int http_sessions = 1000;                // rows of the session table
+  int http_sse_clients = 64;               // live streams open at once, all runs
+  int64_t http_body_bytes = 4096;          // request body (the login form, cancel)
 };
 
 struct ServerConfig {
@@ -53,6 +57,14 @@ struct ServerConfig {
   int default_max_attempts = 3;
   // host:port of the Prometheus endpoint (plain HTTP GET /metrics); "" = none.
   std::string metrics_listen;
+  // host:port of the web monitor (server/http/, docs/web-monitor.md); "" =
+  // none. HTTPS with tls.cert/tls.key when those are set, else plain HTTP
+  // (loopback only, unless allow_insecure).
+  std::string http_listen;
+  int64_t http_session_ttl_s = 12 * 3600;  // a login lasts this long
+  // The Chart.js the pages load, served from the installed file (Debian's
+  // libjs-chart.js), never from a CDN.
+  std::string http_chartjs = "/usr/share/javascript/chart.js/chart.min.js";
   Limits limits;
 };
 
@@ -62,7 +74,7 @@ Status load_config_file(const std::string& path, ServerConfig* config);
 
 // Checks ranges and the listen/TLS policy: a non-loopback address without
 // TLS needs allow_insecure, and so does a non-loopback metrics.listen (it is
-// never TLS).
+// never TLS) and a non-loopback http.listen without TLS.
 Status check_config(const ServerConfig& config);
 
 bool is_loopback_address(const std::string& listen);

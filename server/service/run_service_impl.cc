@@ -3,7 +3,7 @@
 #include "server/service/case_service_impl.h"
 #include "server/service/proto_convert.h"
 #include "server/service/run_submission.h"
-#include "server/service/study_verification.h"
+#include "server/service/study_report.h"
 #include "server/storage/case_store.h"
 #include "server/storage/log_store.h"
 #include "server/storage/run_store.h"
@@ -258,26 +258,8 @@ grpc::Status RunServiceImpl::CompareRuns(grpc::ServerContext* ctx, const v1::Com
 grpc::Status RunServiceImpl::GetStudy(grpc::ServerContext* ctx, const v1::GetStudyRequest* req,
                                       v1::GetStudyResponse* resp) {
   if (auto a = check_role(ctx, *state_.db, {Role::kUser}); !a.ok()) return a;
-  std::vector<TableInput> rows;
-  std::string field_path;
-  Status s = state_.db->read([&](Connection& c) {
-    ASSIGN_OR_RETURN(auto study, load_study(c, req->study_id()));
-    to_proto(study, resp->mutable_study());
-    field_path = study.field_path;
-    for (size_t i = 0; i < study.run_ids.size(); ++i) {
-      ASSIGN_OR_RETURN(auto run, load_run(c, study.run_ids[i]));
-      ASSIGN_OR_RETURN(auto sum, load_summary(c, run.id));
-      to_proto(run, *state_.roster, resp->add_runs());
-      rows.push_back({run.id, study.values[i], run.state, sum});
-    }
-    return Status::ok();
-  });
-  if (!s.is_ok()) return to_grpc(s);
-  build_metric_table(rows, state_.config.limits.table_metrics, resp->mutable_table());
-  std::vector<StudyRunOutcome> outcomes;
-  for (const auto& r : rows) outcomes.push_back({r.run_id, r.label, r.state == RunState::kSucceeded, r.summary_json});
-  for (auto& v : study_verification(field_path, outcomes)) *resp->add_verification() = std::move(v);
-  return grpc::Status::OK;
+  return to_grpc(
+      load_study_report(*state_.db, *state_.roster, state_.config.limits.table_metrics, req->study_id(), resp));
 }
 
 }  // namespace seaprop::server
