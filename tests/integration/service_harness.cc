@@ -149,7 +149,14 @@ int ServiceHarness::metrics_port() const {
   return std::regex_search(text, match, listening) ? std::stoi(match[1]) : 0;
 }
 
-HttpResponse http_get(int port, const std::string& path) {
+int ServiceHarness::http_port() const {
+  static const std::regex listening("event=http_listening .*port=([0-9]+)");
+  const std::string text = server_log();
+  std::smatch match;
+  return std::regex_search(text, match, listening) ? std::stoi(match[1]) : 0;
+}
+
+HttpResponse http_get(int port, const std::string& path, const std::vector<std::string>& headers) {
   HttpResponse response;
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
   if (fd < 0) return response;
@@ -160,7 +167,9 @@ HttpResponse http_get(int port, const std::string& path) {
   addr.sin_family = AF_INET;
   addr.sin_port = htons(static_cast<uint16_t>(port));
   addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  const std::string request = "GET " + path + " HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n";
+  std::string request = "GET " + path + " HTTP/1.0\r\nHost: 127.0.0.1\r\n";
+  for (const std::string& h : headers) request += h + "\r\n";
+  request += "\r\n";
   std::string raw;
   if (connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0 &&
       send(fd, request.data(), request.size(), 0) == static_cast<ssize_t>(request.size())) {
@@ -173,6 +182,7 @@ HttpResponse http_get(int port, const std::string& path) {
   const std::size_t body = raw.find("\r\n\r\n");
   if (raw.rfind("HTTP/", 0) != 0 || space == std::string::npos || body == std::string::npos) return response;
   response.status = std::atoi(raw.c_str() + space + 1);
+  response.headers = raw.substr(0, body);
   response.body = raw.substr(body + 4);
   return response;
 }

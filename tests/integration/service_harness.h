@@ -75,6 +75,9 @@ class ServiceHarness {
   // The port of the metrics endpoint (the server started with
   // --metrics-listen; read back from its log as the gRPC port is); 0 without.
   int metrics_port() const;
+  // The port of the web monitor (the server started with --http-listen),
+  // read back from its log; 0 without.
+  int http_port() const;
   std::string address() const { return "127.0.0.1:" + std::to_string(port_); }
   const std::string& user_token() const { return user_token_; }
   const std::string& worker_token() const { return worker_token_; }
@@ -136,12 +139,14 @@ class RunWatcher {
 };
 
 // A plain HTTP/1.0 GET of http://127.0.0.1:port/path (as a Prometheus
-// scrape); status 0 when the connection failed.
+// scrape) with extra request header lines ("Name: value"); status 0 when the
+// connection failed.
 struct HttpResponse {
   int status = 0;
+  std::string headers;  // the response's header lines, as sent
   std::string body;
 };
-HttpResponse http_get(int port, const std::string& path);
+HttpResponse http_get(int port, const std::string& path, const std::vector<std::string>& headers = {});
 
 // The series.csv and summary.json of a local `seaprop run` of `case_path`
 // with `overrides` applied (written to dir/local).

@@ -20,7 +20,13 @@
   let undrawn = [];    // [next_step, received ms] since the last draw
   let source = null;
 
-  const fmt = (v) => (typeof v === 'number' && isFinite(v) ? String(Number(v.toPrecision(6))) : '–');
+  // 6 significant digits; exponents for the very small and very large.
+  const fmt = (v) => {
+    if (typeof v !== 'number' || !isFinite(v)) return '–';
+    const a = Math.abs(v);
+    if (a !== 0 && (a < 1e-4 || a >= 1e7)) return v.toExponential(5).replace(/\.?0+e/, 'e');
+    return String(Number(v.toPrecision(6)));
+  };
   const el = (tag, attrs, text) => {
     const e = Object.assign(document.createElement(tag), attrs || {});
     if (text !== undefined) e.textContent = text;
@@ -29,6 +35,7 @@
   const num = (v) => (typeof v === 'string' ? Number(v) : v);
 
   function setState(run) {
+    if (!page.final || run === page.final) page.run = run;
     const cell = document.getElementById('run-state');
     cell.replaceChildren(el('span', { className: 'state ' + run.state }, run.state));
     const duration = page.duration_s || 0;
@@ -59,7 +66,8 @@
         type: 'line', data: { datasets },
         options: {
           animation: false, parsing: false, normalized: true, maintainAspectRatio: false, spanGaps: true,
-          scales: { x: { type: 'linear', title: { display: true, text: 't [s]' } } },
+          scales: { x: { type: 'linear', title: { display: true, text: 't [s]' } },
+            y: { ticks: { callback: (v) => fmt(Number(Number(v).toPrecision(3))) } } },
           plugins: { legend: { display: true, labels: { boxWidth: 12 } } },
         },
       });
@@ -68,6 +76,9 @@
 
   function draw() {
     dirty = false;
+    if (page.run && !page.final) {
+      setState(Object.assign({}, page.run, { last_time_s: page.lastTime, stored_steps: page.nextStep }));
+    }
     for (const key in charts) charts[key].update('none');
     const now = Date.now();
     for (const [step, received] of undrawn) page.drawn.push([step, received, now]);
@@ -81,6 +92,7 @@
     if (d.first_step > page.nextStep) page.gaps += 1;
     page.nextStep = Math.max(page.nextStep, d.next_step);
     page.updates += 1;
+    if (d.t.length > 0) page.lastTime = d.t[d.t.length - 1];
     page.channels.forEach((c, i) => {
       const data = series[c];
       if (!data) return;
@@ -152,7 +164,9 @@
     const t = el('table', { className: 'grid', id });
     const tr = el('tr');
     for (const h of head) tr.append(el('th', {}, h));
-    t.append(el('thead')).firstChild.append(tr);
+    const thead = el('thead');
+    thead.append(tr);
+    t.append(thead);
     const body = el('tbody');
     for (const r of rows) {
       const row = el('tr');
@@ -193,7 +207,7 @@
         const p = 'channels.' + name + '.';
         const c = channels[name];
         return [name, c.unit, cell(c, ['mean'], p + 'mean'), cell(c, ['std'], p + 'std'), cell(c, ['min'], p + 'min'),
-          cell(c, ['max'], p + 'max'), cell(c, ['peak_to_peak'], p + 'peak_to_peak')]
+          cell(c, ['max'], p + 'max'), cell(c, ['p2p'], p + 'p2p')]
           .concat(harmonic ? [cell(c, ['first_harmonic', 'amplitude'], p + 'first_harmonic.amplitude')] : []);
       }))));
     const waves = s.propulsive_factors || {};
@@ -215,7 +229,7 @@
         ['pitch_deg', 'heave_m'].filter((k) => m.table7[k]).map((k) => [k,
           cell(m.table7, [k, 'mean'], 'motions.table7.' + k + '.mean'),
           cell(m.table7, [k, 'std'], 'motions.table7.' + k + '.std'),
-          cell(m.table7, [k, 'peak_to_peak'], 'motions.table7.' + k + '.peak_to_peak')]))));
+          cell(m.table7, [k, 'p2p'], 'motions.table7.' + k + '.p2p')]))));
     }
     if (m.rao) {
       const p = 'motions.rao.';
@@ -227,7 +241,11 @@
           cell(m.rao, [k, 'frequency_domain', 'amplitude'], p + k + '.frequency_domain.amplitude'),
           cell(m.rao, [k, 'frequency_domain', 'phase_deg'], p + k + '.frequency_domain.phase_deg')]))));
     }
-    document.getElementById('summary').replaceWith(Object.assign(el('div', { id: 'summary' }), {}));
+    if (Array.isArray(s.events) && s.events.length > 0) {
+      out.push(block('Engine events', table('engine-events', ['event', 't [s]', 'step', 'detail'],
+        s.events.map((e) => [e.kind, fmt(e.time_s), e.step, e.detail || '']))));
+    }
+    document.getElementById('summary').replaceWith(el('div', { id: 'summary' }));
     document.getElementById('summary').append(...out);
   }
 
