@@ -130,9 +130,11 @@ httplib::Server::HandlerResponse check_access(Context& ctx, const httplib::Reque
     }
     return R::Unhandled;
   }
+  // A browser without a session goes to the login form; a script that sent
+  // a bad token gets the status.
   if (is_api(req)) {
     web::send_error_json(res, s);
-  } else if (s.code() == StatusCode::kUnauthenticated) {
+  } else if (s.code() == StatusCode::kUnauthenticated && !req.has_header("Authorization")) {
     std::string next = req.path;
     if (!req.params.empty() && req.target.find('?') != std::string::npos) next = req.target;
     res.set_redirect("/login?next=" + web::url_encode(next), 303);
