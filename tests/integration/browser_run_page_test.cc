@@ -7,19 +7,12 @@
 // kept in build/test-artifacts/.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "tests/integration/headless_browser.h"
 
 namespace seaprop::testing {
 namespace {
-
-std::string artifact(const std::string& name) {
-  const std::string dir = binary_path("test-artifacts");
-  std::filesystem::create_directories(dir);
-  return dir + "/" + name;
-}
 
 // The number at a dotted path of the summary JSON (null when absent).
 nlohmann::json at_path(const nlohmann::json& j, const std::string& path) {
@@ -74,7 +67,7 @@ TEST(BrowserRunPage, LiveDtcWaveRunIsChartedWholeAndItsSummaryShowsGetSummarysNu
                                 std::chrono::seconds(30)))
       << page_state(*browser);
   EXPECT_EQ(service.get_run(run_id).state(), v1::RUNNING);
-  EXPECT_TRUE(browser->screenshot(artifact("web_run_page_live.png")));
+  EXPECT_TRUE(browser->screenshot(test_artifact("web_run_page_live.png")));
 
   const v1::Run run = service.wait_final(run_id, std::chrono::seconds(60));
   ASSERT_EQ(run.state(), v1::SUCCEEDED) << run.error();
@@ -126,7 +119,7 @@ TEST(BrowserRunPage, LiveDtcWaveRunIsChartedWholeAndItsSummaryShowsGetSummarysNu
     EXPECT_NE(cells.dump().find(std::string("\"") + metric + "\""), std::string::npos) << metric;
   }
   EXPECT_EQ(browser->evaluate("document.querySelector('#events').textContent.includes('succeeded')"), true);
-  EXPECT_TRUE(browser->screenshot(artifact("web_run_page.png")));
+  EXPECT_TRUE(browser->screenshot(test_artifact("web_run_page.png")));
 }
 
 }  // namespace

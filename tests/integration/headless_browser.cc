@@ -264,4 +264,18 @@ bool HeadlessBrowser::screenshot(const std::string& path) {
   return static_cast<bool>(out) && png.size() > 8;
 }
 
+bool log_in(HeadlessBrowser& browser, const std::string& base_url, const std::string& path, const std::string& token) {
+  if (!browser.navigate(base_url + "/login?next=" + path)) return false;
+  browser.evaluate("document.querySelector('input[name=token]').value = '" + token +
+                   "'; document.querySelector('form.login').submit(); true");
+  return browser.wait_for("location.pathname === '" + path + "' && document.readyState === 'complete'",
+                          std::chrono::seconds(10));
+}
+
+std::string test_artifact(const std::string& name) {
+  const std::string dir = binary_path("test-artifacts");
+  std::filesystem::create_directories(dir);
+  return dir + "/" + name;
+}
+
 }  // namespace seaprop::testing

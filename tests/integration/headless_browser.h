@@ -57,4 +57,12 @@ class HeadlessBrowser {
   int next_id_ = 1;
 };
 
+// Logs in through the web monitor's login form at base_url with `token` and
+// waits until the browser is at `path` (where the form sends it).
+bool log_in(HeadlessBrowser& browser, const std::string& base_url, const std::string& path, const std::string& token);
+
+// build/test-artifacts/NAME (the directory made), where the browser tests
+// keep their screenshots.
+std::string test_artifact(const std::string& name);
+
 }  // namespace seaprop::testing
