@@ -150,14 +150,16 @@ std::string verification_block(const v1::GetStudyResponse& study) {
 // The study's values and metrics for study.js's plot, as JSON safe inside a
 // <script> element.
 std::string plot_data(const v1::GetStudyResponse& study, const std::vector<int>& columns) {
-  nlohmann::json data = {{"field_path", study.study().field_path()}, {"labels", nlohmann::json::array()}};
-  nlohmann::json metrics = nlohmann::json::object();
+  // ordered_json: the plot's metric list in the table's order (thrust first).
+  nlohmann::ordered_json data = {{"field_path", study.study().field_path()}, {"labels", nlohmann::json::array()}};
+  nlohmann::ordered_json metrics = nlohmann::ordered_json::object();
   for (int c : columns) metrics[study.table().metric_names(c)] = nlohmann::json::array();
   for (const v1::MetricRow& row : study.table().rows()) {
     data["labels"].push_back(row.label());
     for (int c : columns) {
       const double v = row.values(c);
-      metrics[study.table().metric_names(c)].push_back(std::isfinite(v) ? nlohmann::json(v) : nlohmann::json());
+      metrics[study.table().metric_names(c)].push_back(std::isfinite(v) ? nlohmann::ordered_json(v)
+                                                                        : nlohmann::ordered_json());
     }
   }
   data["metrics"] = metrics;

@@ -26,7 +26,8 @@
       scales: {
         x: numeric ? { type: 'linear', title: { display: true, text: data.field_path || 'model' } }
           : { type: 'category', labels: data.labels, title: { display: true, text: data.field_path || 'model' } },
-        y: { title: { display: true, text: names[0] } },
+        y: { title: { display: true, text: names[0] },
+          ticks: { callback: (v) => String(Number(Number(v).toPrecision(6))) } },
       },
     },
   });
