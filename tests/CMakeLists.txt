@@ -38,6 +38,7 @@ if(SEAPROP_BUILD_SERVICE)
   foreach(folder auth fanout metrics queue series service storage)
     seaprop_add_tests(server/${folder} unit seaprop_server_lib)
   endforeach()
+  seaprop_add_tests(server/http unit seaprop_http)
   # The worker's JobRunner against the in-process services.
   target_link_libraries(services_test PRIVATE seaprop_worker_lib)
   seaprop_add_tests(worker unit seaprop_worker_lib)

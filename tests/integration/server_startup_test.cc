@@ -111,5 +111,32 @@ TEST_F(ServerStartup, ANonLoopbackOrMalformedMetricsAddressIsRefusedWithExitCode
   EXPECT_FALSE(std::filesystem::exists(dir_ + "/seaprop.db"));
 }
 
+// The web monitor's address follows the gRPC listener's rule: plain HTTP off
+// loopback needs --allow-insecure; one host:port only; a taken port is exit 3.
+TEST_F(ServerStartup, WebMonitorAddressOffLoopbackMalformedOrTakenIsRefused) {
+  std::string log;
+  EXPECT_EQ(start({"--http-listen", "0.0.0.0:8080"}, &log), 1);
+  EXPECT_NE(log.find("http.listen: '0.0.0.0:8080' is not a loopback address; plain HTTP there needs --allow-insecure"),
+            std::string::npos)
+      << log;
+  EXPECT_EQ(start({"--http-listen", "8080"}, &log), 1);
+  EXPECT_NE(log.find("http.listen: must be host:port"), std::string::npos) << log;
+  EXPECT_FALSE(std::filesystem::exists(dir_ + "/seaprop.db"));
+
+  const int taken = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof addr;
+  ASSERT_EQ(bind(taken, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+  ASSERT_EQ(listen(taken, 1), 0);
+  ASSERT_EQ(getsockname(taken, reinterpret_cast<sockaddr*>(&addr), &len), 0);
+  const std::string address = "127.0.0.1:" + std::to_string(ntohs(addr.sin_port));
+  EXPECT_EQ(start({"--http-listen", address}, &log), 3);
+  close(taken);
+  EXPECT_NE(log.find("event=listen_failed http.listen=" + address), std::string::npos) << log;
+  EXPECT_EQ(log.find("event=listening"), std::string::npos) << log;
+}
+
 }  // namespace
 }  // namespace seaprop::testing
