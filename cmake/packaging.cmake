@@ -82,7 +82,10 @@ set(CPACK_DEBIAN_PACKAGE_SECTION science)
 # The shared libraries' packages, found by dpkg-shlibdeps (dpkg-dev); the
 # maintainer scripts use useradd (passwd) and runuser (util-linux).
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "passwd, util-linux")
+# libjs-chart.js: the web monitor serves the installed Chart.js
+# (http.chartjs, /usr/share/javascript/chart.js/chart.min.js); its pages and
+# scripts are in the server binary.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "passwd, util-linux, libjs-chart.js")
 set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA
     ${CMAKE_SOURCE_DIR}/deploy/debian/postinst ${CMAKE_SOURCE_DIR}/deploy/debian/prerm
     ${CMAKE_SOURCE_DIR}/deploy/debian/postrm ${SEAPROP_CONFFILES})

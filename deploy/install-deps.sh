@@ -17,6 +17,10 @@ packages=(
   libssl-dev                                      # token hashing (SHA-256)
   nlohmann-json3-dev                              # summary.json and --json output
   prometheus-cpp-dev                              # server metrics endpoint (server/metrics/)
+  libcpp-httplib-dev                              # the web monitor's HTTP server (server/http/)
+  libjs-chart.js                                  # the web monitor's charts, served from /usr/share/javascript
+  chromium                                        # the browser tests (tests/integration/browser_*), headless
+  fonts-dejavu-core                               # text in their screenshots (a chromium Recommends, not Depends)
   universal-ctags                                 # tests/repo/size_limits_test.sh
   dpkg-dev                                        # dpkg-shlibdeps: the .deb's Depends (cmake/packaging.cmake)
   help2man                                        # the package's seaprop.1, from seaprop --help

@@ -19,6 +19,12 @@ metrics:
   listen: ""                 # host:port of a Prometheus endpoint (GET /metrics, plain HTTP,
                              # no token), e.g. 127.0.0.1:9464; "" = off. A non-loopback
                              # address needs allow_insecure (docs/architecture.md, Metrics)
+http:
+  listen: ""                 # host:port of the web monitor (runs, live charts, studies;
+                             # docs/web-monitor.md), e.g. 127.0.0.1:8080; "" = off. HTTPS
+                             # with tls.cert/tls.key; plain HTTP off loopback needs allow_insecure
+  session_ttl_s: 43200       # a browser login lasts this long (60 .. 2592000)
+  chartjs: /usr/share/javascript/chart.js/chart.min.js   # Debian's libjs-chart.js
 queue:
   lease_ms: 15000            # a lease expires this long after the last heartbeat
   heartbeat_interval_ms: 3000
@@ -44,3 +50,6 @@ limits:                      # exceeding one gives RESOURCE_EXHAUSTED naming lim
   labels: 32                 # per run
   log_bytes: 1048576         # kept of each attempt's solver log (its last bytes; seaprop logs)
   log_chunk_bytes: 262144    # per AppendLog from a worker
+  http_sessions: 1000        # web monitor: rows of the session table (the oldest go first)
+  http_sse_clients: 64       # web monitor: live streams open at once, over all runs
+  http_body_bytes: 4096      # web monitor: request body (the login form)
