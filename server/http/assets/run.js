@@ -17,7 +17,7 @@
   const charts = {};   // chart key -> Chart
   const series = {};   // channel -> dataset data array
   let dirty = false;
-  let undrawn = [];    // [next_step, received ms] since the last draw
+  let undrawn = [];    // [first_step, next_step, received ms] of the updates since the last draw
   let source = null;
 
   // 6 significant digits; exponents for the very small and very large.
@@ -81,7 +81,8 @@
     }
     for (const key in charts) charts[key].update('none');
     const now = Date.now();
-    for (const [step, received] of undrawn) page.drawn.push([step, received, now]);
+    // [first_step, next_step, received ms, drawn ms] (Date.now(): the wall clock)
+    for (const [first, next, received] of undrawn) page.drawn.push([first, next, received, now]);
     if (page.drawn.length > 20000) page.drawn.splice(0, page.drawn.length - 20000);
     undrawn = [];
   }
@@ -100,7 +101,7 @@
       if (data.length > MAX_POINTS) data.splice(0, data.length - MAX_POINTS);
       page.points[c] = data.length;
     });
-    undrawn.push([d.next_step, Date.now()]);
+    undrawn.push([d.first_step, d.next_step, Date.now()]);
     if (!dirty) {
       dirty = true;
       requestAnimationFrame(draw);
