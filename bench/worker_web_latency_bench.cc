@@ -174,11 +174,12 @@ void bench_latency() {
     oldest.push_back(at - double(send_time(first)));
   }
   if (newest.empty()) fail("no update drawn");
-  std::printf("latency: 1000 samples/s x 7 channels (20-row batches every 20 ms), run page in headless chromium, "
-              "%zu updates drawn (%ld samples): push -> drawn, newest sample of an update: median %.0f ms, p99 %.0f "
-              "ms, max %.0f ms; oldest sample: median %.0f ms, p99 %.0f ms\n",
-              newest.size(), kSamples, percentile(newest, 0.5), percentile(newest, 0.99), percentile(newest, 1.0),
-              percentile(oldest, 0.5), percentile(oldest, 0.99));
+  std::printf(
+      "latency: 1000 samples/s x 7 channels (20-row batches every 20 ms), run page in headless chromium, "
+      "%zu updates drawn (%ld samples): push -> drawn, newest sample of an update: median %.0f ms, p99 %.0f "
+      "ms, max %.0f ms; oldest sample: median %.0f ms, p99 %.0f ms\n",
+      newest.size(), kSamples, percentile(newest, 0.5), percentile(newest, 0.99), percentile(newest, 1.0),
+      percentile(oldest, 0.5), percentile(oldest, 0.99));
 }
 
 // A raw SSE client: reads the stream until it ends.
@@ -234,9 +235,12 @@ int main(int argc, char** argv) {
   std::vector<std::string> which(argv + 1, argv + argc);
   if (which.empty()) which = {"latency", "cpu"};
   for (const auto& w : which) {
-    if (w == "latency") seaprop::testing::bench_latency();
-    else if (w == "cpu") seaprop::testing::bench_cpu();
-    else return std::fprintf(stderr, "usage: worker_web_latency_bench [latency|cpu]...\n"), 2;
+    if (w == "latency")
+      seaprop::testing::bench_latency();
+    else if (w == "cpu")
+      seaprop::testing::bench_cpu();
+    else
+      return std::fprintf(stderr, "usage: worker_web_latency_bench [latency|cpu]...\n"), 2;
   }
   return 0;
 }

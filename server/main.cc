@@ -369,7 +369,6 @@ int main(int argc, char** argv) {
   if (o_pages->count()) cfg.max_page_count = flags.max_page_count;
   if (o_metrics->count()) cfg.metrics_listen = flags.metrics_listen;
   if (o_http->count()) cfg.http_listen = flags.http_listen;
-  spdlog::set_level(spdlog::level::from_str(cfg.log_level));
   spdlog::set_default_logger(spdlog::stderr_color_mt("seaprop-server"));
   spdlog::set_level(spdlog::level::from_str(cfg.log_level));
   if (maintenance.token_create->parsed()) return token_create(cfg, maintenance.role, maintenance.name);

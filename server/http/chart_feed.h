@@ -37,9 +37,9 @@ struct ChartFeedOptions {
 
 struct ChartUpdate {
   int64_t first_step = 0;
-  int64_t next_step = 0;         // one past the last step covered
-  int64_t source_rows = 0;       // = next_step - first_step
-  std::vector<double> times_s;   // the kept points
+  int64_t next_step = 0;                    // one past the last step covered
+  int64_t source_rows = 0;                  // = next_step - first_step
+  std::vector<double> times_s;              // the kept points
   std::vector<std::vector<double>> values;  // per selected channel, parallel to times_s
 };
 

@@ -19,8 +19,8 @@ namespace seaprop::server::web {
 namespace {
 
 Result<RunState> parse_state(const std::string& text) {
-  for (RunState s : {RunState::kQueued, RunState::kRunning, RunState::kSucceeded, RunState::kFailed,
-                     RunState::kCancelled}) {
+  for (RunState s :
+       {RunState::kQueued, RunState::kRunning, RunState::kSucceeded, RunState::kFailed, RunState::kCancelled}) {
     std::string name = run_state_name(s);
     for (char& ch : name) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
     if (text == name || text == run_state_name(s)) return s;
@@ -54,7 +54,8 @@ Result<RunFilter> run_filter(Context& ctx, const httplib::Request& req, Connecti
   for (size_t i = 0; i < labels; ++i) {
     const std::string l = req.get_param_value("label", i);
     const auto eq = l.find('=');
-    if (eq == std::string::npos || eq == 0) return Status::invalid_argument("label: must be key=value, got '" + l + "'");
+    if (eq == std::string::npos || eq == 0)
+      return Status::invalid_argument("label: must be key=value, got '" + l + "'");
     f.labels.emplace_back(l.substr(0, eq), l.substr(eq + 1));
   }
   ASSIGN_OR_RETURN(f.study_id, optional_id(req, "study"));

@@ -10,9 +10,9 @@
 namespace seaprop::server {
 
 struct WebAsset {
-  std::string_view name;          // "run.js"
+  std::string_view name;  // "run.js"
   std::string_view content;
-  const char* content_type;       // by extension
+  const char* content_type;  // by extension
 };
 
 // The asset named `name` (a file of server/http/assets/), or null.

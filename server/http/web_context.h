@@ -21,7 +21,7 @@ struct Context {
   Context(ServerState& s, WebSessionOptions session_options) : state(s), sessions(*s.db, session_options) {}
   ServerState& state;
   WebSessions sessions;
-  std::string chartjs;       // the installed Chart.js, read at start ("" when missing)
+  std::string chartjs;  // the installed Chart.js, read at start ("" when missing)
   bool tls = false;
   std::atomic<int> streams{0};  // open SSE streams (limits.http_sse_clients)
 };

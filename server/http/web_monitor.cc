@@ -157,8 +157,9 @@ void login(Context& ctx, const httplib::Request& req, httplib::Response& res) {
     res.status = web::http_status(session.status());
     return;
   }
-  std::string cookie = std::string(web::kSessionCookie) + "=" + *session + "; Path=/; HttpOnly; SameSite=Strict; Max-Age=" +
-                       std::to_string(ctx.sessions.options().ttl_ms / 1000);
+  std::string cookie =
+      std::string(web::kSessionCookie) + "=" + *session +
+      "; Path=/; HttpOnly; SameSite=Strict; Max-Age=" + std::to_string(ctx.sessions.options().ttl_ms / 1000);
   if (ctx.tls) cookie += "; Secure";
   res.set_header("Set-Cookie", cookie);
   res.set_redirect(next, 303);
@@ -299,8 +300,8 @@ Result<std::unique_ptr<WebMonitor>> WebMonitor::start(ServerState& state) {
   svr.set_write_timeout(2, 0);
   svr.set_keep_alive_timeout(1);
   svr.set_keep_alive_max_count(100);
-  svr.set_default_headers({{"X-Content-Type-Options", "nosniff"}, {"X-Frame-Options", "DENY"},
-                           {"Referrer-Policy", "same-origin"}});
+  svr.set_default_headers(
+      {{"X-Content-Type-Options", "nosniff"}, {"X-Frame-Options", "DENY"}, {"Referrer-Policy", "same-origin"}});
   Context* c = &ctx;
   svr.set_pre_routing_handler(
       [c](const httplib::Request& req, httplib::Response& res) { return check_access(*c, req, res); });

@@ -1,11 +1,10 @@
 // The web monitor's HTML pages. The runs list and the study page are
 // rendered here whole (so `curl /runs` is the list); the run page is a frame
 // that run.js fills from /api/ and the live stream.
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <nlohmann/json.hpp>
 
 #include "server/http/web_context.h"
 #include "server/service/study_report.h"
@@ -67,9 +66,9 @@ std::string run_row_html(const RunRow& row) {
   }
   return "<tr data-run-id=\"" + id + "\"><td><a href=\"/runs/" + id + "\">" + id + "</a></td><td>" +
          state_cell(r.state()) + "</td><td class=\"progress\">" + progress_cell(row) + "</td><td>" +
-         html_escape(row.case_name) + " <span class=\"muted\">r" + std::to_string(r.case_revision()) + "</span></td><td>" +
-         html_escape(r.model()) + "</td><td>" + html_escape(backend_text(r)) + "</td><td>" + labels_text(r) +
-         "</td><td>" + study + "</td><td>" + utc(r.created_at()) + "</td></tr>\n";
+         html_escape(row.case_name) + " <span class=\"muted\">r" + std::to_string(r.case_revision()) +
+         "</span></td><td>" + html_escape(r.model()) + "</td><td>" + html_escape(backend_text(r)) + "</td><td>" +
+         labels_text(r) + "</td><td>" + study + "</td><td>" + utc(r.created_at()) + "</td></tr>\n";
 }
 
 std::string filter_form(const httplib::Request& req) {
@@ -79,11 +78,21 @@ std::string filter_form(const httplib::Request& req) {
     states += std::string("<option") + (req.get_param_value("state") == s ? " selected" : "") + ">" + s + "</option>";
   }
   return "<form class=\"filters\" method=\"get\" action=\"/runs\">"
-         "<label>case <input name=\"case\" size=\"14\" value=\"" + value("case") + "\"></label>"
-         "<label>state <select name=\"state\">" + states + "</select></label>"
-         "<label>model <input name=\"model\" size=\"6\" value=\"" + value("model") + "\"></label>"
-         "<label>label <input name=\"label\" size=\"16\" placeholder=\"key=value\" value=\"" + value("label") + "\"></label>"
-         "<label>study <input name=\"study\" size=\"5\" value=\"" + value("study") + "\"></label>"
+         "<label>case <input name=\"case\" size=\"14\" value=\"" +
+         value("case") +
+         "\"></label>"
+         "<label>state <select name=\"state\">" +
+         states +
+         "</select></label>"
+         "<label>model <input name=\"model\" size=\"6\" value=\"" +
+         value("model") +
+         "\"></label>"
+         "<label>label <input name=\"label\" size=\"16\" placeholder=\"key=value\" value=\"" +
+         value("label") +
+         "\"></label>"
+         "<label>study <input name=\"study\" size=\"5\" value=\"" +
+         value("study") +
+         "\"></label>"
          "<button>filter</button> <a href=\"/runs\">clear</a></form>\n";
 }
 
@@ -108,7 +117,8 @@ std::vector<int> key_metric_columns(const v1::MetricTable& table) {
 
 std::string study_table(const v1::GetStudyResponse& study, const std::vector<int>& columns) {
   const v1::MetricTable& t = study.table();
-  std::string head = "<tr><th>" + html_escape(study.study().field_path().empty() ? "model" : study.study().field_path()) +
+  std::string head = "<tr><th>" +
+                     html_escape(study.study().field_path().empty() ? "model" : study.study().field_path()) +
                      "</th><th>run</th><th>state</th>";
   for (int c : columns) head += "<th>" + html_escape(t.metric_names(c)) + "</th>";
   std::string body;
@@ -118,7 +128,8 @@ std::string study_table(const v1::GetStudyResponse& study, const std::vector<int
     for (int c : columns) body += "<td class=\"num\">" + number(row.values(c)) + "</td>";
     body += "</tr>\n";
   }
-  return "<table class=\"grid\" id=\"study-table\"><thead>" + head + "</tr></thead><tbody>" + body + "</tbody></table>\n";
+  return "<table class=\"grid\" id=\"study-table\"><thead>" + head + "</tr></thead><tbody>" + body +
+         "</tbody></table>\n";
 }
 
 std::string optional_number(bool has, double v) { return has ? number(v) : "&ndash;"; }
@@ -139,7 +150,8 @@ std::string verification_block(const v1::GetStudyResponse& study) {
             "</td><td class=\"num\">" + optional_number(v.has_extrapolated(), v.extrapolated()) +
             "</td><td class=\"num\">" + optional_number(v.has_gci_fine(), 100 * v.gci_fine()) +
             "</td><td class=\"num\">" + optional_number(v.has_asymptotic_ratio(), v.asymptotic_ratio()) +
-            "</td><td class=\"num\">" + number(v.range_uncertainty()) + "</td><td>" + html_escape(v.note()) + "</td></tr>\n";
+            "</td><td class=\"num\">" + number(v.range_uncertainty()) + "</td><td>" + html_escape(v.note()) +
+            "</td></tr>\n";
   }
   return "<table class=\"grid\" id=\"verification\"><thead><tr><th>metric</th><th>S1, S2, S3</th><th>S1 fine</th>"
          "<th>S2</th><th>S3 coarse</th><th>r</th><th>convergence</th><th>p</th><th>extrapolated</th><th>GCI21 %</th>"
@@ -186,7 +198,8 @@ void runs_page(Context& ctx, const httplib::Request& req, httplib::Response& res
   const std::string body = "<h1>Runs</h1>\n" + filter_form(req) +
                            "<table class=\"grid\" id=\"runs\"><thead><tr><th>id</th><th>state</th><th>progress</th>"
                            "<th>case</th><th>model</th><th>backend</th><th>labels</th><th>study</th>"
-                           "<th>created (UTC)</th></tr></thead><tbody>" + rows + "</tbody></table>\n" + more;
+                           "<th>created (UTC)</th></tr></thead><tbody>" +
+                           rows + "</tbody></table>\n" + more;
   res.set_content(page_html("seaprop: runs", body, "<script src=\"/static/runs.js\"></script>\n"),
                   "text/html; charset=utf-8");
 }
@@ -203,9 +216,12 @@ void run_page(Context& ctx, int64_t run_id, httplib::Response& res) {
       "<section id=\"run\" data-run-id=\"" + id + "\"><h1>Run " + id + " <span id=\"run-state\">" +
       state_cell(row->run.state()) + "</span></h1>\n<p id=\"run-facts\">" + html_escape(row->case_name) + " r" +
       std::to_string(row->run.case_revision()) + ", model " + html_escape(row->run.model()) + ", " +
-      html_escape(backend_text(row->run)) + "</p>\n<p><span id=\"run-progress\"></span> <span id=\"stream-state\" "
+      html_escape(backend_text(row->run)) +
+      "</p>\n<p><span id=\"run-progress\"></span> <span id=\"stream-state\" "
       "class=\"muted\"></span> <button id=\"cancel\" hidden>cancel run</button></p>\n"
-      "<div class=\"charts\">" + charts + "</div>\n"
+      "<div class=\"charts\">" +
+      charts +
+      "</div>\n"
       "<h2>Summary</h2><div id=\"summary\" class=\"muted\">the summary comes when the run has succeeded</div>\n"
       "<h2>Events</h2><table class=\"grid\" id=\"events\"><thead><tr><th>time (UTC)</th><th>event</th>"
       "<th>attempt</th><th>message</th></tr></thead><tbody></tbody></table></section>\n";
@@ -216,21 +232,23 @@ void run_page(Context& ctx, int64_t run_id, httplib::Response& res) {
 
 void study_page(Context& ctx, int64_t study_id, httplib::Response& res) {
   v1::GetStudyResponse study;
-  Status s = load_study_report(*ctx.state.db, *ctx.state.roster, ctx.state.config.limits.table_metrics, study_id, &study);
+  Status s =
+      load_study_report(*ctx.state.db, *ctx.state.roster, ctx.state.config.limits.table_metrics, study_id, &study);
   if (!s.is_ok()) return res.set_content(error_page(res, s), "text/html; charset=utf-8");
   const std::vector<int> columns = key_metric_columns(study.table());
   const v1::Study& st = study.study();
   const std::string title = "Study " + std::to_string(st.id()) + (st.name().empty() ? "" : ": " + st.name());
-  const std::string body =
-      "<h1>" + html_escape(title) + "</h1>\n<p>case " + std::to_string(st.case_id()) + " r" +
-      std::to_string(st.case_revision()) + ", sweep of <code>" +
-      html_escape(st.field_path().empty() ? "model" : st.field_path()) + "</code>, " +
-      std::to_string(st.run_ids_size()) + " runs; <a href=\"/runs?study=" + std::to_string(st.id()) +
-      "\">the runs</a></p>\n<h2>Swept value vs key metrics</h2>\n" + study_table(study, columns) +
-      "<h2>Verification</h2>\n" + verification_block(study) +
-      "<h2>Plot</h2><p><label>metric <select id=\"plot-metric\"></select></label></p>"
-      "<figure class=\"chart wide\"><canvas id=\"study-plot\"></canvas></figure>\n"
-      "<script type=\"application/json\" id=\"study-data\">" + plot_data(study, columns) + "</script>\n";
+  const std::string body = "<h1>" + html_escape(title) + "</h1>\n<p>case " + std::to_string(st.case_id()) + " r" +
+                           std::to_string(st.case_revision()) + ", sweep of <code>" +
+                           html_escape(st.field_path().empty() ? "model" : st.field_path()) + "</code>, " +
+                           std::to_string(st.run_ids_size()) +
+                           " runs; <a href=\"/runs?study=" + std::to_string(st.id()) +
+                           "\">the runs</a></p>\n<h2>Swept value vs key metrics</h2>\n" + study_table(study, columns) +
+                           "<h2>Verification</h2>\n" + verification_block(study) +
+                           "<h2>Plot</h2><p><label>metric <select id=\"plot-metric\"></select></label></p>"
+                           "<figure class=\"chart wide\"><canvas id=\"study-plot\"></canvas></figure>\n"
+                           "<script type=\"application/json\" id=\"study-data\">" +
+                           plot_data(study, columns) + "</script>\n";
   res.set_content(page_html("seaprop: " + title, body,
                             "<script src=\"/static/chart.js\"></script><script src=\"/static/study.js\"></script>\n"),
                   "text/html; charset=utf-8");
@@ -241,7 +259,8 @@ void login_page(const std::string& next, const std::string& message, httplib::Re
   const std::string body =
       "<h1>Log in</h1>" + error +
       "<form class=\"login\" method=\"post\" action=\"/login\"><input type=\"hidden\" name=\"next\" value=\"" +
-      html_escape(next) + "\"><label>user token <input name=\"token\" type=\"password\" size=\"72\" "
+      html_escape(next) +
+      "\"><label>user token <input name=\"token\" type=\"password\" size=\"72\" "
       "autocomplete=\"off\" autofocus></label> <button>log in</button></form>"
       "<p class=\"muted\">A user token from <code>seaprop-server token create --role user</code>. The browser keeps a "
       "session cookie, not the token.</p>";

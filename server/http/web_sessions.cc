@@ -21,9 +21,10 @@ Result<std::string> new_session_id() {
 Status make_room(Connection& c, int64_t now, int max_sessions) {
   ASSIGN_OR_RETURN(auto expired, c.prepare("DELETE FROM web_sessions WHERE expires_ms <= ?"));
   RETURN_IF_ERROR(expired->bind(1, now).run());
-  ASSIGN_OR_RETURN(auto oldest, c.prepare(
-      "DELETE FROM web_sessions WHERE session_sha256 IN (SELECT session_sha256 FROM web_sessions "
-      "ORDER BY created_ms, session_sha256 LIMIT max(0, (SELECT COUNT(*) FROM web_sessions) - ? + 1))"));
+  ASSIGN_OR_RETURN(
+      auto oldest,
+      c.prepare("DELETE FROM web_sessions WHERE session_sha256 IN (SELECT session_sha256 FROM web_sessions "
+                "ORDER BY created_ms, session_sha256 LIMIT max(0, (SELECT COUNT(*) FROM web_sessions) - ? + 1))"));
   return oldest->bind(1, static_cast<int64_t>(max_sessions)).run();
 }
 
@@ -38,8 +39,9 @@ Result<std::string> WebSessions::login(std::string_view token) {
   const int64_t now = now_ms();
   Status s = db_.write([&](Connection& c) {
     RETURN_IF_ERROR(make_room(c, now, options_.max_sessions));
-    ASSIGN_OR_RETURN(auto st, c.prepare(
-        "INSERT INTO web_sessions(session_sha256, token_id, created_ms, expires_ms) VALUES(?, ?, ?, ?)"));
+    ASSIGN_OR_RETURN(
+        auto st,
+        c.prepare("INSERT INTO web_sessions(session_sha256, token_id, created_ms, expires_ms) VALUES(?, ?, ?, ?)"));
     return st->bind_text(1, sha256_hex(id)).bind(2, record.id).bind(3, now).bind(4, now + options_.ttl_ms).run();
   });
   if (!s.is_ok()) return s;
@@ -50,9 +52,8 @@ Result<Role> WebSessions::lookup(std::string_view session_id) {
   std::string role;
   const std::string hash = sha256_hex(session_id);
   Status s = db_.read([&](Connection& c) {
-    ASSIGN_OR_RETURN(auto st, c.prepare(
-        "SELECT t.role FROM web_sessions s JOIN tokens t ON t.id = s.token_id "
-        "WHERE s.session_sha256 = ? AND s.expires_ms > ?"));
+    ASSIGN_OR_RETURN(auto st, c.prepare("SELECT t.role FROM web_sessions s JOIN tokens t ON t.id = s.token_id "
+                                        "WHERE s.session_sha256 = ? AND s.expires_ms > ?"));
     ASSIGN_OR_RETURN(auto row, st->bind_text(1, hash).bind(2, now_ms()).step());
     if (row) role = st->column_text(0);
     return Status::ok();

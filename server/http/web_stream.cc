@@ -88,8 +88,11 @@ Result<std::string> describe(Stream& s, int64_t from_step) {
   }
   s.described = row.run.channels_size() > 0;
   s.feed = std::make_unique<ChartFeed>(indices, row.run.stored_steps());
-  nlohmann::json header = {{"run", nlohmann::json::parse(to_json(row.run))}, {"channels", s.channels},
-                           {"units", units}, {"from_step", from_step}, {"case_name", row.case_name},
+  nlohmann::json header = {{"run", nlohmann::json::parse(to_json(row.run))},
+                           {"channels", s.channels},
+                           {"units", units},
+                           {"from_step", from_step},
+                           {"case_name", row.case_name},
                            {"duration_s", row.duration_s}};
   return event("header", header.dump());
 }
@@ -145,7 +148,8 @@ bool pump(Stream& s, httplib::DataSink& sink) {
       sink.done();
       return true;
     case WatchItem::Kind::kCancelled:
-    case WatchItem::Kind::kTimeout: break;
+    case WatchItem::Kind::kTimeout:
+      break;
   }
   if (auto u = s.feed->take(now)) out += samples_event(*u);
   if (out.empty() && now - s.last_write > kKeepAlive) out = ": keep-alive\n\n";

@@ -31,10 +31,46 @@ nlohmann::json at_path(const nlohmann::json& j, const std::string& path) {
 // What the page received, for a failure message.
 std::string page_state(HeadlessBrowser& browser) {
   return browser
-      .evaluate("JSON.stringify({next: seaprop.nextStep, updates: seaprop.updates, points: seaprop.points,"
-                " errors: seaprop.errors, reconnects: seaprop.reconnects, final: Boolean(seaprop.final),"
-                " summary: Boolean(seaprop.summary), summaryError: seaprop.summaryError})")
+      .evaluate(
+          "JSON.stringify({next: seaprop.nextStep, updates: seaprop.updates, points: seaprop.points,"
+          " errors: seaprop.errors, reconnects: seaprop.reconnects, final: Boolean(seaprop.final),"
+          " summary: Boolean(seaprop.summary), summaryError: seaprop.summaryError})")
       .dump();
+}
+
+// Every number the run page's summary tables show is GetSummary's: the
+// cell's data-value exactly, its text to 6 significant digits.
+void expect_summary_is_get_summarys(HeadlessBrowser& browser, ServiceHarness& service, std::int64_t run_id) {
+  v1::GetSummaryResponse summary;
+  ASSERT_TRUE(service.client().get_summary(run_id, &summary).ok());
+  const nlohmann::json expected = nlohmann::json::parse(summary.summary_json());
+  const nlohmann::json cells = browser.evaluate(
+      "[...document.querySelectorAll('#summary td[data-metric]')].map(td => [td.dataset.metric, td.dataset.value ?? "
+      "null,"
+      " td.textContent])");
+  ASSERT_TRUE(cells.is_array());
+  int checked = 0;
+  for (const auto& cell : cells) {
+    const std::string metric = cell[0];
+    const nlohmann::json want = at_path(expected, metric);
+    if (!want.is_number()) {
+      EXPECT_EQ(cell[2], "–") << metric;
+      continue;
+    }
+    ASSERT_TRUE(cell[1].is_string()) << metric;
+    EXPECT_EQ(std::stod(cell[1].get<std::string>()), want.get<double>()) << metric;
+    // The text shows 6 significant digits of the same number.
+    const double shown = std::stod(cell[2].get<std::string>());
+    EXPECT_NEAR(shown, want.get<double>(), 5e-6 * std::abs(want.get<double>()) + 1e-300) << metric;
+    ++checked;
+  }
+  // Channel statistics of every channel, both propulsive-factor columns, the
+  // motions and both RAOs.
+  EXPECT_GT(checked, 150) << cells;
+  for (const char* metric : {"channels.thrust.mean", "propulsive_factors_calm.etaD", "propulsive_factors.etaD",
+                             "motions.rao.heave_over_zeta.from_series.amplitude"}) {
+    EXPECT_NE(cells.dump().find(std::string("\"") + metric + "\""), std::string::npos) << metric;
+  }
 }
 
 TEST(BrowserRunPage, LiveDtcWaveRunIsChartedWholeAndItsSummaryShowsGetSummarysNumbers) {
@@ -71,9 +107,10 @@ TEST(BrowserRunPage, LiveDtcWaveRunIsChartedWholeAndItsSummaryShowsGetSummarysNu
 
   const v1::Run run = service.wait_final(run_id, std::chrono::seconds(60));
   ASSERT_EQ(run.state(), v1::SUCCEEDED) << run.error();
-  ASSERT_TRUE(browser->wait_for("window.seaprop.final && window.seaprop.summary && "
-                                "document.querySelector('#channel-stats') !== null",
-                                std::chrono::seconds(20)))
+  ASSERT_TRUE(
+      browser->wait_for("window.seaprop.final && window.seaprop.summary && "
+                        "document.querySelector('#channel-stats') !== null",
+                        std::chrono::seconds(20)))
       << page_state(*browser);
   const nlohmann::json page = browser->evaluate(
       "({next: seaprop.nextStep, dup: seaprop.duplicateSteps, gaps: seaprop.gaps, points: seaprop.points.thrust,"
@@ -88,36 +125,7 @@ TEST(BrowserRunPage, LiveDtcWaveRunIsChartedWholeAndItsSummaryShowsGetSummarysNu
   EXPECT_LE(page["points"].get<int>(), run.stored_steps()) << page;
   EXPECT_EQ(page["drawn"], page["updates"]) << "every update was drawn: " << page;
 
-  // Every number the summary tables show is GetSummary's.
-  v1::GetSummaryResponse summary;
-  ASSERT_TRUE(service.client().get_summary(run_id, &summary).ok());
-  const nlohmann::json expected = nlohmann::json::parse(summary.summary_json());
-  const nlohmann::json cells = browser->evaluate(
-      "[...document.querySelectorAll('#summary td[data-metric]')].map(td => [td.dataset.metric, td.dataset.value ?? null,"
-      " td.textContent])");
-  ASSERT_TRUE(cells.is_array());
-  int checked = 0;
-  for (const auto& cell : cells) {
-    const std::string metric = cell[0];
-    const nlohmann::json want = at_path(expected, metric);
-    if (!want.is_number()) {
-      EXPECT_EQ(cell[2], "–") << metric;
-      continue;
-    }
-    ASSERT_TRUE(cell[1].is_string()) << metric;
-    EXPECT_EQ(std::stod(cell[1].get<std::string>()), want.get<double>()) << metric;
-    // The text shows 6 significant digits of the same number.
-    const double shown = std::stod(cell[2].get<std::string>());
-    EXPECT_NEAR(shown, want.get<double>(), 5e-6 * std::abs(want.get<double>()) + 1e-300) << metric;
-    ++checked;
-  }
-  // Channel statistics of every channel, both propulsive-factor columns, the
-  // motions and both RAOs.
-  EXPECT_GT(checked, 150) << cells;
-  for (const char* metric : {"channels.thrust.mean", "propulsive_factors_calm.etaD", "propulsive_factors.etaD",
-                             "motions.rao.heave_over_zeta.from_series.amplitude"}) {
-    EXPECT_NE(cells.dump().find(std::string("\"") + metric + "\""), std::string::npos) << metric;
-  }
+  expect_summary_is_get_summarys(*browser, service, run_id);
   EXPECT_EQ(browser->evaluate("document.querySelector('#events').textContent.includes('succeeded')"), true);
   EXPECT_TRUE(browser->screenshot(test_artifact("web_run_page.png")));
 }

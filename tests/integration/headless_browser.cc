@@ -44,7 +44,8 @@ bool send_all(int fd, const std::string& data) {
 bool read_exact(int fd, char* out, size_t n, std::chrono::steady_clock::time_point deadline) {
   size_t got = 0;
   while (got < n) {
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     if (left.count() <= 0) return false;
     pollfd p{fd, POLLIN, 0};
     if (poll(&p, 1, static_cast<int>(left.count())) <= 0) return false;
@@ -121,8 +122,7 @@ std::unique_ptr<HeadlessBrowser> HeadlessBrowser::launch(const std::string& dir,
       std::vector<std::string>{binary, "--headless=new", "--no-sandbox", "--disable-gpu", "--no-first-run",
                                "--no-default-browser-check", "--disable-extensions", "--hide-scrollbars",
                                "--remote-debugging-port=0", "--user-data-dir=" + profile,
-                               "--window-size=" + std::to_string(width) + "," + std::to_string(height),
-                               "about:blank"},
+                               "--window-size=" + std::to_string(width) + "," + std::to_string(height), "about:blank"},
       dir + "/chromium.log");
   int port = 0;
   const std::string active = profile + "/DevToolsActivePort";
@@ -211,7 +211,7 @@ bool HeadlessBrowser::receive_message(std::string* out, std::chrono::steady_cloc
     }
     std::string payload(length, '\0');
     if (length > 0 && !read_exact(fd_, payload.data(), length, deadline)) return false;
-    if (opcode == 0x8) return false;  // close
+    if (opcode == 0x8) return false;               // close
     if (opcode == 0x9 || opcode == 0xA) continue;  // ping, pong (chromium does not ping its clients)
     *out += payload;
     if (fin) return true;

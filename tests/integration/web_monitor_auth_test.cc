@@ -30,8 +30,10 @@ HttpResponse http_post(int port, const std::string& path, const std::string& bod
   addr.sin_family = AF_INET;
   addr.sin_port = htons(static_cast<uint16_t>(port));
   addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  std::string request = "POST " + path + " HTTP/1.0\r\nHost: 127.0.0.1\r\nContent-Type: application/x-www-form-urlencoded\r\n"
-                        "Content-Length: " + std::to_string(body.size()) + "\r\n";
+  std::string request = "POST " + path +
+                        " HTTP/1.0\r\nHost: 127.0.0.1\r\nContent-Type: application/x-www-form-urlencoded\r\n"
+                        "Content-Length: " +
+                        std::to_string(body.size()) + "\r\n";
   for (const auto& h : headers) request += h + "\r\n";
   request += "\r\n" + body;
   std::string raw;
@@ -86,8 +88,8 @@ TEST_F(WebMonitorAuth, RunsListNeedsAUserTokenAWorkerTokenIsRefusedAndNoTokenGoe
   EXPECT_NE(user.body.find("dtc-calm"), std::string::npos) << "the case name, read from storage";
   EXPECT_NE(user.body.find("QUEUED"), std::string::npos);
   // Filters as `seaprop runs`.
-  EXPECT_EQ(http_get(port(), "/runs?state=succeeded", {bearer(service_.user_token())}).body.find("data-run-id=\"" +
-                                                                                             std::to_string(run_id)),
+  EXPECT_EQ(http_get(port(), "/runs?state=succeeded", {bearer(service_.user_token())})
+                .body.find("data-run-id=\"" + std::to_string(run_id)),
             std::string::npos);
   EXPECT_EQ(http_get(port(), "/runs?state=sleeping", {bearer(service_.user_token())}).status, 400);
 
@@ -110,7 +112,8 @@ TEST_F(WebMonitorAuth, LoginSessionCookieIsHttpOnlyStrictAndEndsWhenItsTokenIsRe
   EXPECT_EQ(bad.status, 401);
   EXPECT_TRUE(header_value(bad, "Set-Cookie").empty());
 
-  const HttpResponse login = http_post(port(), "/login", "token=" + service_.user_token() + "&next=/runs%3Fstate%3Dqueued");
+  const HttpResponse login =
+      http_post(port(), "/login", "token=" + service_.user_token() + "&next=/runs%3Fstate%3Dqueued");
   ASSERT_EQ(login.status, 303) << login.body;
   EXPECT_EQ(header_value(login, "Location"), "/runs?state=queued");
   const std::string cookie = header_value(login, "Set-Cookie");
@@ -121,9 +124,9 @@ TEST_F(WebMonitorAuth, LoginSessionCookieIsHttpOnlyStrictAndEndsWhenItsTokenIsRe
   EXPECT_EQ(http_get(port(), "/runs", {"Cookie: " + session}).status, 200);
   EXPECT_EQ(http_get(port(), "/api/runs", {"Cookie: other=1; " + session}).status, 200);
   // An open redirect is not followed.
-  EXPECT_EQ(header_value(http_post(port(), "/login", "token=" + service_.user_token() + "&next=//evil.example/"),
-                         "Location"),
-            "/runs");
+  EXPECT_EQ(
+      header_value(http_post(port(), "/login", "token=" + service_.user_token() + "&next=//evil.example/"), "Location"),
+      "/runs");
   // A state change with the cookie needs the page's own header.
   EXPECT_EQ(http_post(port(), "/api/runs/1/cancel", "", {"Cookie: " + session}).status, 403);
 
