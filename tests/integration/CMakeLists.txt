@@ -26,3 +26,5 @@ foreach(src ${integration_tests})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30
     PROPERTIES LABELS ${label} TIMEOUT 300)
 endforeach()
+# tls_test reads the web monitor over HTTPS with cpp-httplib's client.
+target_link_libraries(tls_test PRIVATE seaprop_http)

@@ -76,6 +76,10 @@ TEST(BrowserStudyPage, TimeStepStudyShowsGetStudysTableVerificationAndPlot) {
                 5e-6 * std::abs(study.verification(i).fine()));
   }
   EXPECT_TRUE(browser->screenshot(test_artifact("web_study_page.png")));
+  // The runs list of the study, from its link.
+  ASSERT_TRUE(browser->navigate(base + "/runs?study=" + std::to_string(study_id)));
+  EXPECT_EQ(browser->evaluate("document.querySelectorAll('#runs tbody tr[data-run-id]').length"), 3);
+  EXPECT_TRUE(browser->screenshot(test_artifact("web_runs_list.png")));
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // --ca-file, which runs a case to the end); a plaintext client and a client
 // trusting another CA are refused.
 #include <gtest/gtest.h>
+#include <httplib.h>
 
 #include <cstdlib>
 #include <fstream>
@@ -49,7 +50,7 @@ class Tls : public ::testing::Test {
 
   static ServerFlags flags(const Certificates& c) {
     ServerFlags f;
-    f.extra = {"--tls-cert", c.server_cert, "--tls-key", c.server_key};
+    f.extra = {"--tls-cert", c.server_cert, "--tls-key", c.server_key, "--http-listen", "127.0.0.1:0"};
     return f;
   }
   // `attempts` 1 for a call expected to fail: no retries with backoff.
@@ -104,12 +105,41 @@ TEST_F(Tls, AWorkerOverTlsRunsACaseToTheEnd) {
   v1::Run run;
   const grpc::Status submitted = client.submit_run(request, &run);
   ASSERT_TRUE(submitted.ok()) << submitted.error_message();
-  const bool ended = wait_until([&] {
-    return client.get_run(run.id(), &run).ok() &&
-           (run.state() == v1::SUCCEEDED || run.state() == v1::FAILED || run.state() == v1::CANCELLED);
-  }, std::chrono::seconds(60));
+  const bool ended = wait_until(
+      [&] {
+        return client.get_run(run.id(), &run).ok() &&
+               (run.state() == v1::SUCCEEDED || run.state() == v1::FAILED || run.state() == v1::CANCELLED);
+      },
+      std::chrono::seconds(60));
   ASSERT_TRUE(ended) << "state " << v1::RunState_Name(run.state()) << "\n" << service_.worker_log("tls");
   EXPECT_EQ(run.state(), v1::SUCCEEDED) << run.error() << "\n" << service_.worker_log("tls");
+}
+
+// The web monitor under TLS: HTTPS with the gRPC port's certificate, a
+// Secure session cookie, and no plain HTTP on its port.
+TEST_F(Tls, WebMonitorIsHttpsWithTheSameCertificateAndASecureCookie) {
+  const int port = service_.http_port();
+  ASSERT_GT(port, 0) << service_.server_log();
+  EXPECT_NE(service_.server_log().find("url=https://127.0.0.1:" + std::to_string(port)), std::string::npos);
+  httplib::SSLClient https("127.0.0.1", port);
+  https.set_ca_cert_path(certs_.ca.c_str());
+  https.enable_server_certificate_verification(true);
+  const auto runs = https.Get("/runs", {{"Authorization", "Bearer " + service_.user_token()}});
+  ASSERT_TRUE(runs) << httplib::to_string(runs.error());
+  EXPECT_EQ(runs->status, 200);
+  EXPECT_NE(runs->body.find("<table class=\"grid\" id=\"runs\">"), std::string::npos) << runs->body;
+  const auto login = https.Post("/login", "token=" + service_.user_token(), "application/x-www-form-urlencoded");
+  ASSERT_TRUE(login);
+  EXPECT_EQ(login->status, 303);
+  EXPECT_NE(login->get_header_value("Set-Cookie").find("; Secure"), std::string::npos)
+      << login->get_header_value("Set-Cookie");
+
+  httplib::SSLClient untrusting("127.0.0.1", port);
+  untrusting.set_ca_cert_path(certs_.other_ca.c_str());
+  untrusting.enable_server_certificate_verification(true);
+  EXPECT_FALSE(untrusting.Get("/runs"));
+  EXPECT_EQ(http_get(port, "/runs", {"Authorization: Bearer " + service_.user_token()}).status, 0)
+      << "plain HTTP on the HTTPS port";
 }
 
 }  // namespace

@@ -103,6 +103,14 @@ TEST_F(WebMonitorAuth, RunsListNeedsAUserTokenAWorkerTokenIsRefusedAndNoTokenGoe
   EXPECT_EQ(http_get(port(), "/runs", {bearer(service_.worker_token())}).status, 403);
   EXPECT_EQ(http_get(port(), "/api/runs", {bearer(service_.worker_token())}).status, 403);
   EXPECT_EQ(http_post(port(), "/login", "token=" + service_.worker_token()).status, 403);
+
+  // Read-only, plus cancel (CancelRun: a QUEUED run ends CANCELLED at once).
+  const std::string cancel = "/api/runs/" + std::to_string(run_id) + "/cancel";
+  EXPECT_EQ(http_post(port(), cancel, "", {bearer(service_.worker_token())}).status, 403);
+  const HttpResponse cancelled = http_post(port(), cancel, "", {bearer(service_.user_token())});
+  EXPECT_EQ(cancelled.status, 200) << cancelled.body;
+  EXPECT_EQ(service_.get_run(run_id).state(), v1::CANCELLED);
+  EXPECT_EQ(http_post(port(), cancel, "", {bearer(service_.user_token())}).status, 409) << "already final";
 }
 
 TEST_F(WebMonitorAuth, LoginSessionCookieIsHttpOnlyStrictAndEndsWhenItsTokenIsRevoked) {
