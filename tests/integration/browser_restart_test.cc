@@ -55,6 +55,7 @@ TEST(BrowserRestart, RunPageKeepsUpdatingAcrossAServerRestartWithNoStepTwice) {
   EXPECT_EQ(page["gaps"], 0) << page;
   EXPECT_GE(page["errors"].get<int>(), 1) << "the stream was cut by the shutdown: " << page;
   EXPECT_EQ(page["chart"], page["points"]) << page;
+  EXPECT_TRUE(browser->wait_for("document.querySelector('#channel-stats') !== null", std::chrono::seconds(10)));
   EXPECT_TRUE(browser->screenshot(test_artifact("web_run_page_after_restart.png")));
 }
 

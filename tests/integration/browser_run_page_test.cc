@@ -98,9 +98,12 @@ TEST(BrowserRunPage, LiveDtcWaveRunIsChartedWholeAndItsSummaryShowsGetSummarysNu
                                 std::chrono::seconds(10)));
   EXPECT_EQ(browser->evaluate("document.cookie"), "") << "the session cookie must be HttpOnly";
 
-  // Live: points arrive while the run is RUNNING.
-  ASSERT_TRUE(browser->wait_for("window.seaprop && (window.seaprop.points.thrust || 0) > 200 && !window.seaprop.final",
-                                std::chrono::seconds(30)))
+  // Live: points arrive while the run is RUNNING (past step 1000, t ~ 9 s:
+  // the waves have come in).
+  ASSERT_TRUE(
+      browser->wait_for("window.seaprop && (window.seaprop.points.thrust || 0) > 200 && seaprop.nextStep > 1000 && "
+                        "!window.seaprop.final",
+                        std::chrono::seconds(30)))
       << page_state(*browser);
   EXPECT_EQ(service.get_run(run_id).state(), v1::RUNNING);
   EXPECT_TRUE(browser->screenshot(test_artifact("web_run_page_live.png")));

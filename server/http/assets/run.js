@@ -66,7 +66,9 @@
         type: 'line', data: { datasets },
         options: {
           animation: false, parsing: false, normalized: true, maintainAspectRatio: false, spanGaps: true,
-          scales: { x: { type: 'linear', title: { display: true, text: 't [s]' } },
+          // The whole simulated time on the x axis: the curve's end is the progress.
+          scales: { x: { type: 'linear', min: 0, max: page.duration_s > 0 ? page.duration_s : undefined,
+            title: { display: true, text: 't [s]' } },
             y: { ticks: { callback: (v) => fmt(Number(Number(v).toPrecision(3))) } } },
           plugins: { legend: { display: true, labels: { boxWidth: 12 } } },
         },
