@@ -183,6 +183,8 @@ int serve(const ServerConfig& cfg) {
   // the batch it is committing (nothing acknowledged is lost, and the worker
   // resends from its last acknowledged step).
   fanout.shutdown();
+  // Idle workers' AcquireJob long-polls return now, without a run.
+  queue.stop_waiting();
   reaper.stop();
   // The web monitor's streams have ended with the fan-out; its idle
   // keep-alive connections close within 1 s, while gRPC's grace runs.

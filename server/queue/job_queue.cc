@@ -41,6 +41,14 @@ void JobQueue::notify_queued() {
   wait_cv_.notify_all();
 }
 
+void JobQueue::stop_waiting() {
+  {
+    std::lock_guard lock(wait_mu_);
+    stop_waiting_ = true;
+  }
+  wait_cv_.notify_all();
+}
+
 std::vector<BackendOffering> WorkerOffer::offerings() const {
   if (!backends.empty()) return backends;
   return {{"builtin", models, 1}};
@@ -169,7 +177,8 @@ Result<std::optional<LeaseGrant>> JobQueue::acquire(const WorkerOffer& offer, in
     std::unique_lock lock(wait_mu_);
     // Also poll every second, a safety net for a wake-up that was missed.
     const auto wake = std::min(deadline, std::chrono::steady_clock::now() + std::chrono::seconds(1));
-    wait_cv_.wait_until(lock, wake, [&] { return queued_generation_ != generation; });
+    wait_cv_.wait_until(lock, wake, [&] { return queued_generation_ != generation || stop_waiting_; });
+    if (stop_waiting_) return r;
     if (std::chrono::steady_clock::now() >= deadline && queued_generation_ == generation) return r;
   }
 }

@@ -88,6 +88,11 @@ class JobQueue {
   Result<std::optional<LeaseGrant>> acquire(const WorkerOffer& offer, int wait_ms);
   // Wakes waiting acquirers (a run was queued).
   void notify_queued();
+  // Server shutdown: every waiting acquire() returns at once without a run,
+  // and later ones do not wait. (gRPC's Shutdown waits for the handlers, so
+  // an idle worker's long-poll would otherwise hold the exit for its whole
+  // wait, up to limits.acquire_wait_ms.)
+  void stop_waiting();
 
   Result<HeartbeatResult> heartbeat(int64_t run_id, const std::string& lease_id);
   // SUCCEEDED with the summary. final_steps, when set, must equal stored_steps.
@@ -124,6 +129,7 @@ class JobQueue {
   std::mutex wait_mu_;
   std::condition_variable wait_cv_;
   uint64_t queued_generation_ = 0;
+  bool stop_waiting_ = false;  // under wait_mu_
 };
 
 // 128 random bits as hex (OpenSSL RAND_bytes).

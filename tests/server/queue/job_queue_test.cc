@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <future>
 #include <set>
 #include <thread>
 
@@ -310,6 +311,26 @@ TEST(JobQueue, AnOfferDecidesWhatItCanRunByBackendModelAndRanks) {
   EXPECT_TRUE(w.can_run({"builtin", "", 1}, "blade"));
   EXPECT_FALSE(offer("old").can_run({"openfoam", "coarse", 1}, "ad"));
   EXPECT_TRUE(offer("old").can_run({"builtin", "", 1}, "ad"));
+}
+
+// At server shutdown an idle worker's long-poll returns at once, without a
+// run, rather than holding the exit for its whole wait.
+TEST(JobQueue, StopWaitingReturnsWaitingAndLaterAcquiresWithoutARun) {
+  testing::TempDatabase t;
+  JobQueue q(t.db(), QueueOptions{});
+  constexpr int kOneMinute = 60'000;
+  auto waiting = std::async(std::launch::async, [&] { return q.acquire(offer("idle"), kOneMinute); });
+  // The call is waiting (an empty queue) until stop_waiting(); a deadline far
+  // below its minute tells a return from a wait that ran out.
+  EXPECT_EQ(waiting.wait_for(std::chrono::milliseconds(100)), std::future_status::timeout);
+  q.stop_waiting();
+  ASSERT_EQ(waiting.wait_for(std::chrono::seconds(20)), std::future_status::ready);
+  auto first = waiting.get();
+  ASSERT_TRUE(first.is_ok()) << first.status().message();
+  EXPECT_FALSE(first->has_value());
+  auto later = std::async(std::launch::async, [&] { return q.acquire(offer("late"), kOneMinute); });
+  ASSERT_EQ(later.wait_for(std::chrono::seconds(20)), std::future_status::ready);
+  EXPECT_FALSE(later.get()->has_value());
 }
 
 }  // namespace
