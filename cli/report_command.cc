@@ -47,6 +47,12 @@ std::string describe_commit(const std::string& examples_dir) {
   return commit + (modified ? " + uncommitted changes in engine/, examples/ or proto/" : "");
 }
 
+std::string format_seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", s);
+  return buf;
+}
+
 int run_report(const ReportArgs& args) {
   report::ReportOptions options;
   options.examples_dir = args.examples_dir;
@@ -68,7 +74,10 @@ int run_report(const ReportArgs& args) {
     std::cerr << "seaprop report: " << s.message() << "\n";
     return kExitFailure;
   }
-  for (const auto& [label, seconds] : r->run_times) std::fprintf(stderr, "  %-36s %7.2f s\n", label.c_str(), seconds);
+  std::fprintf(stderr, "  %-36s %9s %9s\n", "run", "wall, s", "CPU, s");
+  for (std::size_t i = 0; i < r->run_times.size(); ++i)
+    std::fprintf(stderr, "  %-36s %9.2f %9.2f\n", r->run_times[i].first.c_str(), r->run_times[i].second,
+                 r->run_cpu_times[i]);
   int failed = 0, total = 0;
   for (const auto& c : r->tolerance_checks()) {
     ++total;
@@ -78,7 +87,8 @@ int run_report(const ReportArgs& args) {
               << ", reference " << c.reference << "\n";
   }
   std::cerr << "wrote " << args.out_dir << "/README.md and " << r->figures.size() << " SVG figures; " << r->runs
-            << " runs in " << r->run_seconds << " s; " << (total - failed) << " of " << total
+            << " runs in " << format_seconds(r->run_seconds) << " s wall on " << r->threads << " thread(s), "
+            << format_seconds(r->run_thread_cpu_seconds) << " s CPU; " << (total - failed) << " of " << total
             << " toleranced checks pass\n";
   return args.check && failed > 0 ? kExitFailure : kExitOk;
 }

@@ -80,7 +80,8 @@ seaprop_engine_module(io
 
 seaprop_engine_module(simulation
   SOURCES builtin_simulation.cc builtin_simulation_checkpoint.cc builtin_simulation_summary.cc case_model.cc
-          case_model_motions.cc case_model_propeller.cc case_model_ship.cc superposed_motions.cc surge_balance.cc
+          case_model_motions.cc case_model_propeller.cc case_model_ship.cc ship_response_cache.cc superposed_motions.cc
+          surge_balance.cc
   DEPENDS case common io propeller resistance seakeeping summary waves)
 
 # The openfoam backend: the CFD case of a CaseSpec, running it, its summary

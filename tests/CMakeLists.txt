@@ -12,10 +12,21 @@ function(seaprop_add_tests dir label)
       SEAPROP_DATA_DIR="${SEAPROP_DATA_DIR}"
       SEAPROP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
       SEAPROP_BINARY_DIR="${CMAKE_BINARY_DIR}")
-    gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30
-      PROPERTIES LABELS ${label} TIMEOUT 600)
+    if(name IN_LIST SEAPROP_ONE_PROCESS_TESTS)
+      add_test(NAME ${name} COMMAND ${name})
+      set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT 600)
+    else()
+      gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 30
+        PROPERTIES LABELS ${label} TIMEOUT 600)
+    endif()
   endforeach()
 endfunction()
+
+# Test binaries that ctest runs as one process, not one per test: their
+# fixture does the expensive part once per process (validation_report_test
+# generates the whole report in SetUpTestSuite; one process per test made it
+# four times, ~50 s each).
+set(SEAPROP_ONE_PROCESS_TESTS validation_report_test)
 
 # The folders mirror the source tree: tests/engine/<module>/ tests engine/<module>/.
 foreach(module analysis case common hull io propeller resistance seakeeping simulation waves)

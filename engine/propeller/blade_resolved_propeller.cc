@@ -91,9 +91,9 @@ Result<PropellerLoads> BladeResolvedPropeller::solve(const InflowConditions& con
     const double theta = g.rotation_sign * rotation_angle_rad_ + kTwoPi * k / z;
     const Eigen::Vector3d radial_body = std::cos(theta) * g.up_body + std::sin(theta) * g.starboard_body();
     const Eigen::Vector3d motion = g.rotation_sign * axis.cross(conditions.pose.rotate(radial_body));
+    const double blade_angle = std::fmod(theta + kTwoPi * 8, kTwoPi);  // the same for every strip of the blade
     for (int j = 0; j < ns; ++j) {
-      const DiskPoint point{g.centre_body_m + radius_m_[j] * radial_body, radius_m_[j] / g.radius_m(),
-                            std::fmod(theta + kTwoPi * 8, kTwoPi)};
+      const DiskPoint point{g.centre_body_m + radius_m_[j] * radial_body, radius_m_[j] / g.radius_m(), blade_angle};
       const Eigen::Vector3d v = context_.inflow->relative_velocity_mps(point, conditions);
       axial[k * ns + j] = -v.dot(axis);
       tangential[k * ns + j] = v.dot(motion);
@@ -112,6 +112,9 @@ Result<PropellerLoads> BladeResolvedPropeller::solve(const InflowConditions& con
   if (!op.is_ok()) return op.status();
   const double n = op->rps;
   const bool lag = settings_.unsteady_lag_chords > 0;
+  // D⁴ and D⁵ once per step, not per strip: the same values (pow of the same
+  // arguments), and pow per strip was ~13 % of a blade-resolved run.
+  const double d4 = std::pow(d, 4), d5 = std::pow(d, 5);
   for (int k = 0; k < z; ++k) {
     blade_thrust_n_[k] = blade_torque_nm_[k] = 0;
     for (int j = 0; j < ns; ++j) {
@@ -128,8 +131,8 @@ Result<PropellerLoads> BladeResolvedPropeller::solve(const InflowConditions& con
         kt = lagged_kt_[i] += alpha * (kt - lagged_kt_[i]);
         kq = lagged_kq_[i] += alpha * (kq - lagged_kq_[i]);
       }
-      blade_thrust_n_[k] += kt * rho * n_eff * n_eff * std::pow(d, 4) * thrust_share_[j] / z;
-      blade_torque_nm_[k] += kq * rho * n_eff * n_eff * std::pow(d, 5) * torque_share_[j] / z;
+      blade_thrust_n_[k] += kt * rho * n_eff * n_eff * d4 * thrust_share_[j] / z;
+      blade_torque_nm_[k] += kq * rho * n_eff * n_eff * d5 * torque_share_[j] / z;
     }
     loads.thrust_n += blade_thrust_n_[k];
     loads.torque_nm += blade_torque_nm_[k];
@@ -137,8 +140,8 @@ Result<PropellerLoads> BladeResolvedPropeller::solve(const InflowConditions& con
   lag_initialised_ = lag_initialised_ || lag;
   loads.rps = n;
   loads.advance_ratio = va_mean / (n * d);
-  loads.kt = loads.thrust_n / (rho * n * n * std::pow(d, 4));
-  loads.kq = loads.torque_nm / (rho * n * n * std::pow(d, 5));
+  loads.kt = loads.thrust_n / (rho * n * n * d4);
+  loads.kq = loads.torque_nm / (rho * n * n * d5);
   rotation_angle_rad_ += kTwoPi * n * settings_.time_step_s;  // Algorithm 2: rotationRate × time
   return loads;
 }

@@ -3,10 +3,12 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <ctime>
 #include <thread>
 
 #include "engine/case/case_loader.h"
 #include "engine/case/case_overrides.h"
+#include "engine/simulation/ship_response_cache.h"
 #include "engine/simulation/simulation.h"
 
 namespace seaprop::report {
@@ -50,9 +52,25 @@ Status with_context(const std::string& context, const Status& s) {
   }
 }
 
-Result<CaseRunResult> run_one(const CaseRunRequest& request) {
+// CPU time of the calling thread: what a run costs, whatever else shares the cores.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+Result<CaseRunResult> run_one(const CaseRunRequest& request, ShipResponseCache* cache) {
   const auto start = std::chrono::steady_clock::now();
-  auto sim = Simulation::create(request.spec);
+  const double cpu_start = thread_cpu_seconds();
+  SimulationOptions options;
+  if (cache != nullptr) {
+    ShipResponseContext context;
+    auto surface = cache->hull_surface(request.spec, context);
+    if (!surface.is_ok()) return with_context(request.label, surface.status());
+    context.hull_surface = *surface;
+    options = cache->options(context);
+  }
+  auto sim = Simulation::create(request.spec, options);
   if (!sim.is_ok()) return with_context(request.label, sim.status());
   Simulation& s = **sim;
   ChannelCollector sink(s.channels(), request.keep_channels);
@@ -66,6 +84,7 @@ Result<CaseRunResult> run_one(const CaseRunRequest& request) {
   out.summary = nlohmann::json::parse(*text);
   out.series = sink.take();
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  out.cpu_seconds = thread_cpu_seconds() - cpu_start;
   return out;
 }
 
@@ -91,7 +110,10 @@ Result<v1::CaseSpec> load_example_case(const std::string& examples_dir, const st
   return spec;
 }
 
-Result<std::vector<CaseRunResult>> run_cases(const std::vector<CaseRunRequest>& requests, int threads) {
+Result<std::vector<CaseRunResult>> run_cases(const std::vector<CaseRunRequest>& requests, int threads,
+                                             bool share_seakeeping) {
+  ShipResponseCache cache;
+  ShipResponseCache* shared = share_seakeeping ? &cache : nullptr;
   if (threads <= 0) threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::vector<Result<CaseRunResult>> results(requests.size(), Status::internal("not run"));
   std::vector<std::size_t> order;  // long runs first, then request order
@@ -100,7 +122,7 @@ Result<std::vector<CaseRunResult>> run_cases(const std::vector<CaseRunRequest>& 
       if (requests[i].long_running == (pass == 0)) order.push_back(i);
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t k = next++; k < order.size(); k = next++) results[order[k]] = run_one(requests[order[k]]);
+    for (std::size_t k = next++; k < order.size(); k = next++) results[order[k]] = run_one(requests[order[k]], shared);
   };
   std::vector<std::thread> pool;
   for (int t = 1; t < threads && static_cast<std::size_t>(t) < requests.size(); ++t) pool.emplace_back(worker);

@@ -26,7 +26,8 @@ struct CaseRunResult {
   std::string label;  // the request's
   nlohmann::json summary;
   Series series;  // only the kept channels, every output sample
-  double seconds = 0;
+  double seconds = 0;      // wall time
+  double cpu_seconds = 0;  // CPU time of the thread that ran it
 };
 
 // Loads examples_dir/file and applies `overrides` (field.path=value, the
@@ -35,7 +36,11 @@ Result<v1::CaseSpec> load_example_case(const std::string& examples_dir, const st
                                        const std::vector<std::string>& overrides);
 
 // Runs every request; the first failure (in request order) is returned.
-// `threads` <= 0 means std::thread::hardware_concurrency().
-Result<std::vector<CaseRunResult>> run_cases(const std::vector<CaseRunRequest>& requests, int threads);
+// `threads` <= 0 means std::thread::hardware_concurrency(). With
+// `share_seakeeping` the runs share one ShipResponseCache (the hull surface
+// and strip theory of a hull computed once): the results are the same bytes
+// as without it (tests/engine/report/case_runner_test.cc).
+Result<std::vector<CaseRunResult>> run_cases(const std::vector<CaseRunRequest>& requests, int threads,
+                                             bool share_seakeeping = true);
 
 }  // namespace seaprop::report

@@ -127,7 +127,9 @@ struct ValidationReport {
   int threads = 1;
   double run_seconds = 0;      // wall time of the engine runs
   double run_cpu_seconds = 0;  // sum of the runs' own wall times
+  double run_thread_cpu_seconds = 0;  // sum of the runs' CPU times (their threads')
   std::vector<std::pair<std::string, double>> run_times;  // (run label, seconds), in plan order
+  std::vector<double> run_cpu_times;                      // each run's CPU seconds, in plan order
 
   // Every (row, model) with a tolerance, in report order.
   std::vector<ToleranceCheck> tolerance_checks() const {

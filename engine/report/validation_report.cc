@@ -100,6 +100,9 @@ Result<PlannedIndices> plan(Planner& p) {
       auto r = p.add_pair("dtc_waves_case" + std::to_string(c + 1) + (surge ? " free" : " fixed"), wave_file(c), o,
                           kWaveChannels, true);
       RETURN_IF_ERROR(check(r, at.waves[c][surge]));
+      // The free-surge blade runs (160 s at 2° per step) are the longest:
+      // started first, they do not trail the others at the end.
+      if (surge) p.requests()[at.waves[c][surge] + 1].long_running = true;
     }
   RETURN_IF_ERROR(check(p.add_pair("teu_trial", "teu14000_sea_trial.yaml", {}, {}, false), at.trial));
   auto r87 = p.add_pair("teu_trial_87rpm", "teu14000_sea_trial.yaml", {"operation.propeller_speed.fixed_rpm=87"}, {}, false);
@@ -175,7 +178,9 @@ Result<ValidationReport> build_validation_report(const ReportOptions& options) {
   report.run_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (const auto& r : runs) {
     report.run_cpu_seconds += r.seconds;
+    report.run_thread_cpu_seconds += r.cpu_seconds;
     report.run_times.emplace_back(r.label, r.seconds);
+    report.run_cpu_times.push_back(r.cpu_seconds);
   }
   assemble(planner, at, runs, report);
   for (const auto& dir : options.openfoam_runs) {
