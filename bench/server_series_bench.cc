@@ -1,5 +1,7 @@
 // GetSeries at storage level: a 1 000 000-sample run with 20 channels
-// decimated to 2 000 points (min/max per bucket) for one and all channels.
+// decimated to 2 000 points (min/max per bucket) for one and all channels,
+// from the chunks' per-block extremes and, as the in-run reference, row by
+// row (as chunks stored without extremes are read).
 //
 //   ./build-server/bench/server_series_bench [samples] [max_points]
 #include <chrono>
@@ -7,6 +9,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <vector>
 
 #include "server/series/series_query.h"
 #include "server/storage/case_store.h"
@@ -61,27 +64,41 @@ int main(int argc, char** argv) {
   if (Status s = db->checkpoint_now(); !s.is_ok()) std::fprintf(stderr, "checkpoint: %s\n", s.message().c_str());
   std::printf("command: %s %lld %d %d %lld  (samples, max_points, page_size, reader mmap bytes)\n", argv[0],
               static_cast<long long>(total), points, o.page_size, static_cast<long long>(o.reader_mmap_bytes));
-  for (const bool all_channels : {false, true}) {
-    SeriesQuery q;
-    q.run_id = run;
-    if (!all_channels) q.channels = {0};
-    q.max_points = points;
+  // Each query twice: from the chunks' per-block extremes, then (after they
+  // are deleted) row by row as chunks stored before migrations/0006 are: the
+  // in-run reference, on the same file and cache.
+  auto time_query = [&](const SeriesQuery& q, SeriesResult* res) {
     double best_ms = 1e300;
-    size_t rows = 0;
     for (int rep = 0; rep < 5; ++rep) {
       const auto t0 = std::chrono::steady_clock::now();
-      SeriesResult res;
       (void)db->read([&](Connection& c) {
         auto r = query_series(c, q, kChannels);
         if (!r.is_ok()) return r.status();
-        res = std::move(r).value();
+        *res = std::move(r).value();
         return Status::ok();
       });
       best_ms = std::min(best_ms, std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-      rows = res.times_s.size();
     }
-    std::printf("GetSeries %lld samples -> %zu points, %s: %.1f ms (best of 5)\n", static_cast<long long>(total), rows,
-                all_channels ? "all 20 channels" : "1 channel", best_ms);
+    return best_ms;
+  };
+  std::vector<SeriesQuery> queries(2);
+  std::vector<SeriesResult> fast(2), raw(2);
+  std::vector<double> fast_ms(2), raw_ms(2);
+  for (int all = 0; all < 2; ++all) {
+    queries[all].run_id = run;
+    if (!all) queries[all].channels = {0};
+    queries[all].max_points = points;
+    fast_ms[all] = time_query(queries[all], &fast[all]);
+  }
+  (void)db->write([](Connection& c) { return c.exec("DELETE FROM sample_chunk_extremes"); });
+  if (Status s = db->checkpoint_now(); !s.is_ok()) std::fprintf(stderr, "checkpoint: %s\n", s.message().c_str());
+  for (int all = 0; all < 2; ++all) raw_ms[all] = time_query(queries[all], &raw[all]);
+  for (int all = 0; all < 2; ++all) {
+    const bool same = fast[all].times_s == raw[all].times_s && fast[all].values == raw[all].values;
+    std::printf("GetSeries %lld samples -> %zu points, %s: %.1f ms from block extremes, %.1f ms row by row "
+                "(reference), ratio %.2f, results %s (best of 5)\n",
+                static_cast<long long>(total), fast[all].times_s.size(), all ? "all 20 channels" : "1 channel",
+                fast_ms[all], raw_ms[all], fast_ms[all] / raw_ms[all], same ? "equal" : "DIFFER");
   }
   db.reset();
   std::filesystem::remove_all(dir);

@@ -44,6 +44,7 @@ add_library(seaprop_server_lib STATIC
   storage/log_store.cc
   storage/migrations.cc
   storage/run_store.cc
+  storage/chunk_extremes.cc
   storage/sample_store.cc
   ${embedded_migrations})
 target_link_libraries(seaprop_server_lib PUBLIC

@@ -48,6 +48,30 @@ void MinMaxDecimator::add(double t_s, const double* v) {
   ++count_;
 }
 
+void MinMaxDecimator::add_block(double t_first_s, double t_last_s, long rows, const double* min, const double* max,
+                                const long* min_row, const long* max_row) {
+  rows_in_ += rows;
+  const int b = bucket_of(t_first_s);
+  if (b != current_) {
+    flush();
+    current_ = b;
+    t_first_ = t_first_s;
+    for (int c = 0; c < channels_; ++c) {
+      min_[c] = min[c], max_[c] = max[c];
+      min_at_[c] = min_row[c], max_at_[c] = max_row[c];
+    }
+    count_ = rows;
+    t_last_ = t_last_s;
+    return;
+  }
+  for (int c = 0; c < channels_; ++c) {
+    if (min[c] < min_[c]) { min_[c] = min[c]; min_at_[c] = count_ + min_row[c]; }
+    if (max[c] > max_[c]) { max_[c] = max[c]; max_at_[c] = count_ + max_row[c]; }
+  }
+  t_last_ = t_last_s;
+  count_ += rows;
+}
+
 void MinMaxDecimator::flush() {
   if (count_ == 0) return;
   if (count_ == 1) {

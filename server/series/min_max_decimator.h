@@ -22,6 +22,14 @@ class MinMaxDecimator {
 
   // One row: time and `channels` values (the selected channels in order).
   void add(double t_s, const double* values);
+  // Rows first..last of one bucket (bucket_of(t_first) == bucket_of(t_last))
+  // given by their extremes per channel, each found as add() finds them
+  // (first row on ties, min_row/max_row within the block) and the first
+  // row's values not NaN: the result is the same as adding the rows.
+  void add_block(double t_first_s, double t_last_s, long rows, const double* min, const double* max,
+                 const long* min_row, const long* max_row);
+  // The bucket a sample at t_s goes to.
+  int bucket_of(double t_s) const;
   // Flushes the last bucket; times_s / values (row-major) hold the result.
   void finish();
 
@@ -30,7 +38,6 @@ class MinMaxDecimator {
   long rows_in() const { return rows_in_; }
 
  private:
-  int bucket_of(double t_s) const;
   void flush();
 
   int channels_;

@@ -3,6 +3,7 @@
 #include <bit>
 #include <cstring>
 
+#include "server/storage/chunk_extremes.h"
 #include "server/storage/run_store.h"
 
 namespace seaprop::server {
@@ -92,6 +93,12 @@ Result<AppendResult> append_samples(Connection& c, int64_t run_id, const SampleR
   Status s = (*ins)->bind(1, run_id).bind(2, nr.first_step).bind(3, nr.end_step() - 1).bind(4, nr.times_s.front())
                  .bind(5, nr.times_s.back()).bind(6, int64_t{n}).bind_blob(7, blob.data(), blob.size()).run();
   if (!s.is_ok()) return s;
+  const int64_t chunk_id = sqlite3_last_insert_rowid(c.raw());
+  const std::string extremes =
+      ChunkExtremes::encode(nr.times_s.data(), nr.values.data(), nr.rows(), n, ChunkExtremes::kBlockRows);
+  ASSIGN_OR_RETURN(auto ext, c.prepare("INSERT INTO sample_chunk_extremes(chunk_id, block_rows, data) VALUES(?, ?, ?)"));
+  s = ext->bind(1, chunk_id).bind(2, int64_t{ChunkExtremes::kBlockRows}).bind_blob(3, extremes.data(), extremes.size()).run();
+  if (!s.is_ok()) return s;
   ASSIGN_OR_RETURN(auto up, c.prepare("UPDATE runs SET stored_steps = ?, last_time_s = ? WHERE id = ?"));
   s = up->bind(1, out.stored_steps).bind(2, nr.times_s.back()).bind(3, run_id).run();
   if (!s.is_ok()) return s;
@@ -151,6 +158,65 @@ Status visit_chunks(Connection& c, int64_t run_id, double t_start, double t_end,
   return Status::ok();
 }
 
+ChunkBlobReader::~ChunkBlobReader() {
+  if (blob_ != nullptr) sqlite3_blob_close(blob_);
+}
+
+Status ChunkBlobReader::open(int64_t chunk_id) {
+  const int rc = blob_ == nullptr ? sqlite3_blob_open(db_, "main", "sample_chunks", "data", chunk_id, 0, &blob_)
+                                  : sqlite3_blob_reopen(blob_, chunk_id);
+  if (rc != SQLITE_OK) {
+    return Status::internal("sample chunk " + std::to_string(chunk_id) + ": " + sqlite3_errmsg(db_));
+  }
+  return Status::ok();
+}
+
+Status ChunkBlobReader::read(int64_t offset, int64_t bytes, void* out) {
+  if (blob_ == nullptr || offset < 0 || bytes < 0 || offset + bytes > sqlite3_blob_bytes(blob_)) {
+    return Status::data_loss("sample chunk: a read of " + std::to_string(bytes) + " bytes at " + std::to_string(offset) +
+                             " is outside its blob");
+  }
+  const int rc = sqlite3_blob_read(blob_, out, static_cast<int>(bytes), static_cast<int>(offset));
+  if (rc != SQLITE_OK) return Status::internal(std::string("sample chunk: ") + sqlite3_errmsg(db_));
+  return Status::ok();
+}
+
+Status visit_chunk_summaries(Connection& c, int64_t run_id, double t_start, double t_end,
+                             const std::function<Status(const ChunkSummaryView&)>& visitor) {
+  // Columns before `data` only: SQLite then reads no overflow page of the blob.
+  auto st = c.prepare(
+      "SELECT c.id, c.first_step, c.last_step, c.channel_count, e.block_rows, e.data FROM sample_chunks c "
+      "LEFT JOIN sample_chunk_extremes e ON e.chunk_id = c.id "
+      "WHERE c.run_id = ? AND c.t_last_s >= ? AND c.t_first_s <= ? ORDER BY c.first_step");
+  if (!st.is_ok()) return st.status();
+  (*st)->bind(1, run_id).bind(2, t_start).bind(3, t_end);
+  for (;;) {
+    auto row = (*st)->step();
+    if (!row.is_ok()) {
+      (*st)->reset();
+      return row.status();
+    }
+    if (!*row) break;
+    const Statement& s = **st;
+    ChunkSummaryView v{};
+    v.chunk_id = s.column_int(0);
+    v.first_step = s.column_int(1);
+    v.rows = s.column_int(2) - v.first_step + 1;
+    v.channel_count = static_cast<int>(s.column_int(3));
+    if (!s.column_is_null(4)) {
+      v.block_rows = static_cast<int>(s.column_int(4));
+      v.extremes = static_cast<const unsigned char*>(s.column_blob_data(5));
+      v.extremes_bytes = s.column_bytes(5);
+    }
+    if (Status status = visitor(v); !status.is_ok()) {
+      (*st)->reset();
+      return status;
+    }
+  }
+  (*st)->reset();
+  return Status::ok();
+}
+
 Status save_checkpoint(Connection& c, int64_t run_id, int attempt, int64_t step, const std::string& blob, int64_t now) {
   // The writer's versions are the leased attempt's, as its worker advertised
   // them to AcquireJob (runs.engine_version, runs.physics_version).
@@ -174,7 +240,8 @@ Result<std::optional<CheckpointRecord>> load_checkpoint(Connection& c, int64_t r
 }
 
 Status drop_samples_and_checkpoint(Connection& c, int64_t run_id) {
-  for (const char* sql : {"DELETE FROM sample_chunks WHERE run_id = ?", "DELETE FROM checkpoints WHERE run_id = ?",
+  for (const char* sql : {"DELETE FROM sample_chunk_extremes WHERE chunk_id IN (SELECT id FROM sample_chunks WHERE run_id = ?)",
+                          "DELETE FROM sample_chunks WHERE run_id = ?", "DELETE FROM checkpoints WHERE run_id = ?",
                           "UPDATE runs SET stored_steps = 0, last_time_s = 0, channels = NULL WHERE id = ?"}) {
     ASSIGN_OR_RETURN(auto st, c.prepare(sql));
     RETURN_IF_ERROR(st->bind(1, run_id).run());

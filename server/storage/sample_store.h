@@ -67,6 +67,42 @@ Status visit_chunks(Connection& c, int64_t run_id, double t_start, double t_end,
 // Little-endian double at index i of a chunk blob region (alignment-safe).
 double chunk_double(const unsigned char* base, int64_t index);
 
+// A chunk without its blob: where it is, and its per-block extremes
+// (chunk_extremes.h) when it was stored with them (migrations/0006; older
+// chunks have none: extremes is null). Valid only during the visitor call.
+struct ChunkSummaryView {
+  int64_t chunk_id = 0;  // sample_chunks.id, for ChunkBlobReader
+  int64_t first_step = 0;
+  int64_t rows = 0;
+  int channel_count = 0;
+  int block_rows = 0;
+  const unsigned char* extremes = nullptr;
+  size_t extremes_bytes = 0;
+};
+// Visits, in step order, the chunks whose time span overlaps [t_start,
+// t_end], reading their extremes but not their rows; a visitor's error
+// stops the visit and is returned.
+Status visit_chunk_summaries(Connection& c, int64_t run_id, double t_start, double t_end,
+                             const std::function<Status(const ChunkSummaryView&)>& visitor);
+
+// Reads byte ranges of one chunk's blob (the layout above) without the rest
+// of it (SQLite incremental blob I/O), on the caller's connection and within
+// its read transaction. One reader per query, reopened per chunk.
+class ChunkBlobReader {
+ public:
+  explicit ChunkBlobReader(Connection& c) : db_(c.raw()) {}
+  ~ChunkBlobReader();
+  ChunkBlobReader(const ChunkBlobReader&) = delete;
+  ChunkBlobReader& operator=(const ChunkBlobReader&) = delete;
+  Status open(int64_t chunk_id);
+  // DATA_LOSS when the range is outside the blob.
+  Status read(int64_t offset, int64_t bytes, void* out);
+
+ private:
+  sqlite3* db_;
+  sqlite3_blob* blob_ = nullptr;
+};
+
 Status save_checkpoint(Connection& c, int64_t run_id, int attempt, int64_t step, const std::string& blob, int64_t now);
 // nullopt when the run has no checkpoint.
 Result<std::optional<CheckpointRecord>> load_checkpoint(Connection& c, int64_t run_id);
