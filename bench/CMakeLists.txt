@@ -25,6 +25,7 @@ if(SEAPROP_BUILD_SERVICE)
   foreach(src ${worker_bench_sources})
     get_filename_component(name ${src} NAME_WE)
     add_executable(${name} ${src})
-    target_link_libraries(${name} PRIVATE seaprop_service_harness)
+    # seaprop_server_lib: the in-process storage reference of the ingest figure.
+    target_link_libraries(${name} PRIVATE seaprop_service_harness seaprop_server_lib)
   endforeach()
 endif()

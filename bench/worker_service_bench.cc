@@ -31,6 +31,10 @@
 #include "engine/common/version.h"
 #include "client/grpc_channel.h"
 #include "seaprop/v1/worker_service.grpc.pb.h"
+#include "server/storage/case_store.h"
+#include "server/storage/migrations.h"
+#include "server/storage/run_store.h"
+#include "server/storage/sample_store.h"
 #include "tests/integration/service_harness.h"
 
 namespace seaprop::testing {
@@ -105,29 +109,99 @@ class Scraper {
   std::thread thread_;
 };
 
+constexpr int kIngestBatchRows = 10000;
+
+// The in-run reference: the server's storage path alone in this process
+// (append_samples, one write transaction per batch, synchronous=FULL as the
+// server's default) on the same disk as the server's file, batches as the
+// worker sends them. Samples/s of the writes only.
+double storage_only_samples_per_s(const std::string& dir, long samples) {
+  server::DatabaseOptions o;
+  o.path = dir + "/storage_reference.db";
+  o.synchronous = "FULL";
+  auto db = std::move(server::Database::open(o)).value();
+  (void)server::apply_migrations(*db, server::builtin_migrations());
+  std::int64_t run = 0;
+  (void)db->write([&](server::Connection& c) {
+    auto cs = server::create_case(c, "reference", "spec", "{}", 1);
+    server::NewRun r;
+    r.case_id = cs->id;
+    r.case_revision = 1;
+    r.model = "ad";
+    r.resolved_spec = "spec";
+    run = *server::insert_run(c, r, 1);
+    std::vector<server::ChannelInfo> ch;
+    for (int i = 0; i < kChannels; ++i) ch.push_back({"ch" + std::to_string(i), "-", ""});
+    return server::set_channels(c, run, ch);
+  });
+  double seconds = 0;
+  for (long first = 0; first < samples; first += kIngestBatchRows) {
+    server::SampleRows b;
+    b.first_step = first;
+    b.channel_count = kChannels;
+    for (long i = first; i < std::min(samples, first + kIngestBatchRows); ++i) {
+      b.times_s.push_back(1e-3 * double(i));
+      for (int c = 0; c < kChannels; ++c) b.values.push_back(std::sin(1e-3 * double(i) * (c + 1)));
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    (void)db->write([&](server::Connection& c) { return server::append_samples(c, run, b).status(); });
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return double(samples) / seconds;
+}
+
+const std::vector<std::string> kIngestWorkerFlags = {"--run-model-as", "ad=synthetic", "--batch-samples",
+                                                     std::to_string(kIngestBatchRows), "--max-in-flight-batches", "8",
+                                                     "--log-level", "warn"};
+
+// `workers` workers, each streaming its own run of samples / workers rows
+// at once; aggregate samples/s from the first start to the last finish.
+double ingest_samples_per_s(ServiceHarness& service, std::int64_t case_id, long samples, int workers) {
+  std::vector<std::int64_t> runs;
+  for (int w = 0; w < workers; ++w) runs.push_back(service.submit(case_id, synthetic_overrides(samples / workers)));
+  const std::size_t first_worker = service.worker_count();
+  // The harness already sets --batch-max-ms 50; batches fill by count long before.
+  for (int w = 0; w < workers; ++w) service.start_worker("bench" + std::to_string(first_worker + w), kIngestWorkerFlags);
+  double start = 1e300, end = -1e300;  // from the first run's start
+  long stored = 0;
+  std::string states;
+  google::protobuf::Timestamp origin;
+  for (auto id : runs) {
+    const v1::Run run = service.wait_final(id, std::chrono::seconds(600));
+    if (id == runs.front()) origin = run.started_at();
+    start = std::min(start, seconds_between(origin, run.started_at()));
+    end = std::max(end, seconds_between(origin, run.finished_at()));
+    stored += run.stored_steps();
+    if (run.state() != v1::SUCCEEDED) states += " " + std::to_string(id) + ":" + v1::RunState_Name(run.state());
+  }
+  if (!states.empty()) std::printf("ingest: runs not SUCCEEDED:%s\n", states.c_str());
+  return double(stored) / (end - start);
+}
+
 void bench_ingest(bool metrics) {
   ServerFlags flags{15000, 3000, 1000, {}};
   if (metrics) flags.extra = {"--metrics-listen", "127.0.0.1:0"};
   ServiceHarness service(flags);
   std::unique_ptr<Scraper> scraper;
   if (metrics) scraper = std::make_unique<Scraper>(service.metrics_port());
-  const std::int64_t case_id = service.create_case(source_path("examples/dtc_calm.yaml"));
   const long samples = 1'000'000;
-  const std::int64_t run_id = service.submit(case_id, synthetic_overrides(samples));
-  // The harness already sets --batch-max-ms 50; batches fill by count long before.
-  service.start_worker("bench", {"--run-model-as", "ad=synthetic", "--batch-samples", "10000",
-                                 "--max-in-flight-batches", "8", "--log-level", "warn"});
-  const v1::Run run = service.wait_final(run_id, std::chrono::seconds(600));
+  const double reference = storage_only_samples_per_s(service.dir(), samples);
+  const double cpu0 = process_cpu_s(service.server_pid());
+  const std::int64_t case_id = service.create_case(source_path("examples/dtc_calm.yaml"));
+  const double one = ingest_samples_per_s(service, case_id, samples, 1);
   if (scraper) scraper->report();
-  const double wall_s = seconds_between(run.started_at(), run.finished_at());
   // CPU used, so that a figure from a busy machine can be judged.
   std::printf("ingest: server CPU %.2f s, worker CPU %.2f s (processes' totals)\n",
-              process_cpu_s(service.server_pid()), process_cpu_s(service.worker(0).pid()));
-  std::printf("ingest%s: %lld samples x %d channels in %.2f s = %.0f samples/s (%s, state %s)\n",
-              metrics ? " (metrics on, scraped)" : "", static_cast<long long>(run.stored_steps()), kChannels, wall_s,
-              double(run.stored_steps()) / wall_s,
-              "seaprop-worker --run-model-as ad=synthetic --batch-samples 10000 --max-in-flight-batches 8",
-              v1::RunState_Name(run.state()).c_str());
+              process_cpu_s(service.server_pid()) - cpu0, process_cpu_s(service.worker(0).pid()));
+  std::printf("ingest%s: %ld samples x %d channels, 1 worker: %.0f samples/s; storage alone (append_samples, "
+              "synchronous=FULL, %d-row transactions, this process): %.0f samples/s; ratio %.2f (%s)\n",
+              metrics ? " (metrics on, scraped)" : "", samples, kChannels, one, kIngestBatchRows, reference,
+              one / reference,
+              "seaprop-worker --run-model-as ad=synthetic --batch-samples 10000 --max-in-flight-batches 8");
+  if (metrics) return;
+  const double eight = ingest_samples_per_s(service, case_id, samples, 8);
+  std::printf("ingest: 8 workers, %ld samples each x %d channels: aggregate %.0f samples/s; ratio to 1 worker %.2f, "
+              "to storage alone %.2f\n", samples / 8, kChannels, eight, eight / one, eight / reference);
 }
 
 struct Lease {

@@ -171,7 +171,7 @@ grpc::Status WorkerServiceImpl::PushSamples(
     const std::vector<ChannelInfo> channels = from_proto(req.channels());
     IngestResult ingested;
     s = state_.db->write([&](Connection& c) -> Status {
-      ASSIGN_OR_RETURN(ingested, ingest_batch(c, run_id, b.lease_id(), channels, rows));
+      ASSIGN_OR_RETURN(ingested, ingest_batch(c, run_id, b.lease_id(), channels, rows, /*keep_new_rows=*/false));
       return Status::ok();
     });
     if (!s.is_ok()) return to_grpc(ctx, s);
@@ -187,7 +187,12 @@ grpc::Status WorkerServiceImpl::PushSamples(
     ack.set_cancel_requested(ingested.cancel_requested);
     const bool ok = stream->Write(ack);
     if (appended.accepted_rows > 0) {
-      state_.fanout->publish(run_id, std::make_shared<const SampleRows>(std::move(ingested.appended.new_rows)));
+      // The stored rows are this batch's after its duplicates: moved, not copied.
+      const int64_t skip = appended.duplicate_rows;
+      rows.first_step += skip;
+      rows.times_s.erase(rows.times_s.begin(), rows.times_s.begin() + skip);
+      rows.values.erase(rows.values.begin(), rows.values.begin() + skip * rows.channel_count);
+      state_.fanout->publish(run_id, std::make_shared<const SampleRows>(std::move(rows)));
     }
     if (!ok) break;
   }

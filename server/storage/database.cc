@@ -60,6 +60,10 @@ Statement& Statement::bind_blob(int index, const void* data, size_t size) {
   sqlite3_bind_blob64(stmt_, index, size == 0 ? "" : data, size, SQLITE_TRANSIENT);
   return *this;
 }
+Statement& Statement::bind_blob_unowned(int index, const void* data, size_t size) {
+  sqlite3_bind_blob64(stmt_, index, size == 0 ? "" : data, size, SQLITE_STATIC);
+  return *this;
+}
 Statement& Statement::bind_null(int index) {
   sqlite3_bind_null(stmt_, index);
   return *this;

@@ -55,6 +55,9 @@ class Statement {
   Statement& bind(int index, double value);
   Statement& bind_text(int index, std::string_view value);
   Statement& bind_blob(int index, const void* data, size_t size);
+  // As bind_blob, without SQLite's copy: `data` must stay valid until the
+  // statement's next step has run (the caller's buffer, bound right before).
+  Statement& bind_blob_unowned(int index, const void* data, size_t size);
   Statement& bind_null(int index);
 
   // Advances: true with a row, false when done; an error Status otherwise.

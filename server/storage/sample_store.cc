@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cstring>
+#include <memory>
 
 #include "server/storage/chunk_extremes.h"
 #include "server/storage/run_store.h"
@@ -33,11 +34,12 @@ Result<RunCursor> run_cursor(Connection& c, int64_t run_id) {
 }  // namespace
 
 Result<IngestResult> ingest_batch(Connection& c, int64_t run_id, const std::string& lease_id,
-                                  const std::vector<ChannelInfo>& channels, const SampleRows& rows) {
+                                  const std::vector<ChannelInfo>& channels, const SampleRows& rows,
+                                  bool keep_new_rows) {
   RETURN_IF_ERROR(check_lease(c, run_id, lease_id));
   if (!channels.empty()) RETURN_IF_ERROR(set_channels(c, run_id, channels));
   IngestResult out;
-  ASSIGN_OR_RETURN(out.appended, append_samples(c, run_id, rows));
+  ASSIGN_OR_RETURN(out.appended, append_samples(c, run_id, rows, keep_new_rows));
   ASSIGN_OR_RETURN(auto st, c.prepare("SELECT cancel_requested FROM runs WHERE id = ?"));
   RETURN_IF_ERROR(st->bind(1, run_id).step());
   out.cancel_requested = st->column_int(0) != 0;
@@ -58,7 +60,7 @@ Status set_channels(Connection& c, int64_t run_id, const std::vector<ChannelInfo
   return up->bind_text(1, channels_to_json(channels)).bind(2, run_id).run();
 }
 
-Result<AppendResult> append_samples(Connection& c, int64_t run_id, const SampleRows& rows) {
+Result<AppendResult> append_samples(Connection& c, int64_t run_id, const SampleRows& rows, bool keep_new_rows) {
   ASSIGN_OR_RETURN(auto cur, run_cursor(c, run_id));
   if (cur.channel_count == 0) return Status::failed_precondition("channels: the run has no channel list yet; send it first");
   if (rows.channel_count != cur.channel_count) {
@@ -77,30 +79,38 @@ Result<AppendResult> append_samples(Connection& c, int64_t run_id, const SampleR
   if (out.accepted_rows == 0) return out;
 
   const int n = rows.channel_count;
-  SampleRows& nr = out.new_rows;
-  nr.first_step = cur.stored_steps;
-  nr.channel_count = n;
-  nr.times_s.assign(rows.times_s.begin() + skip, rows.times_s.end());
-  nr.values.assign(rows.values.begin() + skip * n, rows.values.end());
-  std::string blob(8 * (nr.times_s.size() + nr.values.size()), '\0');
-  std::memcpy(blob.data(), nr.times_s.data(), 8 * nr.times_s.size());
-  std::memcpy(blob.data() + 8 * nr.times_s.size(), nr.values.data(), 8 * nr.values.size());
+  const int64_t first = cur.stored_steps, count = out.accepted_rows;
+  const double* times = rows.times_s.data() + skip;
+  const double* values = rows.values.data() + skip * n;
+  // The blob straight from the caller's rows: one copy, no zero fill (a
+  // 10 000-row batch is 1.7 MB; copies and page faults were most of the
+  // server's ingest CPU).
+  const size_t time_bytes = 8 * static_cast<size_t>(count), blob_bytes = time_bytes * (1 + n);
+  const auto blob = std::make_unique_for_overwrite<unsigned char[]>(blob_bytes);
+  std::memcpy(blob.get(), times, time_bytes);
+  std::memcpy(blob.get() + time_bytes, values, time_bytes * n);
+  if (keep_new_rows) {
+    SampleRows& nr = out.new_rows;
+    nr.first_step = first;
+    nr.channel_count = n;
+    nr.times_s.assign(times, times + count);
+    nr.values.assign(values, values + count * n);
+  }
 
   auto ins = c.prepare(
       "INSERT INTO sample_chunks(run_id, first_step, last_step, t_first_s, t_last_s, channel_count, data) "
       "VALUES(?, ?, ?, ?, ?, ?, ?)");
   if (!ins.is_ok()) return ins.status();
-  Status s = (*ins)->bind(1, run_id).bind(2, nr.first_step).bind(3, nr.end_step() - 1).bind(4, nr.times_s.front())
-                 .bind(5, nr.times_s.back()).bind(6, int64_t{n}).bind_blob(7, blob.data(), blob.size()).run();
+  Status s = (*ins)->bind(1, run_id).bind(2, first).bind(3, first + count - 1).bind(4, times[0])
+                 .bind(5, times[count - 1]).bind(6, int64_t{n}).bind_blob_unowned(7, blob.get(), blob_bytes).run();
   if (!s.is_ok()) return s;
   const int64_t chunk_id = sqlite3_last_insert_rowid(c.raw());
-  const std::string extremes =
-      ChunkExtremes::encode(nr.times_s.data(), nr.values.data(), nr.rows(), n, ChunkExtremes::kBlockRows);
+  const std::string extremes = ChunkExtremes::encode(times, values, count, n, ChunkExtremes::kBlockRows);
   ASSIGN_OR_RETURN(auto ext, c.prepare("INSERT INTO sample_chunk_extremes(chunk_id, block_rows, data) VALUES(?, ?, ?)"));
   s = ext->bind(1, chunk_id).bind(2, int64_t{ChunkExtremes::kBlockRows}).bind_blob(3, extremes.data(), extremes.size()).run();
   if (!s.is_ok()) return s;
   ASSIGN_OR_RETURN(auto up, c.prepare("UPDATE runs SET stored_steps = ?, last_time_s = ? WHERE id = ?"));
-  s = up->bind(1, out.stored_steps).bind(2, nr.times_s.back()).bind(3, run_id).run();
+  s = up->bind(1, out.stored_steps).bind(2, times[count - 1]).bind(3, run_id).run();
   if (!s.is_ok()) return s;
   return out;
 }

@@ -28,8 +28,10 @@ struct AppendResult {
 };
 
 // Appends `rows` to run `run_id` (caller's write transaction). The run's
-// channel list must already be set (channel_count must match it).
-Result<AppendResult> append_samples(Connection& c, int64_t run_id, const SampleRows& rows);
+// channel list must already be set (channel_count must match it). Without
+// `keep_new_rows`, new_rows stays empty: a caller that publishes its own
+// copy of the rows (PushSamples) spares the copy.
+Result<AppendResult> append_samples(Connection& c, int64_t run_id, const SampleRows& rows, bool keep_new_rows = true);
 
 // One batch a worker pushed, ingested in the caller's write transaction:
 // the lease must be the run's current one (ABORTED otherwise), the channel
@@ -41,7 +43,8 @@ struct IngestResult {
   bool cancel_requested = false;  // the run's flag after the append, for the ack
 };
 Result<IngestResult> ingest_batch(Connection& c, int64_t run_id, const std::string& lease_id,
-                                  const std::vector<ChannelInfo>& channels, const SampleRows& rows);
+                                  const std::vector<ChannelInfo>& channels, const SampleRows& rows,
+                                  bool keep_new_rows = true);
 
 // Sets the run's channel list when it has none; when it has one, `channels`
 // must equal it (FAILED_PRECONDITION otherwise).

@@ -67,6 +67,7 @@ class ServiceHarness {
   // Starts a worker named `name`; returns its index.
   std::size_t start_worker(const std::string& name, std::vector<std::string> extra = {});
   Process& worker(std::size_t index) { return *workers_[index]; }
+  std::size_t worker_count() const { return workers_.size(); }
   std::string worker_log(const std::string& name) const { return read_file(dir_ + "/worker-" + name + ".log"); }
 
   const std::string& dir() const { return dir_; }
