@@ -12,8 +12,11 @@
 //   ingest-metrics — ingest with the metrics endpoint on (--metrics-listen),
 //              scraped over HTTP every 100 ms meanwhile: the counters' cost
 //              (compare with ingest) and the scrape time (p50, max).
-// Usage: worker_service_bench [ingest|latency|memory|ingest-metrics]...
-// (default the first three)
+//   memory100 — as memory with 100 watchers of which 20 never read.
+//   catchup  — a watcher that starts after a 1e6-sample run ended: the time
+//              to replay it, against raw GetSeries pages of the same rows.
+// Usage: worker_service_bench [ingest|latency|memory|memory100|catchup|ingest-metrics]...
+// (default all but ingest-metrics)
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
@@ -268,7 +271,7 @@ class LeaseKeeper {
 // the run with final_steps so the server checks every step arrived.
 void push(v1::WorkerService::Stub& stub, const std::string& token, const Lease& lease, long samples, int rows,
           std::chrono::microseconds period) {
-  LeaseKeeper keeper(stub, token, lease, std::chrono::milliseconds(200));
+  auto keeper = std::make_unique<LeaseKeeper>(stub, token, lease, std::chrono::milliseconds(200));
   grpc::ClientContext context;
   client::prepare_context(context, token, 0);
   auto stream = stub.PushSamples(&context);
@@ -301,6 +304,12 @@ void push(v1::WorkerService::Stub& stub, const std::string& token, const Lease& 
   reader.join();
   const grpc::Status pushed = stream->Finish();
   if (!pushed.ok()) fail("PushSamples", pushed);
+  // Heartbeats end before the run does: one sent after CompleteJob committed
+  // is ABORTED ("... state SUCCEEDED") and failed the bench. The keeper lived
+  // to the end of this function, so a heartbeat due in the moments between
+  // CompleteJob's commit and the return raced it (seen once with latency and
+  // memory run back to back); seaprop-worker also stops heartbeating first.
+  keeper.reset();
   grpc::ClientContext done;
   client::prepare_context(done, token, 10000);
   v1::CompleteJobRequest complete;
@@ -352,17 +361,25 @@ void bench_latency() {
               "p50 %.2f ms, p99 %.2f ms, max %.2f ms\n", all.size(), pct(0.5), pct(0.99), 1e3 * all.back());
 }
 
-void bench_memory() {
-  ServiceHarness service(kPatientLeases);
+// `watchers` watchers of which `stalled` never read.
+void bench_memory(int watchers, int stalled_count) {
+  ServerFlags flags = kPatientLeases;
+  // More watchers of one run than limits.watchers_per_run (64) allows by default.
+  const std::string config = "/tmp/seaprop_memory_bench_" + std::to_string(::getpid()) + ".yaml";
+  if (watchers > 64) {
+    std::ofstream(config) << "limits:\n  watchers_per_run: " << watchers << "\n";
+    flags.extra = {"--config", config};
+  }
+  ServiceHarness service(flags);
   const std::int64_t case_id = service.create_case(source_path("examples/dtc_calm.yaml"));
   const std::int64_t run_id = service.submit(case_id);
   auto stub = v1::WorkerService::NewStub(client::make_channel(service.client_config("")));
   const Lease lease = acquire(*stub, service.worker_token());
-  // 10 watchers that open the stream and never read.
+  // Watchers that open the stream and never read.
   auto run_stub = v1::RunService::NewStub(client::make_channel(service.client_config("")));
   std::vector<std::unique_ptr<grpc::ClientContext>> stalled_contexts;
   std::vector<std::unique_ptr<grpc::ClientReader<v1::WatchRunResponse>>> stalled;
-  for (int i = 0; i < 10; ++i) {
+  for (int i = 0; i < stalled_count; ++i) {
     stalled_contexts.push_back(std::make_unique<grpc::ClientContext>());
     client::prepare_context(*stalled_contexts.back(), service.user_token(), 0);
     v1::WatchRunRequest request;
@@ -371,7 +388,7 @@ void bench_memory() {
   }
   std::vector<std::thread> readers;
   std::atomic<long> received{0};
-  for (int w = 0; w < 40; ++w)
+  for (int w = 0; w < watchers - stalled_count; ++w)
     readers.emplace_back([&] {
       client::SeapropClient c(service.client_config(service.user_token()));
       client::WatchHandler handler;
@@ -382,10 +399,56 @@ void bench_memory() {
   const long samples = 500'000;
   push(*stub, service.worker_token(), lease, samples, 5000, std::chrono::microseconds(0));
   for (auto& t : readers) t.join();
-  std::printf("memory: 50 watchers (10 never read), %ld samples x %d channels ingested: server peak RSS %.1f MB; "
-              "readers received %ld rows\n", samples, kChannels, double(server_peak_rss_kb(service.server_pid())) / 1024.0,
-              received.load());
+  std::printf("memory: %d watchers (%d never read), %ld samples x %d channels ingested: server peak RSS %.1f MB; "
+              "readers received %ld rows\n", watchers, stalled_count, samples, kChannels,
+              double(server_peak_rss_kb(service.server_pid())) / 1024.0, received.load());
   for (auto& c : stalled_contexts) c->TryCancel();
+  std::remove(config.c_str());
+}
+
+// A watcher that comes after a 1e6-sample run has ended: the time from its
+// WatchRun to the final message (every stored sample replayed), against the
+// server reading the same rows alone (GetSeries raw pages, the in-run
+// reference of the storage read).
+void bench_catchup() {
+  ServiceHarness service(kPatientLeases);
+  const std::int64_t case_id = service.create_case(source_path("examples/dtc_calm.yaml"));
+  const std::int64_t run_id = service.submit(case_id);
+  auto stub = v1::WorkerService::NewStub(client::make_channel(service.client_config("")));
+  const Lease lease = acquire(*stub, service.worker_token());
+  const long samples = 1'000'000;
+  push(*stub, service.worker_token(), lease, samples, 10000, std::chrono::microseconds(0));
+  client::SeapropClient c(service.client_config(service.user_token()));
+  for (int rep = 0; rep < 3; ++rep) {
+    long received = 0;
+    client::WatchHandler handler;
+    handler.on_samples = [&](const v1::SampleBatch& b) { received += b.times_s_size(); return true; };
+    v1::Run final_run;
+    const auto t0 = std::chrono::steady_clock::now();
+    const grpc::Status status = c.watch_run(run_id, 0, handler, &final_run);
+    const double watch_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    // The same rows as raw GetSeries pages (the server's read and one copy out).
+    auto run_stub = v1::RunService::NewStub(client::make_channel(service.client_config("")));
+    long paged = 0;
+    const auto t1 = std::chrono::steady_clock::now();
+    for (std::int64_t from = 0; from >= 0;) {
+      grpc::ClientContext context;
+      client::prepare_context(context, service.user_token(), 30000);
+      v1::GetSeriesRequest request;
+      request.set_run_id(run_id);
+      request.set_from_step(from);
+      v1::GetSeriesResponse response;
+      const grpc::Status s = run_stub->GetSeries(&context, request, &response);
+      if (!s.ok()) fail("GetSeries", s);
+      paged += response.times_s_size();
+      from = response.next_step() > 0 ? response.next_step() : -1;
+    }
+    const double series_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+    std::printf("catch-up: a late watcher of a %ld-sample x %d-channel run: %ld samples in %.0f ms (%s); raw GetSeries "
+                "pages of the same rows (reference): %ld samples in %.0f ms; ratio %.2f\n",
+                samples, kChannels, received, watch_ms, status.ok() ? "OK" : status.error_message().c_str(), paged,
+                series_ms, watch_ms / series_ms);
+  }
 }
 
 }  // namespace
@@ -393,12 +456,14 @@ void bench_memory() {
 
 int main(int argc, char** argv) {
   std::vector<std::string> which(argv + 1, argv + argc);
-  if (which.empty()) which = {"ingest", "latency", "memory"};
+  if (which.empty()) which = {"ingest", "latency", "memory", "memory100", "catchup"};
   for (const auto& w : which) {
     if (w == "ingest") seaprop::testing::bench_ingest(false);
     else if (w == "ingest-metrics") seaprop::testing::bench_ingest(true);
     else if (w == "latency") seaprop::testing::bench_latency();
-    else if (w == "memory") seaprop::testing::bench_memory();
+    else if (w == "memory") seaprop::testing::bench_memory(50, 10);
+    else if (w == "memory100") seaprop::testing::bench_memory(100, 20);
+    else if (w == "catchup") seaprop::testing::bench_catchup();
     else std::cerr << "unknown benchmark " << w << "\n";
   }
   return 0;

@@ -1,10 +1,40 @@
 // RunService's data-heavy calls: WatchRun (replay then live) and GetSeries.
+#include <algorithm>
+
 #include "server/series/series_query.h"
 #include "server/service/proto_convert.h"
 #include "server/service/run_service_impl.h"
 #include "server/storage/run_store.h"
 
 namespace seaprop::server {
+namespace {
+
+// Rows per WatchRun samples message. A watcher holds one message being
+// serialized and sent at a time; a pushed batch of 10 000 rows is 1.7 MB as
+// one message, 100 watchers of it 340 MB of server memory (bench/
+// worker_service_bench.cc memory100). Slices of 1024 rows keep a watcher's
+// share near 0.35 MB; the client sees the same rows, in order.
+constexpr int64_t kWatchMessageRows = 1024;
+
+// Writes rows as messages of at most kWatchMessageRows; false when the
+// client went away.
+bool write_samples(const SampleRows& rows, int64_t run_id, grpc::ServerWriter<v1::WatchRunResponse>* writer) {
+  const int64_t n = rows.channel_count;
+  for (int64_t begin = 0; begin < rows.rows(); begin += kWatchMessageRows) {
+    const int64_t end = std::min(rows.rows(), begin + kWatchMessageRows);
+    v1::WatchRunResponse msg;
+    v1::SampleBatch* b = msg.mutable_samples();
+    b->set_run_id(run_id);
+    b->set_first_step(rows.first_step + begin);
+    b->set_channel_count(rows.channel_count);
+    b->mutable_times_s()->Add(rows.times_s.begin() + begin, rows.times_s.begin() + end);
+    b->mutable_values()->Add(rows.values.begin() + begin * n, rows.values.begin() + end * n);
+    if (!writer->Write(msg)) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 grpc::Status RunServiceImpl::WatchRun(grpc::ServerContext* ctx, const v1::WatchRunRequest* req,
                                       grpc::ServerWriter<v1::WatchRunResponse>* writer) {
@@ -42,8 +72,8 @@ grpc::Status RunServiceImpl::WatchRun(grpc::ServerContext* ctx, const v1::WatchR
                                                    std::to_string((*watcher)->next_step()) + " when it is back");
       case WatchItem::Kind::kSamples:
         if (!header_sent && !send_header()) return grpc::Status::OK;
-        to_proto(*item->rows, req->run_id(), msg.mutable_samples());
-        break;
+        if (!write_samples(*item->rows, req->run_id(), writer)) return grpc::Status::OK;  // the client went away
+        continue;
       case WatchItem::Kind::kEvent:
         to_proto(item->event, msg.mutable_event());
         break;
