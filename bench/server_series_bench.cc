@@ -20,20 +20,13 @@
 using namespace seaprop;
 using namespace seaprop::server;
 
-int main(int argc, char** argv) {
-  const int64_t total = argc > 1 ? std::atoll(argv[1]) : 1'000'000;
-  const int points = argc > 2 ? std::atoi(argv[2]) : 2000;
-  constexpr int kChannels = 20, kBatch = 1000;
-  const std::string dir = "/tmp/seaprop_series_bench";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  DatabaseOptions o;
-  o.path = dir + "/bench.db";
-  o.synchronous = "NORMAL";  // loading speed only; the query is what is timed
-  if (argc > 3) o.page_size = std::atoi(argv[3]);
-  if (argc > 4) o.reader_mmap_bytes = std::atoll(argv[4]);
-  auto db = std::move(Database::open(o)).value();
-  (void)apply_migrations(*db, builtin_migrations());
+namespace {
+
+constexpr int kChannels = 20, kBatch = 1000;
+
+// A run of `total` samples of kChannels sines, stored in kBatch-row chunks.
+int64_t load_run(Database& database, int64_t total) {
+  Database* db = &database;
   int64_t run = 0;
   (void)db->write([&](Connection& c) {
     auto cs = create_case(c, "bench", "spec", "{}", 1);
@@ -57,6 +50,25 @@ int main(int argc, char** argv) {
     }
     (void)db->write([&](Connection& c) { return append_samples(c, run, b).status(); });
   }
+  return run;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int64_t total = argc > 1 ? std::atoll(argv[1]) : 1'000'000;
+  const int points = argc > 2 ? std::atoi(argv[2]) : 2000;
+  const std::string dir = "/tmp/seaprop_series_bench";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  DatabaseOptions o;
+  o.path = dir + "/bench.db";
+  o.synchronous = "NORMAL";  // loading speed only; the query is what is timed
+  if (argc > 3) o.page_size = std::atoi(argv[3]);
+  if (argc > 4) o.reader_mmap_bytes = std::atoll(argv[4]);
+  auto db = std::move(Database::open(o)).value();
+  (void)apply_migrations(*db, builtin_migrations());
+  const int64_t run = load_run(*db, total);
   // A stored run as a user queries it after the fact: the WAL copied into the
   // file (the server's background checkpointer does this within moments of
   // the last commit; timing the query while it still copies 1 GB measures
