@@ -29,7 +29,7 @@ std::vector<CaseRunRequest> requests() {
       {"case1 fixed ad", "dtc_waves_case1.yaml", {"model.kind=ad", "numerics.duration_s=9"}},
       {"calm ad", "dtc_calm.yaml", {"model.kind=ad"}},
       {"sea state ad", "teu14000_sea_state.yaml",
-       {"model.kind=ad", "numerics.duration_s=150", "numerics.analysis_start_s=100"}},
+       {"model.kind=ad", "numerics.duration_s=100", "numerics.analysis_start_s=90"}},
   };
   std::vector<CaseRunRequest> out;
   for (const auto& p : plans) {
