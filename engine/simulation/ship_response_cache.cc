@@ -32,10 +32,17 @@ std::string seakeeping_key(const v1::CaseSpec& spec, const ShipResponseContext& 
   const v1::Operation& op = spec.operation();
   v1::Operation& speed = *part.mutable_operation();
   switch (op.speed_case()) {
-    case v1::Operation::kSpeedMps: speed.set_speed_mps(op.speed_mps()); break;
-    case v1::Operation::kSpeedKn: speed.set_speed_kn(op.speed_kn()); break;
-    case v1::Operation::kFroudeNumber: speed.set_froude_number(op.froude_number()); break;
-    case v1::Operation::SPEED_NOT_SET: break;
+    case v1::Operation::kSpeedMps:
+      speed.set_speed_mps(op.speed_mps());
+      break;
+    case v1::Operation::kSpeedKn:
+      speed.set_speed_kn(op.speed_kn());
+      break;
+    case v1::Operation::kFroudeNumber:
+      speed.set_froude_number(op.froude_number());
+      break;
+    case v1::Operation::SPEED_NOT_SET:
+      break;
   }
   std::string bytes;
   {

@@ -50,7 +50,7 @@ class ShipResponseCache {
   Result<std::unique_ptr<ShipResponseModel>> model(const v1::CaseSpec& spec, const ShipResponseContext& context);
 
   struct Counts {
-    std::int64_t models_built = 0, models_reused = 0;          // per model() call
+    std::int64_t models_built = 0, models_reused = 0;         // per model() call
     std::int64_t responses_solved = 0, responses_reused = 0;  // per response() call on a cached model
   };
   Counts counts() const;

@@ -48,7 +48,9 @@ class ChunkExtremes {
   // Whether the blob has the size its rows, channels and block size give.
   bool valid() const { return valid_; }
 
-  static int64_t block_count(int64_t rows, int block_rows) { return block_rows > 0 ? (rows + block_rows - 1) / block_rows : 0; }
+  static int64_t block_count(int64_t rows, int block_rows) {
+    return block_rows > 0 ? (rows + block_rows - 1) / block_rows : 0;
+  }
   int64_t blocks() const { return blocks_; }
   int block_rows() const { return block_rows_; }
   int64_t block_begin(int64_t b) const { return b * block_rows_; }

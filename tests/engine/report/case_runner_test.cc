@@ -24,11 +24,13 @@ std::vector<CaseRunRequest> requests() {
   const std::vector<Plan> plans = {
       {"case3 fixed ad", "dtc_waves_case3.yaml", {"model.kind=ad", "numerics.duration_s=9"}},
       {"case3 fixed blade", "dtc_waves_case3.yaml", {"model.kind=blade", "numerics.duration_s=7"}},
-      {"case3 free ad", "dtc_waves_case3.yaml",
+      {"case3 free ad",
+       "dtc_waves_case3.yaml",
        {"model.kind=ad", "operation.surge=SURGE_FREE", "numerics.duration_s=12", "numerics.analysis_start_s=8"}},
       {"case1 fixed ad", "dtc_waves_case1.yaml", {"model.kind=ad", "numerics.duration_s=9"}},
       {"calm ad", "dtc_calm.yaml", {"model.kind=ad"}},
-      {"sea state ad", "teu14000_sea_state.yaml",
+      {"sea state ad",
+       "teu14000_sea_state.yaml",
        {"model.kind=ad", "numerics.duration_s=100", "numerics.analysis_start_s=90"}},
   };
   std::vector<CaseRunRequest> out;

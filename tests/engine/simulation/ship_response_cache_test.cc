@@ -19,8 +19,8 @@ using testing::load_example;
 v1::CaseSpec case3(const std::vector<std::string>& overrides = {}) {
   v1::CaseSpec spec = load_example("dtc_waves_case3.yaml", overrides);
   // The STL path is relative to the examples directory.
-  spec.mutable_motions()->mutable_geometry()->mutable_stl()->set_path(
-      std::string(SEAPROP_SOURCE_DIR) + "/examples/" + spec.motions().geometry().stl().path());
+  spec.mutable_motions()->mutable_geometry()->mutable_stl()->set_path(std::string(SEAPROP_SOURCE_DIR) + "/examples/" +
+                                                                      spec.motions().geometry().stl().path());
   return spec;
 }
 

@@ -55,14 +55,16 @@ class DecimatedSeries : public ::testing::Test {
 
   int64_t extremes_rows() {
     int64_t n = -1;
-    EXPECT_TRUE(t_.db().read([&](Connection& c) {
-      auto st = c.prepare("SELECT COUNT(*) FROM sample_chunk_extremes");
-      if (!st.is_ok()) return st.status();
-      RETURN_IF_ERROR((*st)->step());
-      n = (*st)->column_int(0);
-      (*st)->reset();
-      return Status::ok();
-    }).is_ok());
+    EXPECT_TRUE(t_.db()
+                    .read([&](Connection& c) {
+                      auto st = c.prepare("SELECT COUNT(*) FROM sample_chunk_extremes");
+                      if (!st.is_ok()) return st.status();
+                      RETURN_IF_ERROR((*st)->step());
+                      n = (*st)->column_int(0);
+                      (*st)->reset();
+                      return Status::ok();
+                    })
+                    .is_ok());
     return n;
   }
 
