@@ -55,7 +55,11 @@ class SampleSource {
 
 struct FanoutOptions {
   int64_t buffer_rows = 8192;      // live rows buffered per watcher
-  int64_t replay_rows = 4096;      // rows per storage read while catching up
+  // Rows per storage read while catching up: each reading watcher holds
+  // one read (0.34 MB at 20 channels). 4096 took 100 watchers to ~250 MB
+  // of server RSS, 1024 made a late watcher's 1e6-sample catch-up ~2x
+  // slower (bench/worker_service_bench.cc memory100, catchup).
+  int64_t replay_rows = 2048;
   int max_watchers_per_run = 64;
 };
 

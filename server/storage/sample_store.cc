@@ -116,29 +116,38 @@ Result<AppendResult> append_samples(Connection& c, int64_t run_id, const SampleR
 }
 
 Result<SampleRows> read_samples(Connection& c, int64_t run_id, int64_t from_step, int64_t max_rows) {
+  // Only the rows asked for are read from each chunk (incremental blob I/O):
+  // a watcher catching up reads 1024 rows at a time from chunks of up to
+  // 10 000, and reading whole blobs read each one ten times.
   auto st = c.prepare(
-      "SELECT first_step, last_step, channel_count, data FROM sample_chunks "
+      "SELECT id, first_step, last_step, channel_count FROM sample_chunks "
       "WHERE run_id = ? AND last_step >= ? ORDER BY first_step");
   if (!st.is_ok()) return st.status();
   (*st)->bind(1, run_id).bind(2, from_step);
   SampleRows out;
   out.first_step = from_step;
+  ChunkBlobReader blob(c);
+  Status status = Status::ok();
   while (out.rows() < max_rows) {
-    ASSIGN_OR_RETURN(auto row, (*st)->step());
-    if (!row) break;
+    auto row = (*st)->step();
+    if (!row.is_ok()) status = row.status();
+    if (!row.is_ok() || !*row) break;
     const Statement& s = **st;
-    const int64_t first = s.column_int(0), rows = s.column_int(1) - first + 1;
-    const int n = static_cast<int>(s.column_int(2));
-    const auto* data = static_cast<const unsigned char*>(s.column_blob_data(3));
+    const int64_t first = s.column_int(1), rows = s.column_int(2) - first + 1;
+    const int n = static_cast<int>(s.column_int(3));
     out.channel_count = n;
     const int64_t begin = std::max<int64_t>(0, from_step - first);
     const int64_t end = std::min(rows, begin + (max_rows - out.rows()));
-    for (int64_t i = begin; i < end; ++i) out.times_s.push_back(chunk_double(data, i));
-    const size_t old = out.values.size();
-    out.values.resize(old + static_cast<size_t>((end - begin) * n));
-    std::memcpy(out.values.data() + old, data + 8 * (rows + begin * n), static_cast<size_t>(8 * (end - begin) * n));
+    const size_t old_rows = out.times_s.size(), old_values = out.values.size();
+    out.times_s.resize(old_rows + static_cast<size_t>(end - begin));
+    out.values.resize(old_values + static_cast<size_t>((end - begin) * n));
+    if (status = blob.open(s.column_int(0)); !status.is_ok()) break;
+    if (status = blob.read(8 * begin, 8 * (end - begin), out.times_s.data() + old_rows); !status.is_ok()) break;
+    status = blob.read(8 * (rows + begin * n), 8 * (end - begin) * n, out.values.data() + old_values);
+    if (!status.is_ok()) break;
   }
   (*st)->reset();
+  if (!status.is_ok()) return status;
   return out;
 }
 
