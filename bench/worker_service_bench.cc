@@ -12,8 +12,11 @@
 //   ingest-metrics — ingest with the metrics endpoint on (--metrics-listen),
 //              scraped over HTTP every 100 ms meanwhile: the counters' cost
 //              (compare with ingest) and the scrape time (p50, max).
-// Usage: worker_service_bench [ingest|latency|memory|ingest-metrics]...
-// (default the first three)
+//   memory100 — as memory with 100 watchers of which 20 never read.
+//   catchup  — a watcher that starts after a 1e6-sample run ended: the time
+//              to replay it, against raw GetSeries pages of the same rows.
+// Usage: worker_service_bench [ingest|latency|memory|memory100|catchup|ingest-metrics]...
+// (default all but ingest-metrics)
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
@@ -31,6 +34,10 @@
 #include "engine/common/version.h"
 #include "client/grpc_channel.h"
 #include "seaprop/v1/worker_service.grpc.pb.h"
+#include "server/storage/case_store.h"
+#include "server/storage/migrations.h"
+#include "server/storage/run_store.h"
+#include "server/storage/sample_store.h"
 #include "tests/integration/service_harness.h"
 
 namespace seaprop::testing {
@@ -105,29 +112,99 @@ class Scraper {
   std::thread thread_;
 };
 
+constexpr int kIngestBatchRows = 10000;
+
+// The in-run reference: the server's storage path alone in this process
+// (append_samples, one write transaction per batch, synchronous=FULL as the
+// server's default) on the same disk as the server's file, batches as the
+// worker sends them. Samples/s of the writes only.
+double storage_only_samples_per_s(const std::string& dir, long samples) {
+  server::DatabaseOptions o;
+  o.path = dir + "/storage_reference.db";
+  o.synchronous = "FULL";
+  auto db = std::move(server::Database::open(o)).value();
+  (void)server::apply_migrations(*db, server::builtin_migrations());
+  std::int64_t run = 0;
+  (void)db->write([&](server::Connection& c) {
+    auto cs = server::create_case(c, "reference", "spec", "{}", 1);
+    server::NewRun r;
+    r.case_id = cs->id;
+    r.case_revision = 1;
+    r.model = "ad";
+    r.resolved_spec = "spec";
+    run = *server::insert_run(c, r, 1);
+    std::vector<server::ChannelInfo> ch;
+    for (int i = 0; i < kChannels; ++i) ch.push_back({"ch" + std::to_string(i), "-", ""});
+    return server::set_channels(c, run, ch);
+  });
+  double seconds = 0;
+  for (long first = 0; first < samples; first += kIngestBatchRows) {
+    server::SampleRows b;
+    b.first_step = first;
+    b.channel_count = kChannels;
+    for (long i = first; i < std::min(samples, first + kIngestBatchRows); ++i) {
+      b.times_s.push_back(1e-3 * double(i));
+      for (int c = 0; c < kChannels; ++c) b.values.push_back(std::sin(1e-3 * double(i) * (c + 1)));
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    (void)db->write([&](server::Connection& c) { return server::append_samples(c, run, b).status(); });
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  }
+  return double(samples) / seconds;
+}
+
+const std::vector<std::string> kIngestWorkerFlags = {"--run-model-as", "ad=synthetic", "--batch-samples",
+                                                     std::to_string(kIngestBatchRows), "--max-in-flight-batches", "8",
+                                                     "--log-level", "warn"};
+
+// `workers` workers, each streaming its own run of samples / workers rows
+// at once; aggregate samples/s from the first start to the last finish.
+double ingest_samples_per_s(ServiceHarness& service, std::int64_t case_id, long samples, int workers) {
+  std::vector<std::int64_t> runs;
+  for (int w = 0; w < workers; ++w) runs.push_back(service.submit(case_id, synthetic_overrides(samples / workers)));
+  const std::size_t first_worker = service.worker_count();
+  // The harness already sets --batch-max-ms 50; batches fill by count long before.
+  for (int w = 0; w < workers; ++w) service.start_worker("bench" + std::to_string(first_worker + w), kIngestWorkerFlags);
+  double start = 1e300, end = -1e300;  // from the first run's start
+  long stored = 0;
+  std::string states;
+  google::protobuf::Timestamp origin;
+  for (auto id : runs) {
+    const v1::Run run = service.wait_final(id, std::chrono::seconds(600));
+    if (id == runs.front()) origin = run.started_at();
+    start = std::min(start, seconds_between(origin, run.started_at()));
+    end = std::max(end, seconds_between(origin, run.finished_at()));
+    stored += run.stored_steps();
+    if (run.state() != v1::SUCCEEDED) states += " " + std::to_string(id) + ":" + v1::RunState_Name(run.state());
+  }
+  if (!states.empty()) std::printf("ingest: runs not SUCCEEDED:%s\n", states.c_str());
+  return double(stored) / (end - start);
+}
+
 void bench_ingest(bool metrics) {
   ServerFlags flags{15000, 3000, 1000, {}};
   if (metrics) flags.extra = {"--metrics-listen", "127.0.0.1:0"};
   ServiceHarness service(flags);
   std::unique_ptr<Scraper> scraper;
   if (metrics) scraper = std::make_unique<Scraper>(service.metrics_port());
-  const std::int64_t case_id = service.create_case(source_path("examples/dtc_calm.yaml"));
   const long samples = 1'000'000;
-  const std::int64_t run_id = service.submit(case_id, synthetic_overrides(samples));
-  // The harness already sets --batch-max-ms 50; batches fill by count long before.
-  service.start_worker("bench", {"--run-model-as", "ad=synthetic", "--batch-samples", "10000",
-                                 "--max-in-flight-batches", "8", "--log-level", "warn"});
-  const v1::Run run = service.wait_final(run_id, std::chrono::seconds(600));
+  const double reference = storage_only_samples_per_s(service.dir(), samples);
+  const double cpu0 = process_cpu_s(service.server_pid());
+  const std::int64_t case_id = service.create_case(source_path("examples/dtc_calm.yaml"));
+  const double one = ingest_samples_per_s(service, case_id, samples, 1);
   if (scraper) scraper->report();
-  const double wall_s = seconds_between(run.started_at(), run.finished_at());
   // CPU used, so that a figure from a busy machine can be judged.
   std::printf("ingest: server CPU %.2f s, worker CPU %.2f s (processes' totals)\n",
-              process_cpu_s(service.server_pid()), process_cpu_s(service.worker(0).pid()));
-  std::printf("ingest%s: %lld samples x %d channels in %.2f s = %.0f samples/s (%s, state %s)\n",
-              metrics ? " (metrics on, scraped)" : "", static_cast<long long>(run.stored_steps()), kChannels, wall_s,
-              double(run.stored_steps()) / wall_s,
-              "seaprop-worker --run-model-as ad=synthetic --batch-samples 10000 --max-in-flight-batches 8",
-              v1::RunState_Name(run.state()).c_str());
+              process_cpu_s(service.server_pid()) - cpu0, process_cpu_s(service.worker(0).pid()));
+  std::printf("ingest%s: %ld samples x %d channels, 1 worker: %.0f samples/s; storage alone (append_samples, "
+              "synchronous=FULL, %d-row transactions, this process): %.0f samples/s; ratio %.2f (%s)\n",
+              metrics ? " (metrics on, scraped)" : "", samples, kChannels, one, kIngestBatchRows, reference,
+              one / reference,
+              "seaprop-worker --run-model-as ad=synthetic --batch-samples 10000 --max-in-flight-batches 8");
+  if (metrics) return;
+  const double eight = ingest_samples_per_s(service, case_id, samples, 8);
+  std::printf("ingest: 8 workers, %ld samples each x %d channels: aggregate %.0f samples/s; ratio to 1 worker %.2f, "
+              "to storage alone %.2f\n", samples / 8, kChannels, eight, eight / one, eight / reference);
 }
 
 struct Lease {
@@ -194,7 +271,7 @@ class LeaseKeeper {
 // the run with final_steps so the server checks every step arrived.
 void push(v1::WorkerService::Stub& stub, const std::string& token, const Lease& lease, long samples, int rows,
           std::chrono::microseconds period) {
-  LeaseKeeper keeper(stub, token, lease, std::chrono::milliseconds(200));
+  auto keeper = std::make_unique<LeaseKeeper>(stub, token, lease, std::chrono::milliseconds(200));
   grpc::ClientContext context;
   client::prepare_context(context, token, 0);
   auto stream = stub.PushSamples(&context);
@@ -227,6 +304,12 @@ void push(v1::WorkerService::Stub& stub, const std::string& token, const Lease& 
   reader.join();
   const grpc::Status pushed = stream->Finish();
   if (!pushed.ok()) fail("PushSamples", pushed);
+  // Heartbeats end before the run does: one sent after CompleteJob committed
+  // is ABORTED ("... state SUCCEEDED") and failed the bench. The keeper lived
+  // to the end of this function, so a heartbeat due in the moments between
+  // CompleteJob's commit and the return raced it (seen once with latency and
+  // memory run back to back); seaprop-worker also stops heartbeating first.
+  keeper.reset();
   grpc::ClientContext done;
   client::prepare_context(done, token, 10000);
   v1::CompleteJobRequest complete;
@@ -278,17 +361,25 @@ void bench_latency() {
               "p50 %.2f ms, p99 %.2f ms, max %.2f ms\n", all.size(), pct(0.5), pct(0.99), 1e3 * all.back());
 }
 
-void bench_memory() {
-  ServiceHarness service(kPatientLeases);
+// `watchers` watchers of which `stalled` never read.
+void bench_memory(int watchers, int stalled_count) {
+  ServerFlags flags = kPatientLeases;
+  // More watchers of one run than limits.watchers_per_run (64) allows by default.
+  const std::string config = "/tmp/seaprop_memory_bench_" + std::to_string(::getpid()) + ".yaml";
+  if (watchers > 64) {
+    std::ofstream(config) << "limits:\n  watchers_per_run: " << watchers << "\n";
+    flags.extra = {"--config", config};
+  }
+  ServiceHarness service(flags);
   const std::int64_t case_id = service.create_case(source_path("examples/dtc_calm.yaml"));
   const std::int64_t run_id = service.submit(case_id);
   auto stub = v1::WorkerService::NewStub(client::make_channel(service.client_config("")));
   const Lease lease = acquire(*stub, service.worker_token());
-  // 10 watchers that open the stream and never read.
+  // Watchers that open the stream and never read.
   auto run_stub = v1::RunService::NewStub(client::make_channel(service.client_config("")));
   std::vector<std::unique_ptr<grpc::ClientContext>> stalled_contexts;
   std::vector<std::unique_ptr<grpc::ClientReader<v1::WatchRunResponse>>> stalled;
-  for (int i = 0; i < 10; ++i) {
+  for (int i = 0; i < stalled_count; ++i) {
     stalled_contexts.push_back(std::make_unique<grpc::ClientContext>());
     client::prepare_context(*stalled_contexts.back(), service.user_token(), 0);
     v1::WatchRunRequest request;
@@ -297,7 +388,7 @@ void bench_memory() {
   }
   std::vector<std::thread> readers;
   std::atomic<long> received{0};
-  for (int w = 0; w < 40; ++w)
+  for (int w = 0; w < watchers - stalled_count; ++w)
     readers.emplace_back([&] {
       client::SeapropClient c(service.client_config(service.user_token()));
       client::WatchHandler handler;
@@ -308,10 +399,56 @@ void bench_memory() {
   const long samples = 500'000;
   push(*stub, service.worker_token(), lease, samples, 5000, std::chrono::microseconds(0));
   for (auto& t : readers) t.join();
-  std::printf("memory: 50 watchers (10 never read), %ld samples x %d channels ingested: server peak RSS %.1f MB; "
-              "readers received %ld rows\n", samples, kChannels, double(server_peak_rss_kb(service.server_pid())) / 1024.0,
-              received.load());
+  std::printf("memory: %d watchers (%d never read), %ld samples x %d channels ingested: server peak RSS %.1f MB; "
+              "readers received %ld rows\n", watchers, stalled_count, samples, kChannels,
+              double(server_peak_rss_kb(service.server_pid())) / 1024.0, received.load());
   for (auto& c : stalled_contexts) c->TryCancel();
+  std::remove(config.c_str());
+}
+
+// A watcher that comes after a 1e6-sample run has ended: the time from its
+// WatchRun to the final message (every stored sample replayed), against the
+// server reading the same rows alone (GetSeries raw pages, the in-run
+// reference of the storage read).
+void bench_catchup() {
+  ServiceHarness service(kPatientLeases);
+  const std::int64_t case_id = service.create_case(source_path("examples/dtc_calm.yaml"));
+  const std::int64_t run_id = service.submit(case_id);
+  auto stub = v1::WorkerService::NewStub(client::make_channel(service.client_config("")));
+  const Lease lease = acquire(*stub, service.worker_token());
+  const long samples = 1'000'000;
+  push(*stub, service.worker_token(), lease, samples, 10000, std::chrono::microseconds(0));
+  client::SeapropClient c(service.client_config(service.user_token()));
+  for (int rep = 0; rep < 3; ++rep) {
+    long received = 0;
+    client::WatchHandler handler;
+    handler.on_samples = [&](const v1::SampleBatch& b) { received += b.times_s_size(); return true; };
+    v1::Run final_run;
+    const auto t0 = std::chrono::steady_clock::now();
+    const grpc::Status status = c.watch_run(run_id, 0, handler, &final_run);
+    const double watch_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    // The same rows as raw GetSeries pages (the server's read and one copy out).
+    auto run_stub = v1::RunService::NewStub(client::make_channel(service.client_config("")));
+    long paged = 0;
+    const auto t1 = std::chrono::steady_clock::now();
+    for (std::int64_t from = 0; from >= 0;) {
+      grpc::ClientContext context;
+      client::prepare_context(context, service.user_token(), 30000);
+      v1::GetSeriesRequest request;
+      request.set_run_id(run_id);
+      request.set_from_step(from);
+      v1::GetSeriesResponse response;
+      const grpc::Status s = run_stub->GetSeries(&context, request, &response);
+      if (!s.ok()) fail("GetSeries", s);
+      paged += response.times_s_size();
+      from = response.next_step() > 0 ? response.next_step() : -1;
+    }
+    const double series_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+    std::printf("catch-up: a late watcher of a %ld-sample x %d-channel run: %ld samples in %.0f ms (%s); raw GetSeries "
+                "pages of the same rows (reference): %ld samples in %.0f ms; ratio %.2f\n",
+                samples, kChannels, received, watch_ms, status.ok() ? "OK" : status.error_message().c_str(), paged,
+                series_ms, watch_ms / series_ms);
+  }
 }
 
 }  // namespace
@@ -319,12 +456,14 @@ void bench_memory() {
 
 int main(int argc, char** argv) {
   std::vector<std::string> which(argv + 1, argv + argc);
-  if (which.empty()) which = {"ingest", "latency", "memory"};
+  if (which.empty()) which = {"ingest", "latency", "memory", "memory100", "catchup"};
   for (const auto& w : which) {
     if (w == "ingest") seaprop::testing::bench_ingest(false);
     else if (w == "ingest-metrics") seaprop::testing::bench_ingest(true);
     else if (w == "latency") seaprop::testing::bench_latency();
-    else if (w == "memory") seaprop::testing::bench_memory();
+    else if (w == "memory") seaprop::testing::bench_memory(50, 10);
+    else if (w == "memory100") seaprop::testing::bench_memory(100, 20);
+    else if (w == "catchup") seaprop::testing::bench_catchup();
     else std::cerr << "unknown benchmark " << w << "\n";
   }
   return 0;
