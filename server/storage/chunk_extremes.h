@@ -1,5 +1,5 @@
 // ChunkExtremes: each channel's minimum and maximum per block of a chunk's
-// rows, stored beside the chunk (sample_chunk_extremes, migrations/0006) so
+// rows, stored beside the chunk (sample_chunk_extremes, migrations/0007) so
 // that a decimated GetSeries reads a block's two extremes instead of its
 // rows. A block that lies inside one decimation bucket contributes exactly
 // what its rows would have (MinMaxDecimator::add_block); only the blocks a

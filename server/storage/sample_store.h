@@ -71,7 +71,7 @@ Status visit_chunks(Connection& c, int64_t run_id, double t_start, double t_end,
 double chunk_double(const unsigned char* base, int64_t index);
 
 // A chunk without its blob: where it is, and its per-block extremes
-// (chunk_extremes.h) when it was stored with them (migrations/0006; older
+// (chunk_extremes.h) when it was stored with them (migrations/0007; older
 // chunks have none: extremes is null). Valid only during the visitor call.
 struct ChunkSummaryView {
   int64_t chunk_id = 0;  // sample_chunks.id, for ChunkBlobReader

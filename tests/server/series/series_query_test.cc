@@ -1,7 +1,7 @@
 // query_series (server/series/series_query.h) decimating from the chunks'
 // per-block extremes (server/storage/chunk_extremes.h) gives the same bytes
 // as decimating every row, which is what it does for chunks stored without
-// extremes (before migrations/0006): ties, NaN (also as a block's first
+// extremes (before migrations/0007): ties, NaN (also as a block's first
 // value), time ranges and bucket edges that cut blocks, channel subsets,
 // and chunks of odd sizes.
 #include "server/series/series_query.h"
@@ -111,7 +111,7 @@ TEST_F(DecimatedSeries, FromBlockExtremesEqualsEveryRowToTheBit) {
   }
 }
 
-// A run stored before migrations/0006 (no extremes) is read as before.
+// A run stored before migrations/0007 (no extremes) is read as before.
 TEST_F(DecimatedSeries, ChunksWithoutExtremesAreReadRowByRow) {
   drop_extremes();
   SeriesQuery q;
