@@ -238,7 +238,11 @@ void study_page(Context& ctx, int64_t study_id, httplib::Response& res) {
   const std::vector<int> columns = key_metric_columns(study.table());
   const v1::Study& st = study.study();
   const std::string title = "Study " + std::to_string(st.id()) + (st.name().empty() ? "" : ": " + st.name());
-  const std::string body = "<h1>" + html_escape(title) + "</h1>\n<p>case " + std::to_string(st.case_id()) + " r" +
+  // The case by its name, as the runs list names it (every run of a study is of one case revision).
+  const std::string case_name = study.runs_size() > 0 && !study.runs(0).case_name().empty()
+                                    ? study.runs(0).case_name()
+                                    : "case " + std::to_string(st.case_id());
+  const std::string body = "<h1>" + html_escape(title) + "</h1>\n<p>" + html_escape(case_name) + " r" +
                            std::to_string(st.case_revision()) + ", sweep of <code>" +
                            html_escape(st.field_path().empty() ? "model" : st.field_path()) + "</code>, " +
                            std::to_string(st.run_ids_size()) +
