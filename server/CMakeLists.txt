@@ -18,6 +18,7 @@ add_custom_command(
   COMMENT "embed migrations/*.sql")
 
 add_library(seaprop_server_lib STATIC
+  auth/random_hex.cc
   auth/token_store.cc
   config/server_config.cc
   fanout/sample_fanout.cc

@@ -1,10 +1,11 @@
 #include "server/auth/token_store.h"
 
 #include <openssl/evp.h>
-#include <openssl/rand.h>
 
 #include <algorithm>
 #include <optional>
+
+#include "server/auth/random_hex.h"
 
 namespace seaprop::server {
 
@@ -39,14 +40,8 @@ std::string sha256_hex(std::string_view data) {
 }
 
 Result<std::string> create_token(Database& db, Role role, const std::string& name) {
-  unsigned char bytes[32];
-  if (RAND_bytes(bytes, sizeof bytes) != 1) return Status::internal("RAND_bytes failed");
-  static const char* hex = "0123456789abcdef";
-  std::string token = "sp_";
-  for (unsigned char b : bytes) {
-    token += hex[b >> 4];
-    token += hex[b & 15];
-  }
+  ASSIGN_OR_RETURN(const std::string random, random_hex(32));
+  const std::string token = "sp_" + random;
   Status s = db.write([&](Connection& c) {
     ASSIGN_OR_RETURN(auto st, c.prepare("INSERT INTO tokens(token_sha256, role, name, created_ms) VALUES(?, ?, ?, ?)"));
     return st->bind_text(1, sha256_hex(token)).bind_text(2, role_name(role)).bind_text(3, name).bind(4, now_ms()).run();

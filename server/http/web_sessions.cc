@@ -1,20 +1,13 @@
 #include "server/http/web_sessions.h"
 
-#include <openssl/rand.h>
+#include "server/auth/random_hex.h"
 
 namespace seaprop::server {
 namespace {
 
 Result<std::string> new_session_id() {
-  unsigned char bytes[32];
-  if (RAND_bytes(bytes, sizeof bytes) != 1) return Status::internal("RAND_bytes failed");
-  static const char* hex = "0123456789abcdef";
-  std::string id = "ws_";
-  for (unsigned char b : bytes) {
-    id += hex[b >> 4];
-    id += hex[b & 15];
-  }
-  return id;
+  ASSIGN_OR_RETURN(std::string random, random_hex(32));
+  return "ws_" + random;
 }
 
 // Deletes expired sessions, then the oldest until there is room for one.

@@ -1,29 +1,19 @@
 #include "server/queue/job_queue.h"
 
-#include <openssl/rand.h>
-
 #include <algorithm>
 
 #include <chrono>
 
+#include "server/auth/random_hex.h"
 #include "server/storage/run_store.h"
 #include "server/storage/sample_store.h"
 
 namespace seaprop::server {
 
 std::string random_hex_id() {
-  unsigned char bytes[16];
-  if (RAND_bytes(bytes, sizeof bytes) != 1) {
-    // RAND_bytes only fails when the OS entropy source is broken.
-    std::abort();
-  }
-  static const char* hex = "0123456789abcdef";
-  std::string out;
-  for (unsigned char b : bytes) {
-    out += hex[b >> 4];
-    out += hex[b & 15];
-  }
-  return out;
+  auto id = random_hex(16);
+  if (!id.is_ok()) std::abort();  // only when the OS entropy source is broken
+  return *id;
 }
 
 JobQueue::JobQueue(Database& db, QueueOptions options, Clock clock)
