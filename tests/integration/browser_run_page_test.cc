@@ -7,6 +7,9 @@
 // kept in build/test-artifacts/.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "tests/integration/headless_browser.h"
@@ -38,6 +41,16 @@ std::string page_state(HeadlessBrowser& browser) {
       .dump();
 }
 
+// True for a statistic of channels.NAME below 1e-9 of the channel's scale.
+bool is_channel_noise(const nlohmann::json& summary, const std::string& metric, double value) {
+  if (metric.rfind("channels.", 0) != 0) return false;
+  const std::string name = metric.substr(9, metric.find('.', 9) - 9);
+  const nlohmann::json& channel = summary["channels"][name];
+  if (!channel["min"].is_number() || !channel["max"].is_number()) return false;
+  const double scale = std::max(std::abs(channel["min"].get<double>()), std::abs(channel["max"].get<double>()));
+  return std::abs(value) < 1e-9 * scale;
+}
+
 // Every number the run page's summary tables show is GetSummary's: the
 // cell's data-value exactly, its text to 6 significant digits.
 void expect_summary_is_get_summarys(HeadlessBrowser& browser, ServiceHarness& service, std::int64_t run_id) {
@@ -50,6 +63,7 @@ void expect_summary_is_get_summarys(HeadlessBrowser& browser, ServiceHarness& se
       " td.textContent])");
   ASSERT_TRUE(cells.is_array());
   int checked = 0;
+  int noise = 0;
   for (const auto& cell : cells) {
     const std::string metric = cell[0];
     const nlohmann::json want = at_path(expected, metric);
@@ -59,14 +73,24 @@ void expect_summary_is_get_summarys(HeadlessBrowser& browser, ServiceHarness& se
     }
     ASSERT_TRUE(cell[1].is_string()) << metric;
     EXPECT_EQ(std::stod(cell[1].get<std::string>()), want.get<double>()) << metric;
-    // The text shows 6 significant digits of the same number.
+    // The text shows 6 significant digits of the same number, or 0 for a
+    // channel statistic below 1e-9 of the channel's max(|min|, |max|)
+    // (round-off, as the CLI prints it: cli/value_format.h).
     const double shown = std::stod(cell[2].get<std::string>());
-    EXPECT_NEAR(shown, want.get<double>(), 5e-6 * std::abs(want.get<double>()) + 1e-300) << metric;
+    const double value = want.get<double>();
+    if (is_channel_noise(expected, metric, value)) {
+      EXPECT_EQ(cell[2], "0") << metric << " = " << value;
+      ++noise;
+    } else {
+      EXPECT_NEAR(shown, value, 5e-6 * std::abs(value) + 1e-300) << metric;
+    }
     ++checked;
   }
   // Channel statistics of every channel, both propulsive-factor columns, the
   // motions and both RAOs.
   EXPECT_GT(checked, 150) << cells;
+  // The constant channels (shaft speed, towed resistance) have round-off statistics.
+  EXPECT_GT(noise, 0) << cells;
   for (const char* metric : {"channels.thrust.mean", "propulsive_factors_calm.etaD", "propulsive_factors.etaD",
                              "motions.rao.heave_over_zeta.from_series.amplitude"}) {
     EXPECT_NE(cells.dump().find(std::string("\"") + metric + "\""), std::string::npos) << metric;

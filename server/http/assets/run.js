@@ -20,9 +20,14 @@
   let undrawn = [];    // [first_step, next_step, received ms] of the updates since the last draw
   let source = null;
 
-  // 6 significant digits; exponents for the very small and very large.
-  const fmt = (v) => {
+  // 6 significant digits; exponents for the very small and very large. With
+  // a channel's scale (max(|min|, |max|) over the analysis window), a value
+  // below 1e-9 of it is round-off and shows as 0, as in the CLI
+  // (cli/value_format.h: a constant channel's std of ~1e-14 is not data).
+  const kNoiseFraction = 1e-9;
+  const fmt = (v, scale) => {
     if (typeof v !== 'number' || !isFinite(v)) return '–';
+    if (scale > 0 && Math.abs(v) < kNoiseFraction * scale) return '0';
     const a = Math.abs(v);
     if (a !== 0 && (a < 1e-4 || a >= 1e7)) return v.toExponential(5).replace(/\.?0+e/, 'e');
     return String(Number(v.toPrecision(6)));
@@ -175,7 +180,7 @@
       const row = el('tr');
       for (const c of r) {
         if (c && typeof c === 'object') {
-          const td = el('td', { className: 'num' }, fmt(c.value));
+          const td = el('td', { className: 'num' }, fmt(c.value, c.scale));
           td.dataset.metric = c.metric;
           if (typeof c.value === 'number') td.dataset.value = String(c.value);
           row.append(td);
@@ -188,11 +193,12 @@
     t.append(body);
     return t;
   }
-  const cell = (obj, path, metric) => {
+  const cell = (obj, path, metric, scale) => {
     let v = obj;
     for (const k of path) v = v === undefined || v === null ? undefined : v[k];
-    return { value: v, metric };
+    return { value: v, metric, scale };
   };
+  const channelScale = (c) => (isFinite(c.min) && isFinite(c.max) ? Math.max(Math.abs(c.min), Math.abs(c.max)) : 0);
 
   function block(title, content) {
     const div = el('div', { className: 'summary-block' });
@@ -209,9 +215,10 @@
       Object.keys(channels).map((name) => {
         const p = 'channels.' + name + '.';
         const c = channels[name];
-        return [name, c.unit, cell(c, ['mean'], p + 'mean'), cell(c, ['std'], p + 'std'), cell(c, ['min'], p + 'min'),
-          cell(c, ['max'], p + 'max'), cell(c, ['p2p'], p + 'p2p')]
-          .concat(harmonic ? [cell(c, ['first_harmonic', 'amplitude'], p + 'first_harmonic.amplitude')] : []);
+        const sc = channelScale(c);
+        return [name, c.unit, cell(c, ['mean'], p + 'mean', sc), cell(c, ['std'], p + 'std', sc),
+          cell(c, ['min'], p + 'min', sc), cell(c, ['max'], p + 'max', sc), cell(c, ['p2p'], p + 'p2p', sc)]
+          .concat(harmonic ? [cell(c, ['first_harmonic', 'amplitude'], p + 'first_harmonic.amplitude', sc)] : []);
       }))));
     const waves = s.propulsive_factors || {};
     const calm = s.propulsive_factors_calm;
