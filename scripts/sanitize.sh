@@ -19,8 +19,9 @@ case "$mode" in
   address)
     build_dir=build-asan
     flags=(-DSEAPROP_SANITIZER=address -DSEAPROP_FUZZ=ON)
-    # Unit and integration: the validation label (the whole report, ~4 min
-    # optimised) would take most of an hour under ASan and checks numbers, not memory.
+    # Unit and integration. The validation label (the thesis cases and the
+    # whole report, minutes of arithmetic even optimised) checks numbers, not
+    # memory, and would multiply this step's time under ASan.
     select=(-L 'unit|integration')
     targets=(all)
     ;;
