@@ -5,6 +5,7 @@
 #include "cli/command_help.h"
 #include "cli/command_registry.h"
 #include "cli/remote_common.h"
+#include "cli/run_tables.h"
 #include "cli/run_request_options.h"
 #include "cli/watch_follow.h"
 
@@ -29,8 +30,8 @@ void submit(RunRequestArgs& args) {
   if (auto status = client->submit_run(request, &run); !status.ok()) return report_failure("submit", status, true);
   if (args.remote.json) std::cout << to_json(run) << "\n";
   else std::cout << run.id() << "\n";
-  std::cerr << "run " << run.id() << " queued (case " << run.case_id() << " revision " << run.case_revision() << ", "
-            << run.model() << ", " << backend_text(run.backend()) << ")\n";
+  std::cerr << "run " << run.id() << " queued (" << case_label(run) << ", " << run.model() << ", "
+            << backend_text(run.backend()) << ")\n";
   if (!run.waiting_for().empty()) std::cerr << "waiting for " << run.waiting_for() << "\n";
   if (args.watch) follow_run(*client, run.id(), {0, args.plain});
 }
