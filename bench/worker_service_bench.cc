@@ -31,6 +31,7 @@
 
 #include <unistd.h>
 
+#include "bench/bench_lease.h"
 #include "engine/common/version.h"
 #include "client/grpc_channel.h"
 #include "seaprop/v1/worker_service.grpc.pb.h"
@@ -207,64 +208,14 @@ void bench_ingest(bool metrics) {
               "to storage alone %.2f\n", samples / 8, kChannels, eight, eight / one, eight / reference);
 }
 
-struct Lease {
-  std::int64_t run_id = 0;
-  std::string lease_id;
-};
-
 [[noreturn]] void fail(const std::string& what, const grpc::Status& status) {
   std::fprintf(stderr, "worker_service_bench: %s failed: %s\n", what.c_str(), status.error_message().c_str());
   std::exit(1);
 }
 
-Lease acquire(v1::WorkerService::Stub& stub, const std::string& token) {
-  grpc::ClientContext context;
-  client::prepare_context(context, token, 20000);
-  v1::AcquireJobRequest request;
-  request.set_worker_id("bench-pusher");
-  request.add_models("ad");
-  request.set_physics_version(seaprop::kPhysicsVersion);
-  request.set_wait_ms(5000);
-  v1::AcquireJobResponse job;
-  const grpc::Status status = stub.AcquireJob(&context, request, &job);
-  if (!status.ok()) fail("AcquireJob", status);
-  if (!job.has_job()) fail("AcquireJob", grpc::Status(grpc::StatusCode::NOT_FOUND, "no job offered"));
-  return {job.lease().run_id(), job.lease().lease_id()};
-}
-
-// Renews the lease every `period` until stopped, as seaprop-worker does.
-class LeaseKeeper {
- public:
-  LeaseKeeper(v1::WorkerService::Stub& stub, const std::string& token, const Lease& lease,
-              std::chrono::milliseconds period)
-      : thread_([&stub, token, lease, period, this] {
-          std::unique_lock lock(mutex_);
-          while (!stop_cv_.wait_for(lock, period, [this] { return stopped_; })) {
-            grpc::ClientContext context;
-            client::prepare_context(context, token, 5000);
-            v1::HeartbeatRequest request;
-            request.set_run_id(lease.run_id);
-            request.set_lease_id(lease.lease_id);
-            v1::HeartbeatResponse response;
-            const grpc::Status status = stub.Heartbeat(&context, request, &response);
-            if (!status.ok()) fail("Heartbeat", status);
-          }
-        }) {}
-  ~LeaseKeeper() {
-    {
-      std::lock_guard lock(mutex_);
-      stopped_ = true;
-    }
-    stop_cv_.notify_all();
-    thread_.join();
-  }
-
- private:
-  std::mutex mutex_;
-  std::condition_variable stop_cv_;
-  bool stopped_ = false;
-  std::thread thread_;
-};
+using bench::acquire;
+using bench::Lease;
+using bench::LeaseKeeper;
 
 // Pushes `samples` rows in batches of `rows`, one batch per `period`
 // (0 = as fast as the acks allow); channel 0 holds the send time. Completes
@@ -304,11 +255,9 @@ void push(v1::WorkerService::Stub& stub, const std::string& token, const Lease& 
   reader.join();
   const grpc::Status pushed = stream->Finish();
   if (!pushed.ok()) fail("PushSamples", pushed);
-  // Heartbeats end before the run does: one sent after CompleteJob committed
-  // is ABORTED ("... state SUCCEEDED") and failed the bench. The keeper lived
-  // to the end of this function, so a heartbeat due in the moments between
-  // CompleteJob's commit and the return raced it (seen once with latency and
-  // memory run back to back); seaprop-worker also stops heartbeating first.
+  // Heartbeats end before the run does (bench_lease.h; a keeper living to
+  // the end of this function raced CompleteJob's commit once, with latency
+  // and memory run back to back).
   keeper.reset();
   grpc::ClientContext done;
   client::prepare_context(done, token, 10000);

@@ -25,9 +25,11 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <thread>
 
+#include "bench/bench_lease.h"
 #include "client/grpc_channel.h"
 #include "engine/common/version.h"
 #include "seaprop/v1/worker_service.grpc.pb.h"
@@ -51,40 +53,14 @@ int64_t wall_ms() {
       .count();
 }
 
-struct Lease {
-  std::int64_t run_id = 0;
-  std::string lease_id;
-};
-
-Lease acquire(v1::WorkerService::Stub& stub, const std::string& token) {
-  grpc::ClientContext context;
-  client::prepare_context(context, token, 20000);
-  v1::AcquireJobRequest request;
-  request.set_worker_id("bench-pusher");
-  request.add_models("ad");
-  request.set_physics_version(seaprop::kPhysicsVersion);
-  request.set_wait_ms(5000);
-  v1::AcquireJobResponse job;
-  if (!stub.AcquireJob(&context, request, &job).ok() || !job.has_job()) fail("AcquireJob: no job");
-  return {job.lease().run_id(), job.lease().lease_id()};
-}
+using bench::acquire;
+using bench::Lease;
+using bench::LeaseKeeper;
 
 // Pushes kSamples rows, kRows per kPeriod, heartbeating; returns each batch's
 // send time by its first step. Completes the run.
 std::map<long, int64_t> push(v1::WorkerService::Stub& stub, const std::string& token, const Lease& lease) {
-  std::atomic<bool> done{false};
-  std::thread heartbeat([&] {
-    while (!done) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
-      grpc::ClientContext c;
-      client::prepare_context(c, token, 5000);
-      v1::HeartbeatRequest r;
-      r.set_run_id(lease.run_id);
-      r.set_lease_id(lease.lease_id);
-      v1::HeartbeatResponse out;
-      (void)stub.Heartbeat(&c, r, &out);
-    }
-  });
+  auto keeper = std::make_unique<LeaseKeeper>(stub, token, lease, std::chrono::milliseconds(200));
   std::map<long, int64_t> sent;
   grpc::ClientContext context;
   client::prepare_context(context, token, 0);
@@ -116,8 +92,7 @@ std::map<long, int64_t> push(v1::WorkerService::Stub& stub, const std::string& t
   stream->WritesDone();
   reader.join();
   if (!stream->Finish().ok()) fail("PushSamples failed");
-  done = true;
-  heartbeat.join();
+  keeper.reset();  // before CompleteJob (bench_lease.h)
   grpc::ClientContext c;
   client::prepare_context(c, token, 10000);
   v1::CompleteJobRequest complete;
