@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <string>
 
+#include "server/storage/allocator_tuning.h"
 #include "server/storage/migrations.h"
 #include "server/storage/run_store.h"
 #include "server/storage/sample_store.h"
@@ -107,6 +108,7 @@ double row_per_sample(const std::string& sync, int64_t total, int rows) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  seaprop::server::tune_allocator_for_large_buffers();  // as seaprop-server
   const int64_t total = argc > 1 ? std::atoll(argv[1]) : 1'000'000;
   const int rows = argc > 2 ? std::atoi(argv[2]) : 1000;
   std::printf("command: %s %lld %d\n", argv[0], static_cast<long long>(total), rows);

@@ -35,6 +35,7 @@
 #include "engine/common/version.h"
 #include "client/grpc_channel.h"
 #include "seaprop/v1/worker_service.grpc.pb.h"
+#include "server/storage/allocator_tuning.h"
 #include "server/storage/case_store.h"
 #include "server/storage/migrations.h"
 #include "server/storage/run_store.h"
@@ -404,6 +405,9 @@ void bench_catchup() {
 }  // namespace seaprop::testing
 
 int main(int argc, char** argv) {
+  // As seaprop-server does: the in-process storage reference must allocate
+  // as the server does, or the ratio compares allocators, not the service.
+  seaprop::server::tune_allocator_for_large_buffers();
   std::vector<std::string> which(argv + 1, argv + argc);
   if (which.empty()) which = {"ingest", "latency", "memory", "memory100", "catchup"};
   for (const auto& w : which) {

@@ -40,6 +40,7 @@ add_library(seaprop_server_lib STATIC
   service/study_report.cc
   service/study_verification.cc
   service/worker_service_impl.cc
+  storage/allocator_tuning.cc
   storage/backup.cc
   storage/case_store.cc
   storage/database.cc

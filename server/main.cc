@@ -36,6 +36,7 @@
 #include "server/service/run_service_impl.h"
 #include "server/service/server_state.h"
 #include "server/service/worker_service_impl.h"
+#include "server/storage/allocator_tuning.h"
 #include "server/storage/backup.h"
 #include "server/storage/migrations.h"
 
@@ -306,6 +307,7 @@ void add_maintenance_commands(CLI::App& app, Maintenance& m) {
 
 int main(int argc, char** argv) {
   using namespace seaprop::server;
+  tune_allocator_for_large_buffers();
   // Block the shutdown signals in every thread; serve() waits for them.
   sigset_t set;
   sigemptyset(&set);

@@ -38,12 +38,29 @@ double SyntheticBackend::time_s() const {
   return next_step_ == 0 ? 0.0 : step_time_s(std::min(next_step_, total_steps_) - 1);
 }
 
+double SyntheticBackend::channel_omega(std::size_t channel) {
+  return 2 * std::numbers::pi * (0.5 + 0.1 * static_cast<double>(channel));
+}
+double SyntheticBackend::channel_mean(std::size_t channel) { return channel == 0 ? 100.0 : channel == 1 ? 5.0 : 0.0; }
+double SyntheticBackend::channel_amplitude(std::size_t channel) {
+  return channel == 0 ? 10.0 : channel == 1 ? 0.5 : 1.0;
+}
+
 double SyntheticBackend::value(std::int64_t step, std::size_t channel) const {
-  const double t = step_time_s(step);
-  const double omega = 2 * std::numbers::pi * (0.5 + 0.1 * static_cast<double>(channel));
-  const double mean = channel == 0 ? 100.0 : channel == 1 ? 5.0 : 0.0;
-  const double amplitude = channel == 0 ? 10.0 : channel == 1 ? 0.5 : 1.0;
-  return mean + amplitude * std::sin(omega * t);
+  return channel_mean(channel) + channel_amplitude(channel) * std::sin(channel_omega(channel) * step_time_s(step));
+}
+
+double SyntheticBackend::sample_mean(std::size_t channel) const {
+  // Sum of sin(k·θ), k = 0..N−1, θ = ω/rate (Lagrange's trigonometric
+  // identity): sin(Nθ/2)·sin((N−1)θ/2)/sin(θ/2), and 0 when θ is a multiple
+  // of 2π. Summing the samples instead cost 20 × N sines at the end of every
+  // run: 0.3 s of a 1e6-sample run, which bench/worker_service_bench ingest
+  // counted as the service's time.
+  const double theta = channel_omega(channel) / rate_hz_;
+  const auto n = static_cast<double>(total_steps_);
+  const double half = std::sin(theta / 2);
+  const double sine_sum = std::abs(half) < 1e-12 ? 0.0 : std::sin(n * theta / 2) * std::sin((n - 1) * theta / 2) / half;
+  return channel_mean(channel) + channel_amplitude(channel) * sine_sum / n;
 }
 
 Status SyntheticBackend::advance(std::size_t max_samples, SampleSink& sink) {
@@ -79,10 +96,8 @@ Result<std::string> SyntheticBackend::summary_json() const {
   if (!finished()) return Status::failed_precondition("summary: the run has not finished");
   std::string json = "{\"model\":\"synthetic\",\"samples\":" + std::to_string(total_steps_) + ",\"channels\":{";
   for (std::size_t c = 0; c < kChannelCount; ++c) {
-    double sum = 0;
-    for (std::int64_t s = 0; s < total_steps_; ++s) sum += value(s, c);
     json += (c ? ",\"" : "\"") + channels_[c].name + "\":{\"mean\":";
-    append_double(json, sum / static_cast<double>(total_steps_));
+    append_double(json, sample_mean(c));
     json += "}";
   }
   return json + "}}";

@@ -31,9 +31,15 @@ class SyntheticBackend final : public EngineBackend {
   // The value of `channel` at step `step`: the test oracle as well.
   double value(std::int64_t step, std::size_t channel) const;
   double step_time_s(std::int64_t step) const { return static_cast<double>(step) / rate_hz_; }
+  // The mean of `channel` over every step of the run, in closed form (the
+  // summary's value).
+  double sample_mean(std::size_t channel) const;
 
  private:
   SyntheticBackend(double duration_s, double rate_hz);
+  static double channel_omega(std::size_t channel);
+  static double channel_mean(std::size_t channel);
+  static double channel_amplitude(std::size_t channel);
   std::vector<ChannelInfo> channels_;
   double duration_s_;
   double rate_hz_;

@@ -81,12 +81,14 @@ std::string read_file(const std::string& path) {
 }
 
 std::string binary_path(const std::string& relative) { return std::string(SEAPROP_BINARY_DIR) + "/" + relative; }
-// SEAPROP_TEST_SERVER_BINARY overrides the server under test (e.g. a build
-// of another revision); default the one in this build tree.
-std::string server_binary() {
-  const char* override_path = std::getenv("SEAPROP_TEST_SERVER_BINARY");
-  return override_path && *override_path ? override_path : binary_path("server/seaprop-server");
+// SEAPROP_TEST_SERVER_BINARY and SEAPROP_TEST_WORKER_BINARY override the
+// server and worker under test (e.g. a build of another revision, for a
+// benchmark's before/after); default the ones in this build tree.
+std::string binary_or_override(const char* variable, const std::string& relative) {
+  const char* override_path = std::getenv(variable);
+  return override_path && *override_path ? override_path : binary_path(relative);
 }
+std::string server_binary() { return binary_or_override("SEAPROP_TEST_SERVER_BINARY", "server/seaprop-server"); }
 
 std::string source_path(const std::string& relative) { return std::string(SEAPROP_SOURCE_DIR) + "/" + relative; }
 
@@ -193,7 +195,8 @@ int ServiceHarness::kill_server(int sig) {
 }
 
 std::size_t ServiceHarness::start_worker(const std::string& name, std::vector<std::string> extra) {
-  std::vector<std::string> argv = {binary_path("worker/seaprop-worker"), "--server", address(), "--token",
+  std::vector<std::string> argv = {binary_or_override("SEAPROP_TEST_WORKER_BINARY", "worker/seaprop-worker"),
+                                   "--server", address(), "--token",
                                    worker_token_, "--name", name};
   // The harness's defaults, unless `extra` sets the flag itself.
   const std::vector<std::pair<std::string, std::string>> defaults = {

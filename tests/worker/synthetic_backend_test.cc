@@ -31,5 +31,27 @@ TEST(SyntheticBackend, RestoreFromCheckpointContinuesWithTheSameSamples) {
   EXPECT_EQ((*b)->restore("not a checkpoint").code(), StatusCode::kDataLoss);
 }
 
+// The summary's closed-form mean against the samples summed one by one, for
+// a rate where some channel's θ = ω/rate is a multiple of 2π (0.5 Hz at
+// 0.5 samples/s: every sample of channel 0 is its mean) and ordinary ones.
+TEST(SyntheticBackend, SummaryMeanEqualsTheMeanOfTheSamples) {
+  for (const auto& [duration_s, rate_hz] : std::vector<std::pair<double, double>>{{1.0, 100.0}, {37.3, 1000.0},
+                                                                                   {200.0, 0.5}, {5.0, 3.0}}) {
+    v1::CaseSpec spec;
+    spec.mutable_numerics()->set_duration_s(duration_s);
+    spec.mutable_numerics()->set_output_rate_hz(rate_hz);
+    auto created = worker::SyntheticBackend::create("synthetic", spec);
+    ASSERT_TRUE(created.is_ok());
+    const auto& backend = dynamic_cast<const worker::SyntheticBackend&>(**created);
+    for (std::size_t c = 0; c < worker::SyntheticBackend::kChannelCount; ++c) {
+      double sum = 0;
+      for (std::int64_t s = 0; s < backend.total_output_steps(); ++s) sum += backend.value(s, c);
+      const double direct = sum / static_cast<double>(backend.total_output_steps());
+      EXPECT_NEAR(backend.sample_mean(c), direct, 1e-11) << "duration " << duration_s << " rate " << rate_hz
+                                                         << " channel " << c;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace seaprop
