@@ -12,10 +12,12 @@
 //   ingest-metrics — ingest with the metrics endpoint on (--metrics-listen),
 //              scraped over HTTP every 100 ms meanwhile: the counters' cost
 //              (compare with ingest) and the scrape time (p50, max).
+//   ingest-small — 1 and 8 workers streaming 500-row batches (a
+//              transaction's fsync is the cost; concurrent streams share them).
 //   memory100 — as memory with 100 watchers of which 20 never read.
 //   catchup  — a watcher that starts after a 1e6-sample run ended: the time
 //              to replay it, against raw GetSeries pages of the same rows.
-// Usage: worker_service_bench [ingest|latency|memory|memory100|catchup|ingest-metrics]...
+// Usage: worker_service_bench [ingest|ingest-small|latency|memory|memory100|catchup|ingest-metrics]...
 // (default all but ingest-metrics)
 #include <algorithm>
 #include <atomic>
@@ -155,18 +157,24 @@ double storage_only_samples_per_s(const std::string& dir, long samples) {
   return double(samples) / seconds;
 }
 
-const std::vector<std::string> kIngestWorkerFlags = {"--run-model-as", "ad=synthetic", "--batch-samples",
-                                                     std::to_string(kIngestBatchRows), "--max-in-flight-batches", "8",
-                                                     "--log-level", "warn"};
+std::vector<std::string> ingest_worker_flags(int batch_rows) {
+  return {"--run-model-as", "ad=synthetic", "--batch-samples", std::to_string(batch_rows),
+          "--max-in-flight-batches", "8", "--log-level", "warn"};
+}
 
 // `workers` workers, each streaming its own run of samples / workers rows
 // at once; aggregate samples/s from the first start to the last finish.
-double ingest_samples_per_s(ServiceHarness& service, std::int64_t case_id, long samples, int workers) {
-  std::vector<std::int64_t> runs;
-  for (int w = 0; w < workers; ++w) runs.push_back(service.submit(case_id, synthetic_overrides(samples / workers)));
+double ingest_samples_per_s(ServiceHarness& service, std::int64_t case_id, long samples, int workers,
+                            int batch_rows = kIngestBatchRows) {
   const std::size_t first_worker = service.worker_count();
   // The harness already sets --batch-max-ms 50; batches fill by count long before.
-  for (int w = 0; w < workers; ++w) service.start_worker("bench" + std::to_string(first_worker + w), kIngestWorkerFlags);
+  for (int w = 0; w < workers; ++w) service.start_worker("bench" + std::to_string(first_worker + w), ingest_worker_flags(batch_rows));
+  // The workers wait in AcquireJob, as a deployed pool does, before the runs
+  // come: the window below times the streams, not 8 processes starting on
+  // 2 cores (which took 0.3-0.5 s of a 1-2 s window).
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  std::vector<std::int64_t> runs;
+  for (int w = 0; w < workers; ++w) runs.push_back(service.submit(case_id, synthetic_overrides(samples / workers)));
   double start = 1e300, end = -1e300;  // from the first run's start
   long stored = 0;
   std::string states;
@@ -204,9 +212,24 @@ void bench_ingest(bool metrics) {
               one / reference,
               "seaprop-worker --run-model-as ad=synthetic --batch-samples 10000 --max-in-flight-batches 8");
   if (metrics) return;
+  const double cpu8 = process_cpu_s(service.server_pid());
   const double eight = ingest_samples_per_s(service, case_id, samples, 8);
   std::printf("ingest: 8 workers, %ld samples each x %d channels: aggregate %.0f samples/s; ratio to 1 worker %.2f, "
-              "to storage alone %.2f\n", samples / 8, kChannels, eight, eight / one, eight / reference);
+              "to storage alone %.2f; server CPU %.2f s\n", samples / 8, kChannels, eight, eight / one,
+              eight / reference, process_cpu_s(service.server_pid()) - cpu8);
+}
+
+// Batches of 500 rows, as a slow run's worker flushes them every
+// --batch-max-ms: here the fsync per transaction, not the bytes, is the
+// cost, and concurrent streams gain from sharing transactions (GroupCommit).
+void bench_ingest_small_batches() {
+  ServiceHarness service(ServerFlags{15000, 3000, 1000, {}});
+  const long samples = 1'000'000;
+  const std::int64_t case_id = service.create_case(source_path("examples/dtc_calm.yaml"));
+  const double one = ingest_samples_per_s(service, case_id, samples, 1, 500);
+  const double eight = ingest_samples_per_s(service, case_id, samples, 8, 500);
+  std::printf("ingest-small: %ld samples x %d channels in 500-row batches: 1 worker %.0f samples/s, 8 workers "
+              "aggregate %.0f samples/s; ratio 8 to 1 %.2f\n", samples, kChannels, one, eight, eight / one);
 }
 
 [[noreturn]] void fail(const std::string& what, const grpc::Status& status) {
@@ -409,10 +432,11 @@ int main(int argc, char** argv) {
   // as the server does, or the ratio compares allocators, not the service.
   seaprop::server::tune_allocator_for_large_buffers();
   std::vector<std::string> which(argv + 1, argv + argc);
-  if (which.empty()) which = {"ingest", "latency", "memory", "memory100", "catchup"};
+  if (which.empty()) which = {"ingest", "ingest-small", "latency", "memory", "memory100", "catchup"};
   for (const auto& w : which) {
     if (w == "ingest") seaprop::testing::bench_ingest(false);
     else if (w == "ingest-metrics") seaprop::testing::bench_ingest(true);
+    else if (w == "ingest-small") seaprop::testing::bench_ingest_small_batches();
     else if (w == "latency") seaprop::testing::bench_latency();
     else if (w == "memory") seaprop::testing::bench_memory(50, 10);
     else if (w == "memory100") seaprop::testing::bench_memory(100, 20);

@@ -48,6 +48,7 @@ add_library(seaprop_server_lib STATIC
   storage/migrations.cc
   storage/run_store.cc
   storage/chunk_extremes.cc
+  storage/group_commit.cc
   storage/sample_store.cc
   ${embedded_migrations})
 target_link_libraries(seaprop_server_lib PUBLIC

@@ -163,18 +163,19 @@ grpc::Status WorkerServiceImpl::PushSamples(
     }
     Status s = check_batch(b, state_.config.limits);
     if (!s.is_ok()) return to_grpc(ctx, s);
-    SampleRows rows;
+    BatchToIngest batch;
+    batch.run_id = run_id;
+    batch.lease_id = b.lease_id();
+    batch.channels = from_proto(req.channels());
+    SampleRows& rows = batch.rows;
     rows.first_step = b.first_step();
     rows.channel_count = b.channel_count();
     rows.times_s.assign(b.times_s().begin(), b.times_s().end());
     rows.values.assign(b.values().begin(), b.values().end());
-    const std::vector<ChannelInfo> channels = from_proto(req.channels());
-    IngestResult ingested;
-    s = state_.db->write([&](Connection& c) -> Status {
-      ASSIGN_OR_RETURN(ingested, ingest_batch(c, run_id, b.lease_id(), channels, rows, /*keep_new_rows=*/false));
-      return Status::ok();
-    });
-    if (!s.is_ok()) return to_grpc(ctx, s);
+    // In a transaction shared with other streams' batches (GroupCommit).
+    auto result = ingest_group_.ingest(*state_.db, batch);
+    if (!result.is_ok()) return to_grpc(ctx, result.status());
+    const IngestResult& ingested = *result;
     first = false;
     // Committed: acknowledge, then fan out.
     v1::PushSamplesResponse ack;

@@ -5,6 +5,7 @@
 
 #include "seaprop/v1/worker_service.grpc.pb.h"
 #include "server/service/server_state.h"
+#include "server/storage/group_commit.h"
 
 namespace seaprop::server {
 
@@ -23,6 +24,7 @@ class WorkerServiceImpl final : public v1::WorkerService::Service {
 
  private:
   ServerState& state_;
+  GroupCommit ingest_group_;  // PushSamples' transactions, shared by concurrent streams
 };
 
 // Shape and limit checks of one batch (no storage access).
