@@ -30,17 +30,18 @@ case "$mode" in
     flags=(-DSEAPROP_SANITIZER=thread)
     # The tests of shared state across threads and processes: the fan-out
     # (watchers against the ingest thread), the queue and roster (lease
-    # grants against expiry), and the multi-process runs (server, workers and
+    # grants against expiry), the ingest's group commit (streams sharing
+    # transactions), and the multi-process runs (server, workers and
     # CLI each built with TSan), the web monitor's SSE streams among them;
     # the binaries they need, no more.
     # services_test is left out: it has the gRPC client and server in one
     # process, where a message serialised by the test's thread is parsed by a
     # server thread after a hand-over inside the uninstrumented gRPC, which
     # TSan cannot see (docs/sanitizers.md).
-    tests=(sample_fanout_test job_queue_test worker_roster_test two_workers_test
+    tests=(sample_fanout_test job_queue_test worker_roster_test group_commit_test two_workers_test
            watch_resume_test submit_watch_series_test cancel_test server_shutdown_test web_monitor_auth_test)
     targets=("${tests[@]}")
-    select=(-R '^(SampleFanout|JobQueue|WorkerRoster|TwoWorkers|WatchResume|SubmitWatchSeries|Cancel|ServerShutdown|WebMonitorAuth)\.')
+    select=(-R '^(SampleFanout|JobQueue|WorkerRoster|GroupCommitTest|TwoWorkers|WatchResume|SubmitWatchSeries|Cancel|ServerShutdown|WebMonitorAuth)\.')
     ;;
   *) echo "sanitize: mode '$mode': it must be address or thread" >&2; exit 2 ;;
 esac

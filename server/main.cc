@@ -79,6 +79,15 @@ Result<std::shared_ptr<grpc::ServerCredentials>> credentials(const ServerConfig&
   return grpc::SslServerCredentials(ssl);
 }
 
+// SIGINT and SIGTERM: blocked in every thread, awaited by serve().
+sigset_t shutdown_signals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  return set;
+}
+
 // How long calls in flight at SIGTERM may run on before gRPC cancels them;
 // with the shutdown of the fan-out the server exits within about this time.
 constexpr auto kShutdownGrace = std::chrono::milliseconds(500);
@@ -171,10 +180,7 @@ int serve(const ServerConfig& cfg) {
   spdlog::info("event=listening listen={} port={} tls={}", cfg.listen, port, !cfg.tls_cert.empty());
 
   int sig = 0;
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
+  const sigset_t set = shutdown_signals();
   sigwait(&set, &sig);
   spdlog::info("event=shutdown signal={}", sig);
   const auto shutdown_start = std::chrono::steady_clock::now();
@@ -309,10 +315,7 @@ int main(int argc, char** argv) {
   using namespace seaprop::server;
   tune_allocator_for_large_buffers();
   // Block the shutdown signals in every thread; serve() waits for them.
-  sigset_t set;
-  sigemptyset(&set);
-  sigaddset(&set, SIGINT);
-  sigaddset(&set, SIGTERM);
+  const sigset_t set = shutdown_signals();
   pthread_sigmask(SIG_BLOCK, &set, nullptr);
 
   ServerConfig defaults, flags;
