@@ -1,6 +1,6 @@
 // GroupCommit: concurrent PushSamples streams share transactions.
 //
-// Each committed transaction costs an fsync (synchronous=FULL: ~5-8 ms on
+// Each committed transaction costs an fsync (synchronous=FULL: 2-8 ms on
 // this project's machine), whatever it holds. One transaction per pushed
 // batch caps the whole server at ~150 batches/s, so many runs streaming at
 // once (a CFD campaign) queue behind each other's fsyncs. Here a batch that
@@ -33,7 +33,7 @@ struct BatchToIngest {
 class GroupCommit {
  public:
   // At most this many batches per transaction (a batch is at most
-  // limits.batch_rows rows): bounds a transaction's size and the wait of
+  // limits.batch_samples rows): bounds a transaction's size and the wait of
   // its last batch.
   static constexpr std::size_t kMaxGroupBatches = 16;
 
@@ -42,8 +42,7 @@ class GroupCommit {
   // once that transaction has committed or failed. Thread-safe.
   Result<IngestResult> ingest(Database& db, const BatchToIngest& batch);
 
-  // Groups committed (or tried) and the batches they held, for tests and
-  // the benchmark.
+  // Groups committed (or tried) and the batches they held, for tests.
   struct Counts {
     int64_t groups = 0;
     int64_t batches = 0;
