@@ -152,12 +152,40 @@ Result<std::optional<WatchItem>> Watcher::catch_up() {
     std::lock_guard lock(mu_);
     lagging_ = false;
   }
-  ASSIGN_OR_RETURN(auto rows, fanout_.source().read(run_id_, next_step_, fanout_.options().replay_rows));
-  if (rows.rows() == 0) return std::optional<WatchItem>();
-  advance_to(rows.end_step());
+  const FanoutOptions& options = fanout_.options();
+  int64_t max_rows = options.replay_rows, reserved_bytes = 0;
+  if (row_doubles_ > 0 && options.replay_burst_rows > max_rows) {
+    const int64_t bytes = options.replay_burst_rows * row_doubles_ * int64_t{sizeof(double)};
+    if (fanout_.replay_budget_->try_reserve(bytes)) {
+      max_rows = options.replay_burst_rows;
+      reserved_bytes = bytes;
+    }
+  }
+  ReplayBudget* budget = reserved_bytes > 0 ? fanout_.replay_budget_.get() : nullptr;
+  auto read = fanout_.source().read(run_id_, next_step_, max_rows);
+  if (!read.is_ok()) {
+    if (budget) budget->release(reserved_bytes);
+    return read.status();
+  }
+  if (budget) {
+    // What a short read (the end of the stored rows) did not use goes back now.
+    const int64_t used = static_cast<int64_t>(read->times_s.size() + read->values.size()) * int64_t{sizeof(double)};
+    budget->release(reserved_bytes - std::min(used, reserved_bytes));
+    reserved_bytes = std::min(used, reserved_bytes);
+  }
+  // The rest goes back with the last copy of the rows: the caller holds them
+  // until every message sliced from them is written.
+  auto give_back = [owner = reserved_bytes > 0 ? fanout_.replay_budget_ : nullptr, reserved_bytes](const SampleRows* r) {
+    delete r;
+    if (owner) owner->release(reserved_bytes);
+  };
+  std::shared_ptr<const SampleRows> rows(new SampleRows(std::move(*read)), give_back);
+  if (rows->rows() == 0) return std::optional<WatchItem>();
+  row_doubles_ = 1 + rows->channel_count;
+  advance_to(rows->end_step());
   WatchItem item;
   item.kind = WatchItem::Kind::kSamples;
-  item.rows = std::make_shared<const SampleRows>(std::move(rows));
+  item.rows = std::move(rows);
   return std::optional<WatchItem>(std::move(item));
 }
 

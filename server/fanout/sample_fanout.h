@@ -39,6 +39,7 @@
 #include <vector>
 
 #include "engine/common/status.h"
+#include "server/fanout/replay_budget.h"
 #include "server/storage/records.h"
 
 namespace seaprop::server {
@@ -56,11 +57,23 @@ class SampleSource {
 struct FanoutOptions {
   int64_t buffer_rows = 8192;      // live rows buffered per watcher
   // Rows per storage read while catching up: each reading watcher holds
-  // one read (0.34 MB at 20 channels). 4096 took 100 watchers to ~250 MB
-  // of server RSS, 1024 made a late watcher's 1e6-sample catch-up ~2x
-  // slower (bench/worker_service_bench.cc memory100, catchup).
+  // one read (0.34 MB at 20 channels). 4096 for every watcher took 100
+  // watchers to ~250 MB of server RSS, 1024 made a late watcher's
+  // 1e6-sample catch-up ~2x slower (bench/worker_service_bench.cc
+  // memory100, catchup).
   int64_t replay_rows = 2048;
   int max_watchers_per_run = 64;
+  // Rows of a watcher's read when the server-wide replay budget has room
+  // for it (ReplayBudget; 2.75 MB at 20 channels); a watcher's first read
+  // is always replay_rows (it tells the row size). 2048-row reads made a
+  // late watcher's 1e6-sample catch-up 360-650 ms, 16384-row reads
+  // 120-310 ms on a loaded 2-core machine (worker_service_bench catchup).
+  // replay_burst_rows <= replay_rows turns burst reads off.
+  int64_t replay_burst_rows = 16384;
+  // Bytes of burst reads held at once over all watchers: the memory that
+  // large reads may add beyond the replay_rows reads (about 5 burst reads
+  // at 20 channels).
+  int64_t replay_budget_bytes = 16 << 20;
 };
 
 struct WatchItem {
@@ -124,6 +137,7 @@ class Watcher {
   std::atomic<int64_t> sent_step_;    // next_step_ for other threads
   std::atomic<int64_t> newest_step_;  // end of the newest batch published (or stored at subscribe)
   bool catching_up_ = true; // only touched by the reading thread
+  int row_doubles_ = 0;     // 1 + channels of the last storage read (reading thread)
   bool final_delivered_ = false;
 
   mutable std::mutex mu_;
@@ -140,7 +154,8 @@ class Watcher {
 
 class SampleFanout {
  public:
-  SampleFanout(SampleSource& source, FanoutOptions options) : source_(source), options_(options) {}
+  SampleFanout(SampleSource& source, FanoutOptions options)
+      : source_(source), options_(options), replay_budget_(std::make_shared<ReplayBudget>(options.replay_budget_bytes)) {}
 
   // RESOURCE_EXHAUSTED when the run already has max_watchers_per_run;
   // UNAVAILABLE after shutdown(). stored_steps (the run's, as the caller
@@ -159,6 +174,9 @@ class SampleFanout {
   WatcherStats watcher_stats() const;
   const FanoutOptions& options() const { return options_; }
   SampleSource& source() { return source_; }
+  // Bytes of burst reads held now (released when the last copy of the
+  // read's rows is dropped).
+  int64_t replay_budget_in_use_bytes() const { return replay_budget_->in_use_bytes(); }
 
  private:
   friend class Watcher;
@@ -168,6 +186,9 @@ class SampleFanout {
 
   SampleSource& source_;
   FanoutOptions options_;
+  // Shared with the burst reads' rows, which give their bytes back when
+  // they are dropped (possibly after the fan-out's watcher is gone).
+  std::shared_ptr<ReplayBudget> replay_budget_;
   mutable std::mutex mu_;
   std::map<int64_t, std::vector<Watcher*>> watchers_;
   bool shutting_down_ = false;

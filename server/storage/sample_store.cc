@@ -117,37 +117,50 @@ Result<AppendResult> append_samples(Connection& c, int64_t run_id, const SampleR
 
 Result<SampleRows> read_samples(Connection& c, int64_t run_id, int64_t from_step, int64_t max_rows) {
   // Only the rows asked for are read from each chunk (incremental blob I/O):
-  // a watcher catching up reads 1024 rows at a time from chunks of up to
-  // 10 000, and reading whole blobs read each one ten times.
+  // a watcher catching up reads 2048 rows at a time from chunks of up to
+  // 10 000, and reading whole blobs read each one five times.
   auto st = c.prepare(
       "SELECT id, first_step, last_step, channel_count FROM sample_chunks "
       "WHERE run_id = ? AND last_step >= ? ORDER BY first_step");
   if (!st.is_ok()) return st.status();
   (*st)->bind(1, run_id).bind(2, from_step);
+  // First the chunks' row ranges, so that the rows are allocated once at
+  // their final size (a watcher's 16 384-row read spans two chunks; growing
+  // the vectors chunk by chunk briefly held twice the rows and copied them).
+  struct Range {
+    int64_t chunk_id, chunk_rows, begin, end;
+  };
+  std::vector<Range> ranges;
   SampleRows out;
   out.first_step = from_step;
-  ChunkBlobReader blob(c);
+  int64_t total = 0;
   Status status = Status::ok();
-  while (out.rows() < max_rows) {
+  while (total < max_rows) {
     auto row = (*st)->step();
     if (!row.is_ok()) status = row.status();
     if (!row.is_ok() || !*row) break;
     const Statement& s = **st;
     const int64_t first = s.column_int(1), rows = s.column_int(2) - first + 1;
-    const int n = static_cast<int>(s.column_int(3));
-    out.channel_count = n;
+    out.channel_count = static_cast<int>(s.column_int(3));
     const int64_t begin = std::max<int64_t>(0, from_step - first);
-    const int64_t end = std::min(rows, begin + (max_rows - out.rows()));
-    const size_t old_rows = out.times_s.size(), old_values = out.values.size();
-    out.times_s.resize(old_rows + static_cast<size_t>(end - begin));
-    out.values.resize(old_values + static_cast<size_t>((end - begin) * n));
-    if (status = blob.open(s.column_int(0)); !status.is_ok()) break;
-    if (status = blob.read(8 * begin, 8 * (end - begin), out.times_s.data() + old_rows); !status.is_ok()) break;
-    status = blob.read(8 * (rows + begin * n), 8 * (end - begin) * n, out.values.data() + old_values);
-    if (!status.is_ok()) break;
+    const int64_t end = std::min(rows, begin + (max_rows - total));
+    ranges.push_back({s.column_int(0), rows, begin, end});
+    total += end - begin;
   }
   (*st)->reset();
   if (!status.is_ok()) return status;
+  const int64_t n = out.channel_count;
+  out.times_s.resize(static_cast<size_t>(total));
+  out.values.resize(static_cast<size_t>(total * n));
+  ChunkBlobReader blob(c);
+  int64_t at = 0;
+  for (const Range& r : ranges) {
+    const int64_t count = r.end - r.begin;
+    RETURN_IF_ERROR(blob.open(r.chunk_id));
+    RETURN_IF_ERROR(blob.read(8 * r.begin, 8 * count, out.times_s.data() + at));
+    RETURN_IF_ERROR(blob.read(8 * (r.chunk_rows + r.begin * n), 8 * count * n, out.values.data() + at * n));
+    at += count;
+  }
   return out;
 }
 

@@ -22,6 +22,7 @@ class FakeSource : public SampleSource {
       out.values.push_back(values_[s]);
     }
     ++reads_;
+    max_rows_asked_.push_back(max_rows);
     return out;
   }
   Result<bool> is_final(int64_t) override {
@@ -49,12 +50,18 @@ class FakeSource : public SampleSource {
     std::lock_guard lock(mu_);
     return reads_;
   }
+  // max_rows of each read() so far, in order.
+  std::vector<int64_t> max_rows_asked() {
+    std::lock_guard lock(mu_);
+    return max_rows_asked_;
+  }
 
  private:
   std::mutex mu_;
   std::vector<double> values_;
   bool final_ = false;
   int reads_ = 0;
+  std::vector<int64_t> max_rows_asked_;
 };
 
 constexpr int64_t kRun = 7;
@@ -148,7 +155,7 @@ TEST(SampleFanout, WatchersPerRunAreBounded) {
 // 60 s, so only the shutdown can end it in time); new watchers are refused.
 TEST(SampleFanout, ShutdownEndsBlockedAndCatchingUpWatchersAndRefusesNewOnes) {
   FakeSource src;
-  SampleFanout fanout(src, FanoutOptions{1000, 10, 8});
+  SampleFanout fanout(src, FanoutOptions{1000, 10, 8, /*replay_burst_rows=*/0});
   src.commit(500);
   auto live = fanout.subscribe(kRun, 500);       // nothing beyond: waits live
   auto replaying = fanout.subscribe(kRun, 0);    // 50 reads of 10 rows to go
@@ -170,6 +177,103 @@ TEST(SampleFanout, ShutdownEndsBlockedAndCatchingUpWatchersAndRefusesNewOnes) {
   ASSERT_TRUE(next.is_ok());
   EXPECT_EQ(next->kind, WatchItem::Kind::kShutdown);
   EXPECT_EQ(fanout.subscribe(kRun, 0).status().code(), StatusCode::kUnavailable);
+}
+
+// The fake's rows are 1 channel: 2 doubles, 16 bytes a row.
+constexpr int64_t kRowBytes = 16;
+
+// Takes the watcher's next item, which must be samples.
+std::shared_ptr<const SampleRows> next_rows(Watcher& w) {
+  auto item = w.next(std::chrono::seconds(10));
+  EXPECT_TRUE(item.is_ok());
+  if (!item.is_ok() || item->kind != WatchItem::Kind::kSamples) {
+    ADD_FAILURE() << "expected samples";
+    return nullptr;
+  }
+  return item->rows;
+}
+
+TEST(SampleFanout, LateWatcherReplaysInBurstReadsWhoseBytesComeBackWhenTheRowsAreDropped) {
+  FakeSource src;
+  SampleFanout fanout(src, FanoutOptions{1000, 10, 8, 100, 100 * kRowBytes});
+  src.commit(1000);
+  src.finish();
+  auto w = fanout.subscribe(kRun, 0);
+  ASSERT_TRUE(w.is_ok());
+  // The first read is small (it tells the row size), the next ones bursts.
+  auto first = next_rows(**w);
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->rows(), 10);
+  EXPECT_EQ(fanout.replay_budget_in_use_bytes(), 0);
+  auto burst = next_rows(**w);
+  ASSERT_TRUE(burst);
+  EXPECT_EQ(burst->first_step, 10);
+  EXPECT_EQ(burst->rows(), 100);
+  EXPECT_EQ(fanout.replay_budget_in_use_bytes(), 100 * kRowBytes);
+  burst.reset();  // the caller has written every message of it
+  EXPECT_EQ(fanout.replay_budget_in_use_bytes(), 0);
+  std::vector<int64_t> steps;
+  for (int64_t s = 0; s < 110; ++s) steps.push_back(s);
+  for (int64_t s : drain(**w)) steps.push_back(s);
+  expect_each_step_once(steps, 0, 1000);
+  EXPECT_EQ(fanout.replay_budget_in_use_bytes(), 0);
+  const std::vector<int64_t> asked = src.max_rows_asked();
+  ASSERT_GE(asked.size(), 3u);
+  EXPECT_EQ(asked[0], 10);
+  for (size_t i = 1; i < asked.size(); ++i) EXPECT_EQ(asked[i], 100) << "read " << i;
+}
+
+TEST(SampleFanout, WatcherFindingTheReplayBudgetTakenReadsSmallRowsAndMissesNoStep) {
+  FakeSource src;
+  // Room for one burst read: the second watcher must fall back to 10 rows.
+  SampleFanout fanout(src, FanoutOptions{1000, 10, 8, 100, 100 * kRowBytes});
+  src.commit(300);
+  src.finish();
+  auto a = fanout.subscribe(kRun, 0), b = fanout.subscribe(kRun, 0);
+  ASSERT_TRUE(a.is_ok() && b.is_ok());
+  ASSERT_TRUE(next_rows(**a));
+  ASSERT_TRUE(next_rows(**b));
+  auto held = next_rows(**a);  // a stalled client holding its burst read
+  ASSERT_TRUE(held);
+  EXPECT_EQ(held->rows(), 100);
+  auto small = next_rows(**b);
+  ASSERT_TRUE(small);
+  EXPECT_EQ(small->first_step, 10);
+  EXPECT_EQ(small->rows(), 10);
+  EXPECT_EQ(fanout.replay_budget_in_use_bytes(), 100 * kRowBytes);
+  small.reset();
+  std::vector<int64_t> steps_b;
+  for (int64_t s = 0; s < 20; ++s) steps_b.push_back(s);
+  for (int64_t s : drain(**b)) steps_b.push_back(s);
+  expect_each_step_once(steps_b, 0, 300);
+  held.reset();
+  EXPECT_EQ(fanout.replay_budget_in_use_bytes(), 0);
+}
+
+TEST(SampleFanout, ShortBurstReadKeepsOnlyTheBytesOfItsRows) {
+  FakeSource src;
+  SampleFanout fanout(src, FanoutOptions{1000, 10, 8, 100, 100 * kRowBytes});
+  src.commit(30);
+  auto w = fanout.subscribe(kRun, 0);
+  ASSERT_TRUE(w.is_ok());
+  ASSERT_TRUE(next_rows(**w));
+  auto rest = next_rows(**w);  // a burst read that found 20 rows
+  ASSERT_TRUE(rest);
+  EXPECT_EQ(rest->rows(), 20);
+  EXPECT_EQ(fanout.replay_budget_in_use_bytes(), 20 * kRowBytes);
+}
+
+TEST(ReplayBudget, ReservesWithinItsCapacityOnly) {
+  ReplayBudget budget(1000);
+  EXPECT_TRUE(budget.try_reserve(600));
+  EXPECT_FALSE(budget.try_reserve(401));
+  EXPECT_EQ(budget.in_use_bytes(), 600);
+  EXPECT_TRUE(budget.try_reserve(400));
+  EXPECT_FALSE(budget.try_reserve(1));
+  budget.release(600);
+  EXPECT_TRUE(budget.try_reserve(600));
+  EXPECT_FALSE(budget.try_reserve(-1));
+  EXPECT_EQ(budget.in_use_bytes(), 1000);
 }
 
 }  // namespace
