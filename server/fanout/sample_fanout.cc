@@ -175,7 +175,8 @@ Result<std::optional<WatchItem>> Watcher::catch_up() {
   }
   // The rest goes back with the last copy of the rows: the caller holds them
   // until every message sliced from them is written.
-  auto give_back = [owner = reserved_bytes > 0 ? fanout_.replay_budget_ : nullptr, reserved_bytes](const SampleRows* r) {
+  auto give_back = [owner = reserved_bytes > 0 ? fanout_.replay_budget_ : nullptr,
+                    reserved_bytes](const SampleRows* r) {
     delete r;
     if (owner) owner->release(reserved_bytes);
   };

@@ -155,7 +155,9 @@ class Watcher {
 class SampleFanout {
  public:
   SampleFanout(SampleSource& source, FanoutOptions options)
-      : source_(source), options_(options), replay_budget_(std::make_shared<ReplayBudget>(options.replay_budget_bytes)) {}
+      : source_(source),
+        options_(options),
+        replay_budget_(std::make_shared<ReplayBudget>(options.replay_budget_bytes)) {}
 
   // RESOURCE_EXHAUSTED when the run already has max_watchers_per_run;
   // UNAVAILABLE after shutdown(). stored_steps (the run's, as the caller
