@@ -1,6 +1,9 @@
 #include "client/seaprop_client.h"
 
 #include <thread>
+#include <vector>
+
+#include <google/protobuf/arena.h>
 
 #include "client/backoff.h"
 #include "client/grpc_channel.h"
@@ -141,11 +144,24 @@ grpc::Status SeapropClient::get_series_all(v1::GetSeriesRequest request, v1::Get
   return grpc::Status::OK;
 }
 
+namespace {
+
+// Bytes of the block each WatchRun message is parsed into: a samples message
+// of the server's 1024 rows at 20 channels is 172 KB, and parsing grows its
+// values field in doubling steps (about twice that again). Parsed onto the
+// heap instead, a 1e6-sample catch-up faulted in fresh pages for most of its
+// ~1000 messages (a fifth of the client's CPU, with glibc's default trim
+// threshold); the block is touched once and reused.
+constexpr size_t kWatchMessageBlockBytes = 1 << 20;
+
+}  // namespace
+
 grpc::Status SeapropClient::watch_run(std::int64_t run_id, std::int64_t from_step, const WatchHandler& handler,
                                       v1::Run* final_run) {
   Backoff backoff(retry_.initial_backoff, retry_.max_backoff);
   auto last_progress = std::chrono::steady_clock::now();
   std::int64_t next_step = from_step;
+  std::vector<char> block(kWatchMessageBlockBytes);
   while (true) {
     grpc::ClientContext context;
     prepare_context(context, config_.token, 0);
@@ -153,19 +169,24 @@ grpc::Status SeapropClient::watch_run(std::int64_t run_id, std::int64_t from_ste
     request.set_run_id(run_id);
     request.set_from_step(next_step);
     auto reader = runs_->WatchRun(&context, request);
-    v1::WatchRunResponse message;
     bool got_final = false;
-    while (reader->Read(&message)) {
+    for (;;) {
+      google::protobuf::ArenaOptions options;
+      options.initial_block = block.data();
+      options.initial_block_size = block.size();
+      google::protobuf::Arena arena(options);  // larger messages spill into heap blocks
+      auto* message = google::protobuf::Arena::CreateMessage<v1::WatchRunResponse>(&arena);
+      if (!reader->Read(message)) break;
       last_progress = std::chrono::steady_clock::now();
       backoff.reset();
       bool keep_going = true;
-      if (message.has_header()) keep_going = handler.on_header(message.header());
-      else if (message.has_event()) keep_going = handler.on_event(message.event());
-      else if (message.has_final()) {
-        if (final_run) *final_run = message.final();
+      if (message->has_header()) keep_going = handler.on_header(message->header());
+      else if (message->has_event()) keep_going = handler.on_event(message->event());
+      else if (message->has_final()) {
+        if (final_run) *final_run = message->final();
         got_final = true;
-      } else if (message.has_samples()) {
-        const auto& batch = message.samples();
+      } else if (message->has_samples()) {
+        const auto& batch = message->samples();
         // A resumed stream starts at next_step; skip anything older defensively.
         if (batch.first_step() + batch.times_s_size() <= next_step) continue;
         keep_going = handler.on_samples(batch);

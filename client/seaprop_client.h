@@ -32,7 +32,8 @@ struct RetryPolicy {
 };
 
 // What watch_run delivers. A return of false from a callback stops watching
-// (watch_run then returns CANCELLED).
+// (watch_run then returns CANCELLED). The messages passed are valid only
+// during the call (each is parsed into a reused block): copy what you keep.
 struct WatchHandler {
   std::function<bool(const v1::Run& header)> on_header = [](const v1::Run&) { return true; };
   std::function<bool(const v1::SampleBatch& batch)> on_samples = [](const v1::SampleBatch&) { return true; };
