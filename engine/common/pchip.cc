@@ -27,6 +27,12 @@ Pchip::Pchip(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y
     delta[i] = (y_[i + 1] - y_[i]) / h[i];
   }
   slope_.assign(n, 0.0);
+  // Nodes within half a step of an even grid: division lands in or next to
+  // the right interval, and interval() walks the rest of the way.
+  const double step = (x_.back() - x_.front()) / static_cast<double>(n - 1);
+  bool even = step > 0;
+  for (std::size_t i = 0; even && i < n; ++i) even = std::abs(x_[i] - (x_.front() + step * i)) <= 0.5 * step;
+  even_step_ = even ? step : 0.0;
   if (n == 2) {
     slope_[0] = slope_[1] = delta[0];
     return;
@@ -41,15 +47,29 @@ Pchip::Pchip(std::vector<double> x, std::vector<double> y) : x_(std::move(x)), y
   slope_[n - 1] = end_slope(h[n - 2], h[n - 3], delta[n - 2], delta[n - 3]);
 }
 
+// The last i <= n − 2 with x_i <= x (0 if none), as bisection finds it; on
+// an even grid from the division's guess (the interpolation tables' lookups
+// were ~9 % of a blade-resolved run).
 std::size_t Pchip::interval(double x) const {
+  const std::size_t last = x_.size() - 2;
+  if (even_step_ > 0 && !std::isnan(x)) {
+    const double guess = (x - x_.front()) / even_step_;
+    std::size_t i = !(guess > 0) ? 0 : guess >= static_cast<double>(last) ? last : static_cast<std::size_t>(guess);
+    while (i > 0 && x < x_[i]) --i;
+    while (i < last && x >= x_[i + 1]) ++i;
+    return i;
+  }
   auto it = std::upper_bound(x_.begin(), x_.end(), x);
   std::size_t i = it == x_.begin() ? 0 : static_cast<std::size_t>(it - x_.begin()) - 1;
-  return std::min(i, x_.size() - 2);
+  return std::min(i, last);
 }
 
 double Pchip::operator()(double x) const {
   x = std::clamp(x, x_.front(), x_.back());
-  const std::size_t i = interval(x);
+  return at_interval(interval(x), x);
+}
+
+double Pchip::at_interval(std::size_t i, double x) const {
   const double h = x_[i + 1] - x_[i];
   const double s = (x - x_[i]) / h;
   const double h00 = (1 + 2 * s) * (1 - s) * (1 - s);

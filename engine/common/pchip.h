@@ -25,9 +25,16 @@ class Pchip {
   const std::vector<double>& x() const { return x_; }
   const std::vector<double>& y() const { return y_; }
 
- private:
+  // The interval [x_i, x_{i+1}] holding x (0 below front, the last one at or
+  // above back), and the interpolant on interval i at x in [front, back]:
+  // operator()(x) = at_interval(interval(x), x). Two curves on the same x
+  // (an open-water table's KT and KQ) can share one interval().
   std::size_t interval(double x) const;
+  double at_interval(std::size_t i, double x) const;
+
+ private:
   std::vector<double> x_, y_, slope_;
+  double even_step_ = 0;  // > 0: x is nearly evenly spaced, intervals are found by division
 };
 
 }  // namespace seaprop

@@ -55,6 +55,8 @@ void BladeResolvedPropeller::build_strips() {
   lagged_kq_.assign(n, 0);
   blade_thrust_n_.assign(g.blade_count, 0);
   blade_torque_nm_.assign(g.blade_count, 0);
+  strip_points_ = context_.inflow->radius_points(g.centre_body_m, radius_m_, g.radius_m());
+  strip_velocity_.resize(radius_m_.size());
 }
 
 Eigen::Vector3d BladeResolvedPropeller::strip_position(int blade, int strip, const RigidBodyState& pose) const {
@@ -92,9 +94,10 @@ Result<PropellerLoads> BladeResolvedPropeller::solve(const InflowConditions& con
     const Eigen::Vector3d radial_body = std::cos(theta) * g.up_body + std::sin(theta) * g.starboard_body();
     const Eigen::Vector3d motion = g.rotation_sign * axis.cross(conditions.pose.rotate(radial_body));
     const double blade_angle = std::fmod(theta + kTwoPi * 8, kTwoPi);  // the same for every strip of the blade
+    context_.inflow->relative_velocities_along_radius(strip_points_, radial_body, blade_angle, conditions,
+                                                      strip_velocity_.data());
     for (int j = 0; j < ns; ++j) {
-      const DiskPoint point{g.centre_body_m + radius_m_[j] * radial_body, radius_m_[j] / g.radius_m(), blade_angle};
-      const Eigen::Vector3d v = context_.inflow->relative_velocity_mps(point, conditions);
+      const Eigen::Vector3d& v = strip_velocity_[j];
       axial[k * ns + j] = -v.dot(axis);
       tangential[k * ns + j] = v.dot(motion);
       va_mean += thrust_share_[j] * axial[k * ns + j] / z;

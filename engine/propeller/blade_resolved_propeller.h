@@ -87,6 +87,8 @@ class BladeResolvedPropeller final : public PropellerModel {
   bool lag_initialised_ = false;
   std::vector<double> blade_thrust_n_, blade_torque_nm_;
   std::vector<double> axial_mps_, tangential_mps_;  // per-step scratch, blade × strip
+  PropellerInflow::RadiusPoints strip_points_;        // one blade's strips, for the inflow
+  std::vector<Eigen::Vector3d> strip_velocity_;       // per-blade scratch
 };
 
 }  // namespace seaprop

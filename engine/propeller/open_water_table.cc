@@ -94,7 +94,10 @@ Result<OpenWaterPoint> OpenWaterTable::at(double advance_ratio) const {
     msg << source() << ": advance ratio J must be finite, got " << j;
     return Status::invalid_argument(msg.str());
   }
-  if (j >= min_advance_ratio() && j <= max_advance_ratio()) return OpenWaterPoint{kt_(j), kq_(j)};
+  if (j >= min_advance_ratio() && j <= max_advance_ratio()) {
+    const std::size_t i = kt_.interval(j);  // KT and KQ share the J column
+    return OpenWaterPoint{kt_.at_interval(i, j), kq_.at_interval(i, j)};
+  }
   if (policy_ == OutOfRange::kLinear) {
     return OpenWaterPoint{extrapolate_linear(kt_, j), extrapolate_linear(kq_, j)};
   }

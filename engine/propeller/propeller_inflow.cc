@@ -57,6 +57,42 @@ Eigen::Vector3d PropellerInflow::relative_velocity_mps(const DiskPoint& point, c
   return v;
 }
 
+PropellerInflow::RadiusPoints PropellerInflow::radius_points(const Eigen::Vector3d& centre_body_m,
+                                                            const std::vector<double>& radius_m,
+                                                            double tip_radius_m) const {
+  const std::size_t n = radius_m.size();
+  const double spacing = n < 2 ? 0.0 : (radius_m.back() - radius_m.front()) / static_cast<double>(n - 1);
+  RadiusPoints points{centre_body_m, n == 0 ? 0.0 : radius_m.front(), spacing, n, {}};
+  std::vector<double> radius_ratio;
+  for (double r : radius_m) radius_ratio.push_back(r / tip_radius_m);
+  points.wake_cells = wake_.radial_cells(radius_ratio);
+  return points;
+}
+
+// relative_velocity_mps term by term: R(−U(1 − w), 0, 0) = −U(1 − w)·R e_x;
+// the points' reference positions and rigid-body velocities are affine in r.
+void PropellerInflow::relative_velocities_along_radius(const RadiusPoints& points, const Eigen::Vector3d& radial_body,
+                                                       double theta_rad, const InflowConditions& c,
+                                                       Eigen::Vector3d* out) const {
+  const std::size_t n = points.count;
+  radius_wake_.resize(n);
+  wake_.wake_fractions(points.wake_cells, theta_rad, radius_wake_.data());
+  const Eigen::Vector3d hull = c.pose.rotate(Eigen::Vector3d::UnitX());
+  for (std::size_t j = 0; j < n; ++j) out[j] = (-c.ship_speed_mps * (1.0 - radius_wake_[j])) * hull;
+  const Eigen::Vector3d first_body = points.centre_body_m + points.first_radius_m * radial_body;
+  const Eigen::Vector3d step_body = points.spacing_m * radial_body;
+  if (waves_ != nullptr && c.wave_scale != 0.0) {
+    radius_orbital_.resize(n);
+    waves_->orbital_velocities_along_line(c.pose.to_reference(first_body), c.pose.rotate(step_body), n, c.time_s,
+                                          radius_orbital_.data());
+    for (std::size_t j = 0; j < n; ++j) out[j] += c.wave_scale * radius_orbital_[j];
+  }
+  // v_rigid(p) = v_cg + ω × R(p − cg): linear in p.
+  const Eigen::Vector3d rigid_first = c.pose.velocity_of(first_body);
+  const Eigen::Vector3d rigid_step = c.pose.angular_velocity_radps.cross(c.pose.rotate(step_body));
+  for (std::size_t j = 0; j < n; ++j) out[j] -= rigid_first + static_cast<double>(j) * rigid_step;
+}
+
 void PropellerInflow::axial_inflow_mps(const std::vector<DiskPoint>& points, const Eigen::Vector3d& axis_body,
                                        const InflowConditions& c, std::vector<double>& out) const {
   out.resize(points.size());

@@ -60,6 +60,25 @@ class PropellerInflow {
   // Full relative velocity at one point (reference-frame components), m/s.
   Eigen::Vector3d relative_velocity_mps(const DiskPoint& point, const InflowConditions& conditions) const;
 
+  // Points along a disk radius at radii radius_m[j] from the disk centre,
+  // evenly spaced (a blade's strips), with the wake's radius part found
+  // once; made by radius_points().
+  struct RadiusPoints {
+    Eigen::Vector3d centre_body_m;
+    double first_radius_m = 0, spacing_m = 0;
+    std::size_t count = 0;
+    NominalWakeField::RadialCells wake_cells;  // at radius_m[j] / tip_radius_m
+  };
+  RadiusPoints radius_points(const Eigen::Vector3d& centre_body_m, const std::vector<double>& radius_m,
+                             double tip_radius_m) const;
+  // out[j] = relative_velocity_mps at body point centre + r_j·radial_body,
+  // angle θ, to rounding: the point's position, rigid-body velocity and
+  // orbital velocity (LinearWaveField::orbital_velocities_along_line) are
+  // advanced along the radius instead of computed per point, and the wake
+  // at θ is read once for all radii. `out` holds points.count entries.
+  void relative_velocities_along_radius(const RadiusPoints& points, const Eigen::Vector3d& radial_body, double theta_rad,
+                                        const InflowConditions& conditions, Eigen::Vector3d* out) const;
+
   NominalWakeField& wake() { return wake_; }
   const NominalWakeField& wake() const { return wake_; }
 
@@ -75,6 +94,8 @@ class PropellerInflow {
   std::optional<PitchingDiskOrbitalMean> moving_disk_mean_;  // deep water only
   std::size_t disk_mean_points_ = 0;
   std::vector<double> disk_wake_;  // the wake at the prepared points (the fast paths')
+  mutable std::vector<double> radius_wake_;             // scratch of relative_velocities_along_radius
+  mutable std::vector<Eigen::Vector3d> radius_orbital_;  // (one simulation per thread: simulation.h)
 };
 
 }  // namespace seaprop

@@ -50,28 +50,69 @@ void NominalWakeField::detect_even_axes() {
   angle_step_ = even_t ? dt : 0.0;
 }
 
+double NominalWakeField::circumferential(double theta_rad) const {
+  double sum = 1.0;
+  for (std::size_t k = 0; k < harmonics_.size(); ++k) sum += harmonics_[k] * std::cos(static_cast<double>(k + 1) * theta_rad);
+  return sum;
+}
+
+double NominalWakeField::radial_factor(double radius_ratio) const {
+  return std::pow(std::max(radius_ratio, 1e-6), -radial_decay_);
+}
+
 double NominalWakeField::shape(double radius_ratio, double theta_rad) const {
   switch (kind_) {
     case Shape::kUniform:
       return 1.0;
-    case Shape::kSingleScrew: {
-      double circumferential = 1.0;
-      for (std::size_t k = 0; k < harmonics_.size(); ++k)
-        circumferential += harmonics_[k] * std::cos(static_cast<double>(k + 1) * theta_rad);
-      return std::pow(std::max(radius_ratio, 1e-6), -radial_decay_) * circumferential;
-    }
+    case Shape::kSingleScrew:
+      return radial_factor(radius_ratio) * circumferential(theta_rad);
     case Shape::kTable:
       break;
   }
   return table_shape(radius_ratio, theta_rad);
 }
 
+NominalWakeField::RadialCells NominalWakeField::radial_cells(const std::vector<double>& radius_ratio) const {
+  RadialCells cells;
+  for (double r : radius_ratio) {
+    if (kind_ == Shape::kSingleScrew) cells.factor.push_back(radial_factor(r));
+    if (kind_ != Shape::kTable) continue;
+    const RadiusCell c = radius_cell(r);
+    cells.lower.push_back(c.lower);
+    cells.upper.push_back(c.upper);
+    cells.fraction.push_back(c.fraction);
+  }
+  if (kind_ == Shape::kUniform) cells.factor.assign(radius_ratio.size(), 1.0);
+  return cells;
+}
+
+void NominalWakeField::wake_fractions(const RadialCells& cells, double theta_rad, double* out) const {
+  switch (kind_) {
+    case Shape::kUniform:
+      for (std::size_t j = 0; j < cells.factor.size(); ++j) out[j] = scale_ * 1.0;
+      return;
+    case Shape::kSingleScrew: {
+      const double around = circumferential(theta_rad);
+      for (std::size_t j = 0; j < cells.factor.size(); ++j) out[j] = scale_ * (cells.factor[j] * around);
+      return;
+    }
+    case Shape::kTable:
+      break;
+  }
+  const AngleCell a = angle_cell(theta_rad);
+  for (std::size_t j = 0; j < cells.lower.size(); ++j)
+    out[j] = scale_ * table_blend({cells.lower[j], cells.upper[j], cells.fraction[j]}, a);
+}
+
 // Bilinear: clamped in radius, periodic in angle. On evenly spaced axes (the
 // hull boundary-layer wake's) the cell is found by division, else by
 // bisection; both give the same cell.
 double NominalWakeField::table_shape(double radius_ratio, double theta_rad) const {
+  return table_blend(radius_cell(radius_ratio), angle_cell(theta_rad));
+}
+
+NominalWakeField::RadiusCell NominalWakeField::radius_cell(double radius_ratio) const {
   const auto& rs = table_r_;
-  const auto& ts = table_theta_rad_;
   const double r = std::clamp(radius_ratio, rs.front(), rs.back());
   std::size_t i;
   if (radius_step_ > 0) {
@@ -82,7 +123,11 @@ double NominalWakeField::table_shape(double radius_ratio, double theta_rad) cons
     i = i == 0 ? 0 : i - 1;
   }
   const std::size_t i1 = std::min(i + 1, rs.size() - 1);
-  const double fr = i1 == i ? 0.0 : (r - rs[i]) / (rs[i1] - rs[i]);
+  return {i, i1, i1 == i ? 0.0 : (r - rs[i]) / (rs[i1] - rs[i])};
+}
+
+NominalWakeField::AngleCell NominalWakeField::angle_cell(double theta_rad) const {
+  const auto& ts = table_theta_rad_;
   double theta = theta_rad;
   if (theta < 0 || theta >= kTwoPi) {
     theta = std::fmod(theta, kTwoPi);
@@ -103,10 +148,15 @@ double NominalWakeField::table_shape(double radius_ratio, double theta_rad) cons
   if (t1 <= t0) t1 += kTwoPi;
   double th = theta;
   if (th < t0) th += kTwoPi;
-  const double ft = (th - t0) / (t1 - t0);
+  return {j0, j1, (th - t0) / (t1 - t0)};
+}
+
+double NominalWakeField::table_blend(const RadiusCell& r, const AngleCell& a) const {
+  const std::size_t nt = table_theta_rad_.size();
   auto w = [&](std::size_t ri, std::size_t ti) { return table_w_[ri * nt + ti]; };
-  const double lo = w(i, j0) * (1 - ft) + w(i, j1) * ft;
-  const double hi = w(i1, j0) * (1 - ft) + w(i1, j1) * ft;
+  const double ft = a.fraction, fr = r.fraction;
+  const double lo = w(r.lower, a.lower) * (1 - ft) + w(r.lower, a.upper) * ft;
+  const double hi = w(r.upper, a.lower) * (1 - ft) + w(r.upper, a.upper) * ft;
   return lo * (1 - fr) + hi * fr;
 }
 

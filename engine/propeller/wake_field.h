@@ -35,8 +35,33 @@ class NominalWakeField {
   double wake_fraction(double radius_ratio, double theta_rad) const { return scale_ * shape(radius_ratio, theta_rad); }
   Shape kind() const { return kind_; }
 
+  // The radius part of the wake at fixed radius ratios (a blade's strips),
+  // found once, so that wake_fractions() at many angles costs only the angle
+  // part. Its values are wake_fraction()'s, bit for bit.
+  struct RadialCells {
+    std::vector<double> factor;              // single screw: (r/R)^(−decay)
+    std::vector<std::size_t> lower, upper;  // table: the radius cell's rows
+    std::vector<double> fraction;            // table: position in the cell
+  };
+  RadialCells radial_cells(const std::vector<double>& radius_ratio) const;
+  // out[j] = wake_fraction(radius_ratio[j], theta_rad) for the radii of `cells`.
+  void wake_fractions(const RadialCells& cells, double theta_rad, double* out) const;
+
  private:
+  struct RadiusCell {
+    std::size_t lower, upper;
+    double fraction;
+  };
+  struct AngleCell {
+    std::size_t lower, upper;
+    double fraction;
+  };
   double table_shape(double radius_ratio, double theta_rad) const;
+  RadiusCell radius_cell(double radius_ratio) const;
+  AngleCell angle_cell(double theta_rad) const;
+  double table_blend(const RadiusCell& r, const AngleCell& a) const;
+  double circumferential(double theta_rad) const;
+  double radial_factor(double radius_ratio) const;
   void detect_even_axes();
 
   Shape kind_ = Shape::kUniform;

@@ -53,6 +53,34 @@ Eigen::Vector3d LinearWaveField::orbital_velocity_mps(const Eigen::Vector3d& p, 
   return {u, 0.0, w};
 }
 
+void LinearWaveField::orbital_velocities_along_line(const Eigen::Vector3d& start, const Eigen::Vector3d& step,
+                                                   std::size_t count, double t_s, Eigen::Vector3d* out) const {
+  if (count == 0) return;
+  const double last_z = start.z() + static_cast<double>(count - 1) * step.z();
+  if (depth_m_ || start.z() > 0.0 || last_z > 0.0) {  // finite depth or the waterline's clamp: point by point
+    for (std::size_t j = 0; j < count; ++j) out[j] = orbital_velocity_mps(start + static_cast<double>(j) * step, t_s);
+    return;
+  }
+  for (std::size_t j = 0; j < count; ++j) out[j] = Eigen::Vector3d::Zero();
+  for (std::size_t i = 0; i < components_.size(); ++i) {
+    const WaveComponent& c = components_[i];
+    const double k = c.wavenumber_radpm;
+    const double theta = k * start.x() + omega_e_[i] * t_s + c.phase_rad;
+    // (u, w) of the component at the current point, and the factor e^{k(Δz + i Δx)} = (a_re, a_im) to the next.
+    const double magnitude = -c.amplitude_m * c.omega_radps * std::exp(k * start.z());
+    double u = magnitude * std::cos(theta), w = magnitude * std::sin(theta);
+    const double growth = std::exp(k * step.z());
+    const double a_re = growth * std::cos(k * step.x()), a_im = growth * std::sin(k * step.x());
+    for (std::size_t j = 0; j < count; ++j) {
+      out[j].x() += u;
+      out[j].z() += w;
+      const double next_u = u * a_re - w * a_im;
+      w = u * a_im + w * a_re;
+      u = next_u;
+    }
+  }
+}
+
 Result<WeightedMeanOrbitalVelocity> WeightedMeanOrbitalVelocity::create(
     const LinearWaveField& field, const std::vector<Eigen::Vector3d>& points,
     const std::vector<double>& weights) {

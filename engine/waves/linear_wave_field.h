@@ -35,6 +35,18 @@ class LinearWaveField final : public WaveField {
   double elevation_m(double x_m, double t_s) const override;
   Eigen::Vector3d orbital_velocity_mps(const Eigen::Vector3d& point_m, double t_s) const override;
 
+  // The orbital velocity at `count` evenly spaced points p_j = start + j·step
+  // (j = 0..count−1) into out[0..count−1]: the values orbital_velocity_mps
+  // gives point by point, to rounding (a few ulp per point). In deep water
+  // with every point at or below the calm waterline, u + i w of a component
+  // is −a ω e^{k(z + i x)} e^{i(ωe t + φ)}, so along the line it advances by
+  // the factor e^{k(Δz + i Δx)}: one complex multiplication per point and
+  // component instead of an exponential and a sine and cosine (a
+  // blade-resolved propeller's strips lie on such lines). Otherwise point by
+  // point.
+  void orbital_velocities_along_line(const Eigen::Vector3d& start_m, const Eigen::Vector3d& step_m, std::size_t count,
+                                     double t_s, Eigen::Vector3d* out) const;
+
   const std::vector<WaveComponent>& components() const { return components_; }
   double ship_speed_mps() const { return ship_speed_mps_; }
   std::optional<double> depth_m() const { return depth_m_; }

@@ -196,5 +196,46 @@ TEST(OpenWaterTable, InvalidColumnsAreRejectedNamingFieldAndIndex) {
                   .is_ok());
 }
 
+// The DTC table's J column is evenly spaced (0.05, as parsed decimals), so
+// the interval is found by division; it must be the one bisection finds at
+// every node, just beside it and between nodes, and so give the same values
+// as a table whose column is not even (one node moved by 1e-9).
+TEST(OpenWaterTable, EvenColumnLookupAgreesWithBisection) {
+  std::vector<double> j, kt, kq;
+  for (const DtcRow& r : dtc_rows()) {
+    j.push_back(r.j);
+    kt.push_back(r.kt);
+    kq.push_back(r.ten_kq / 10);
+  }
+  const Pchip even(j, kt);
+  auto shifted = j;
+  shifted[7] += 1e-9;  // still within half a step: walked, not bisected; a far move is bisected
+  auto far = j;
+  far[7] += 0.03;
+  const Pchip moved(shifted, kt), bisected(far, kt);
+  for (int k = -10; k <= 2010; ++k) {
+    const double x = k * 0.0005;
+    for (double v : {x, std::nextafter(x, -1.0), std::nextafter(x, 2.0)}) {
+      auto expected = [&](const std::vector<double>& xs) {
+        auto it = std::upper_bound(xs.begin(), xs.end(), v);
+        const std::size_t i = it == xs.begin() ? 0 : static_cast<std::size_t>(it - xs.begin()) - 1;
+        return std::min(i, xs.size() - 2);
+      };
+      EXPECT_EQ(even.interval(v), expected(j)) << v;
+      EXPECT_EQ(moved.interval(v), expected(shifted)) << v;
+      EXPECT_EQ(bisected.interval(v), expected(far)) << v;
+    }
+  }
+  auto table = dtc_table(OpenWaterTable::OutOfRange::kError);
+  ASSERT_NE(table, nullptr);
+  const Pchip kq_curve(j, kq);
+  for (int k = 0; k <= 1000; ++k) {
+    auto p = table->at(k * 0.001);
+    ASSERT_TRUE(p.is_ok());
+    EXPECT_EQ(p->kt, even(k * 0.001));
+    EXPECT_EQ(p->kq, kq_curve(k * 0.001));
+  }
+}
+
 }  // namespace
 }  // namespace seaprop

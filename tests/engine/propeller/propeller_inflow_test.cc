@@ -69,5 +69,40 @@ TEST(PropellerInflow, RigidBodyVelocityEntersWithTheOppositeSign) {
   EXPECT_NEAR(v.z(), -point_velocity.z(), 1e-15);
 }
 
+// A blade's strips: the velocities along one disk radius, with position,
+// rigid-body velocity and orbital velocity advanced along it, are the
+// point-by-point values to rounding, for a heaving and pitching ship.
+TEST(PropellerInflow, VelocitiesAlongARadiusAreThePointValues) {
+  auto wave = RegularWave::from_height_and_wavelength(0.119, 0.451 * 5.577, 9.81);
+  ASSERT_TRUE(wave.is_ok());
+  LinearWaveField field({wave->component()}, 1.028);
+  auto wake = NominalWakeField::single_screw({0.3, 0.1}, 0.5);
+  std::vector<double> r{0.6}, theta{0.3}, weight{1.0};
+  wake.scale_to_mean(0.264, r, theta, weight);
+  const PropellerInflow inflow(wake, &field);
+  const Eigen::Vector3d centre(0.1, 0, -0.144);
+  std::vector<double> radii;
+  for (int j = 0; j < 20; ++j) radii.push_back(0.0123 + (j + 0.5) * 0.0029);
+  const auto points = inflow.radius_points(centre, radii, 0.07);
+  InflowConditions c;
+  c.ship_speed_mps = 1.028;
+  c.wave_scale = 0.7;
+  c.time_s = 3.1;
+  c.pose.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitY()));
+  c.pose.origin_m = Eigen::Vector3d(-0.01, 0, 0.013);
+  c.pose.centre_of_rotation_body_m = Eigen::Vector3d(2.721, 0, 0.314);
+  c.pose.linear_velocity_mps = Eigen::Vector3d(0, 0, 0.04);
+  c.pose.angular_velocity_radps = Eigen::Vector3d(0, -0.03, 0);
+  for (double angle : {0.0, 1.3, 4.0}) {
+    const Eigen::Vector3d radial(0, -std::sin(angle), std::cos(angle));
+    std::vector<Eigen::Vector3d> along(radii.size());
+    inflow.relative_velocities_along_radius(points, radial, angle, c, along.data());
+    for (std::size_t j = 0; j < radii.size(); ++j) {
+      const Eigen::Vector3d direct = inflow.relative_velocity_mps({centre + radii[j] * radial, radii[j] / 0.07, angle}, c);
+      EXPECT_LT((along[j] - direct).norm(), 1e-14 * direct.norm()) << angle << " " << j;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace seaprop

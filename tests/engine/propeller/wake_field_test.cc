@@ -80,5 +80,28 @@ TEST(NominalWakeField, UnscaledFieldHasNoWake) {
   EXPECT_EQ(NominalWakeField::uniform().wake_fraction(0.5, 0.3), 0.0);
 }
 
+// A blade's strips read the wake at fixed radii: with the radius part found
+// once the values are wake_fraction()'s bit for bit, for every shape.
+TEST(NominalWakeField, WakeAlongABladeIsThePointValueBitForBit) {
+  std::vector<double> radii{0.2, 0.45, 0.6, 1.0}, angles, values;
+  for (int j = 0; j < 36; ++j) angles.push_back(10.0 * j);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 36; ++j) values.push_back(0.1 + 0.05 * i + 0.2 * std::cos(kTwoPi * j / 36.0 * 3));
+  std::vector<NominalWakeField> fields{NominalWakeField::uniform(), NominalWakeField::single_screw({0.3, 0.1}, 0.5),
+                                      *NominalWakeField::table(radii, angles, values)};
+  const std::vector<double> strips{0.1, 0.2, 0.33, 0.45, 0.71, 0.99, 1.0, 1.1};
+  std::vector<double> r{0.6}, theta{0.3}, weight{1.0};
+  for (auto& field : fields) {
+    field.scale_to_mean(0.25, r, theta, weight);
+    const auto cells = field.radial_cells(strips);
+    std::vector<double> out(strips.size());
+    for (int k = -40; k <= 80; ++k) {
+      const double t = k * kPi / 18.0 + 0.01;
+      field.wake_fractions(cells, t, out.data());
+      for (std::size_t j = 0; j < strips.size(); ++j) EXPECT_EQ(out[j], field.wake_fraction(strips[j], t)) << j << " " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace seaprop

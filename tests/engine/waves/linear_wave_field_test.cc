@@ -116,5 +116,31 @@ TEST(WeightedMeanOrbitalVelocity, RejectsMismatchedOrZeroWeights) {
   EXPECT_FALSE(WeightedMeanOrbitalVelocity::create(field, {}, {}).is_ok());
 }
 
+// A blade's strips lie on a line: advancing each component's phase and
+// attenuation along it (one complex multiplication per point) gives the
+// point-by-point velocity to rounding; across the waterline (the z clamp)
+// and in finite depth the point-by-point values themselves.
+TEST(LinearWaveField, VelocitiesAlongALineAreThePointByPointValues) {
+  for (std::optional<double> depth : {std::optional<double>{}, std::optional<double>{6.0}}) {
+    LinearWaveField field(three_components(depth), 1.7, depth);
+    for (const auto& [start, step] : {std::pair{Eigen::Vector3d(0.1, 0.0, -0.16), Eigen::Vector3d(0.004, 0.0, -0.003)},
+                                      std::pair{Eigen::Vector3d(0.1, 0.0, -0.05), Eigen::Vector3d(-0.01, 0.0, 0.02)}}) {
+      const bool exact = depth.has_value() || start.z() + 19 * step.z() > 0;
+      std::vector<Eigen::Vector3d> along(20);
+      field.orbital_velocities_along_line(start, step, along.size(), 2.3, along.data());
+      for (std::size_t j = 0; j < along.size(); ++j) {
+        const Eigen::Vector3d direct = field.orbital_velocity_mps(start + static_cast<double>(j) * step, 2.3);
+        if (exact) {
+          EXPECT_EQ(along[j], direct) << j;
+        } else {
+          EXPECT_NEAR(along[j].x(), direct.x(), 1e-14) << j;
+          EXPECT_NEAR(along[j].z(), direct.z(), 1e-14) << j;
+          EXPECT_EQ(along[j].y(), 0.0);
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace seaprop
