@@ -134,6 +134,7 @@ Result<std::unique_ptr<BSeriesOpenWater>> BSeriesOpenWater::create(const BSeries
                             curve->source());
   }
   curve->zero_thrust_advance_ratio_ = brent_root(kt, *bracket, kRootTolerance);
+  curve->read_thrust_identity_grid();
   return curve;
 }
 

@@ -22,7 +22,41 @@ constexpr double kAdvanceRatioTolerance = 1e-13;
 // caller's kt was typically computed from that very end value).
 constexpr double kEndKtTolerance = 1e-12;
 
+// The grid of find_sign_change (bracketed_root.cc), point i.
+double grid_point(double lo, double hi, int i) {
+  return i == kThrustIdentityScanIntervals ? hi : lo + (hi - lo) * i / kThrustIdentityScanIntervals;
+}
+
+// find_sign_change over the stored KT values: the same comparisons on the
+// same residuals KT_i − kt, so the same bracket.
+std::optional<RootBracket> scan_stored_grid(const std::vector<double>& grid_kt, double kt, double lo, double hi,
+                                            double& kt_min, double& kt_max) {
+  if (!(lo <= hi)) return std::nullopt;
+  double f_prev = 0;
+  for (int i = 0; i <= kThrustIdentityScanIntervals; ++i) {
+    kt_min = std::min(kt_min, grid_kt[i]);
+    kt_max = std::max(kt_max, grid_kt[i]);
+    const double fx = grid_kt[i] - kt;
+    const double x = grid_point(lo, hi, i);
+    if (fx == 0) return RootBracket{x, x};
+    if (i > 0 && ((f_prev < 0 && fx > 0) || (f_prev > 0 && fx < 0))) return RootBracket{grid_point(lo, hi, i - 1), x};
+    f_prev = fx;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
+
+void OpenWaterCurve::read_thrust_identity_grid() {
+  const double lo = min_advance_ratio(), hi = max_advance_ratio();
+  std::vector<double> values;
+  for (int i = 0; i <= kThrustIdentityScanIntervals; ++i) {
+    Result<OpenWaterPoint> p = at(grid_point(lo, hi, i));
+    if (!p.is_ok()) return;  // a failure inside the range: left to the per-call path, which reports it
+    values.push_back(p->kt);
+  }
+  grid_kt_ = std::move(values);
+}
 
 Result<double> OpenWaterCurve::advance_ratio_for_kt(double kt) const {
   if (!std::isfinite(kt)) {
@@ -48,7 +82,9 @@ Result<double> OpenWaterCurve::advance_ratio_for_kt(double kt) const {
     kt_max = std::max(kt_max, p->kt);
     return p->kt - kt;
   };
-  const std::optional<RootBracket> bracket = find_sign_change(residual, j_lo, j_hi, kThrustIdentityScanIntervals);
+  const std::optional<RootBracket> bracket = grid_kt_.empty()
+                                                 ? find_sign_change(residual, j_lo, j_hi, kThrustIdentityScanIntervals)
+                                                 : scan_stored_grid(grid_kt_, kt, j_lo, j_hi, kt_min, kt_max);
   if (!failure.is_ok()) {
     return Status::internal("thrust identity on " + source() + ": " + failure.message());
   }

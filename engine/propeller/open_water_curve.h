@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "engine/common/status.h"
 
@@ -33,6 +34,18 @@ class OpenWaterCurve {
   Result<double> advance_ratio_for_kt(double kt) const;
   // Open-water efficiency η0 = J KT / (2π KQ).
   Result<double> efficiency(double advance_ratio) const;
+
+ protected:
+  // Reads KT once at the bracketing grid of advance_ratio_for_kt (which
+  // depends on the curve only), so that the thrust identity, solved at every
+  // sample of a summary's window, scans stored values instead of ~300
+  // evaluations per sample; the results are the same bits. Implementations
+  // call it when they are complete (their create()); without it the grid is
+  // evaluated per call.
+  void read_thrust_identity_grid();
+
+ private:
+  std::vector<double> grid_kt_;  // KT at the grid's 401 points; empty: not read
 };
 
 }  // namespace seaprop

@@ -83,8 +83,10 @@ Result<std::unique_ptr<OpenWaterTable>> OpenWaterTable::create(std::vector<doubl
   }
   Pchip kt_curve(advance_ratio, std::move(kt));
   Pchip kq_curve(std::move(advance_ratio), std::move(kq));
-  return std::unique_ptr<OpenWaterTable>(
+  std::unique_ptr<OpenWaterTable> table(
       new OpenWaterTable(std::move(kt_curve), std::move(kq_curve), policy, std::move(label)));
+  table->read_thrust_identity_grid();
+  return table;
 }
 
 Result<OpenWaterPoint> OpenWaterTable::at(double advance_ratio) const {

@@ -1,5 +1,6 @@
 #include "engine/simulation/builtin_simulation.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/common/constants.h"
@@ -206,6 +207,17 @@ void BuiltinSimulation::write_row(double t, double wave_factor, const PropellerL
 Status BuiltinSimulation::advance(std::size_t max_samples, SampleSink& sink) {
   SampleBatch batch;
   batch.channel_count = series_.channels.size();
+  // The run's whole series is kept (the summary reads it): sized once, not
+  // regrown and copied (the copies were ~10 % of a blade-resolved run's time).
+  const auto total_rows = static_cast<std::size_t>(model_->output_step_count());
+  if (series_.times_s.capacity() < total_rows) {
+    series_.times_s.reserve(total_rows);
+    series_.values.reserve(total_rows * batch.channel_count);
+  }
+  const std::size_t batch_rows = std::min(max_samples, total_rows - std::min(total_rows, series_.rows()));
+  batch.steps.reserve(batch_rows);
+  batch.times_s.reserve(batch_rows);
+  batch.values.reserve(batch_rows * batch.channel_count);
   std::vector<RunEvent> pending;
   pending_events_ = &pending;
   std::vector<double> row;

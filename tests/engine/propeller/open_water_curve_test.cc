@@ -19,6 +19,7 @@ class AnalyticCurve final : public OpenWaterCurve {
                 double hi)
       : kt_(std::move(kt)), kq_(std::move(kq)), lo_(lo), hi_(hi) {}
   void fail_between(double a, double b) { fail_lo_ = a, fail_hi_ = b; }
+  void store_grid() { read_thrust_identity_grid(); }
 
   Result<OpenWaterPoint> at(double j) const override {
     if (j < lo_ || j > hi_) return Status::out_of_range("analytic curve: J outside range");
@@ -95,6 +96,28 @@ TEST(OpenWaterCurve, EfficiencyWithNonPositiveTorqueIsAnError) {
     EXPECT_NE(eta.status().message().find("KQ must be > 0"), std::string::npos)
         << eta.status().message();
   }
+}
+
+// The thrust identity scans KT at a fixed grid; read once and stored, the
+// grid gives the same bracket, so the same J bit for bit, and the same
+// error for a KT out of reach, as evaluating the curve at every call.
+TEST(OpenWaterCurve, StoredBracketingGridGivesTheSameAnswers) {
+  auto kt = [](double j) { return 0.3 - (j - 0.3) * (j - 0.3) + 0.1 - 0.2 * j; };
+  AnalyticCurve direct(kt, [](double) { return 0.05; }, 0, 1.2), stored(kt, [](double) { return 0.05; }, 0, 1.2);
+  stored.store_grid();
+  for (int i = -20; i <= 120; ++i) {
+    const double target = 0.45 - 0.005 * i;
+    Result<double> a = direct.advance_ratio_for_kt(target), b = stored.advance_ratio_for_kt(target);
+    ASSERT_EQ(a.is_ok(), b.is_ok()) << target;
+    if (a.is_ok()) {
+      EXPECT_EQ(*a, *b) << target;
+    } else {
+      EXPECT_EQ(a.status().message(), b.status().message());
+    }
+  }
+  // A grid point exactly on the curve's value (a zero residual) brackets at that point.
+  const double at_grid = kt(1.2 * 100 / 400);
+  EXPECT_EQ(*direct.advance_ratio_for_kt(at_grid), *stored.advance_ratio_for_kt(at_grid));
 }
 
 }  // namespace
