@@ -39,6 +39,7 @@ void BladeResolvedPropeller::build_strips() {
     const double r = hub + (j + 0.5) * dr;
     const GoldsteinWeights w = goldstein_weights(r, tip, hub);
     radius_m_.push_back(r);
+    circumference_m_.push_back(kTwoPi * r);
     thrust_share_.push_back(w.axial * r * dr);
     torque_share_.push_back(w.tangential * r * r * dr);
     thrust_sum += thrust_share_.back();
@@ -72,10 +73,11 @@ Eigen::Vector3d BladeResolvedPropeller::strip_position(int blade, int strip, con
   return rotation_origin + propeller * (pose.orientation * (initial_point - g.centre_body_m));
 }
 
-Result<OpenWaterPoint> BladeResolvedPropeller::strip_coefficients(int blade, double advance_ratio) const {
+// The pitch deviation as a shift of the blade's advance ratio, δ·J0 (header).
+double BladeResolvedPropeller::pitch_shift(int blade) const {
   const double deviation =
       blade < static_cast<int>(settings_.pitch_deviation.size()) ? settings_.pitch_deviation[blade] : 0.0;
-  return context_.open_water->at(advance_ratio - deviation * zero_thrust_advance_ratio_);
+  return deviation * zero_thrust_advance_ratio_;
 }
 
 Result<PropellerLoads> BladeResolvedPropeller::solve(const InflowConditions& conditions, const SpeedGovernor& governor,
@@ -119,12 +121,15 @@ Result<PropellerLoads> BladeResolvedPropeller::solve(const InflowConditions& con
   // arguments), and pow per strip was ~13 % of a blade-resolved run.
   const double d4 = std::pow(d, 4), d5 = std::pow(d, 5);
   for (int k = 0; k < z; ++k) {
-    blade_thrust_n_[k] = blade_torque_nm_[k] = 0;
+    // Summed in locals, not in the members: the same sums, kept in registers
+    // across the open-water calls.
+    double blade_thrust = 0, blade_torque = 0;
+    const double shift = pitch_shift(k);
     for (int j = 0; j < ns; ++j) {
       const std::size_t i = static_cast<std::size_t>(k * ns + j);
       const double rotational = kTwoPi * n * radius_m_[j] - tangential[i];  // relative in-plane speed
-      const double n_eff = rotational / (kTwoPi * radius_m_[j]);
-      auto c = strip_coefficients(k, axial[i] / (n_eff * d));
+      const double n_eff = rotational / circumference_m_[j];
+      auto c = context_.open_water->at(axial[i] / (n_eff * d) - shift);
       if (!c.is_ok()) return Status::out_of_range("blade " + std::to_string(k) + " strip " + std::to_string(j) + ": " + c.status().message());
       double kt = c->kt, kq = c->kq;
       if (lag) {
@@ -134,11 +139,13 @@ Result<PropellerLoads> BladeResolvedPropeller::solve(const InflowConditions& con
         kt = lagged_kt_[i] += alpha * (kt - lagged_kt_[i]);
         kq = lagged_kq_[i] += alpha * (kq - lagged_kq_[i]);
       }
-      blade_thrust_n_[k] += kt * rho * n_eff * n_eff * d4 * thrust_share_[j] / z;
-      blade_torque_nm_[k] += kq * rho * n_eff * n_eff * d5 * torque_share_[j] / z;
+      blade_thrust += kt * rho * n_eff * n_eff * d4 * thrust_share_[j] / z;
+      blade_torque += kq * rho * n_eff * n_eff * d5 * torque_share_[j] / z;
     }
-    loads.thrust_n += blade_thrust_n_[k];
-    loads.torque_nm += blade_torque_nm_[k];
+    blade_thrust_n_[k] = blade_thrust;
+    blade_torque_nm_[k] = blade_torque;
+    loads.thrust_n += blade_thrust;
+    loads.torque_nm += blade_torque;
   }
   lag_initialised_ = lag_initialised_ || lag;
   loads.rps = n;

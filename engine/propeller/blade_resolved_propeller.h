@@ -74,11 +74,11 @@ class BladeResolvedPropeller final : public PropellerModel {
  private:
   BladeResolvedPropeller(const PropellerModelContext& context, const BladeResolvedSettings& settings);
   void build_strips();
-  Result<OpenWaterPoint> strip_coefficients(int blade, double advance_ratio) const;
+  double pitch_shift(int blade) const;
 
   PropellerModelContext context_;
   BladeResolvedSettings settings_;
-  std::vector<double> radius_m_, thrust_share_, torque_share_;
+  std::vector<double> radius_m_, circumference_m_, thrust_share_, torque_share_;
   double zero_thrust_advance_ratio_ = 1;
   double chord_m_ = 0;
   // State.

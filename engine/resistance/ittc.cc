@@ -34,6 +34,12 @@ Result<double> air_resistance_allowance_ittc78(double transverse_area_m2, double
 }
 
 Status validate_scale(const ScaleConditions& s, const char* name) {
+  // The common case without building the message context: a scaled
+  // resistance table validates its scales at every time step.
+  auto positive = [](double v) { return std::isfinite(v) && v > 0; };
+  if (std::isfinite(s.scale_ratio) && s.scale_ratio >= 1.0 && positive(s.length_m) && positive(s.wetted_surface_m2) &&
+      positive(s.density_kgpm3) && positive(s.kinematic_viscosity_m2ps))
+    return Status::ok();
   const std::string ctx = std::string("ITTC-78 scaling, ") + name;
   if (!std::isfinite(s.scale_ratio) || s.scale_ratio < 1.0) {
     return Status::invalid_argument(ctx + ": scale_ratio = " + format_value(s.scale_ratio) +

@@ -93,17 +93,18 @@ Result<double> ResistanceTable::towed_resistance_n(double speed_mps) const {
     return Status::invalid_argument("resistance table: speed_mps = " + format_value(speed_mps) +
                                     " must be finite and >= 0");
   }
-  const std::string range = "[" + format_value(min_speed_mps()) + ", " + format_value(max_speed_mps()) + "] m/s";
+  // Formatted only for an error: this runs at every time step.
+  auto range = [this] { return "[" + format_value(min_speed_mps()) + ", " + format_value(max_speed_mps()) + "] m/s"; };
   const double vt = to_table_speed(speed_mps);
   // Relative slack so that a table speed mapped to the hull and back is inside.
   const double slack = 1e-12 * curve_.back();
   if (vt > curve_.back() + slack) {
     return Status::out_of_range("resistance table (" + spec_.source + "): speed_mps = " + format_value(speed_mps) +
-                                " is above the table's range " + range);
+                                " is above the table's range " + range());
   }
   if (vt < curve_.front() - slack && !spec_.extrapolate_below) {
     return Status::out_of_range("resistance table (" + spec_.source + "): speed_mps = " + format_value(speed_mps) +
-                                " is below the table's range " + range + " and extrapolate_below is off");
+                                " is below the table's range " + range() + " and extrapolate_below is off");
   }
   ASSIGN_OR_RETURN(const double r_table, table_resistance_n(vt));
   if (!spec_.scaling) return r_table;
