@@ -69,14 +69,10 @@ double Pchip::operator()(double x) const {
   return at_interval(interval(x), x);
 }
 
-double Pchip::at_interval(std::size_t i, double x) const {
+Pchip::Basis Pchip::basis(std::size_t i, double x) const {
   const double h = x_[i + 1] - x_[i];
   const double s = (x - x_[i]) / h;
-  const double h00 = (1 + 2 * s) * (1 - s) * (1 - s);
-  const double h10 = s * (1 - s) * (1 - s);
-  const double h01 = s * s * (3 - 2 * s);
-  const double h11 = s * s * (s - 1);
-  return h00 * y_[i] + h10 * h * slope_[i] + h01 * y_[i + 1] + h11 * h * slope_[i + 1];
+  return {(1 + 2 * s) * (1 - s) * (1 - s), s * (1 - s) * (1 - s), s * s * (3 - 2 * s), s * s * (s - 1), h};
 }
 
 double Pchip::derivative(double x) const {

@@ -30,7 +30,17 @@ class Pchip {
   // operator()(x) = at_interval(interval(x), x). Two curves on the same x
   // (an open-water table's KT and KQ) can share one interval().
   std::size_t interval(double x) const;
-  double at_interval(std::size_t i, double x) const;
+  double at_interval(std::size_t i, double x) const { return at_interval(i, basis(i, x)); }
+  // at_interval in two parts: the Hermite basis at x, which depends on the
+  // x column only, and the values it weights; curves on the same x can
+  // share one basis (the same bits as at_interval on each).
+  struct Basis {
+    double h00, h10, h01, h11, h;
+  };
+  Basis basis(std::size_t i, double x) const;
+  double at_interval(std::size_t i, const Basis& b) const {
+    return b.h00 * y_[i] + b.h10 * b.h * slope_[i] + b.h01 * y_[i + 1] + b.h11 * b.h * slope_[i + 1];
+  }
 
  private:
   std::vector<double> x_, y_, slope_;

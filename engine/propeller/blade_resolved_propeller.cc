@@ -91,9 +91,10 @@ Result<PropellerLoads> BladeResolvedPropeller::solve(const InflowConditions& con
   axial.resize(static_cast<std::size_t>(z * ns));
   tangential.resize(axial.size());
   double va_mean = 0;
+  const Eigen::Vector3d starboard = g.starboard_body();
   for (int k = 0; k < z; ++k) {
     const double theta = g.rotation_sign * rotation_angle_rad_ + kTwoPi * k / z;
-    const Eigen::Vector3d radial_body = std::cos(theta) * g.up_body + std::sin(theta) * g.starboard_body();
+    const Eigen::Vector3d radial_body = std::cos(theta) * g.up_body + std::sin(theta) * starboard;
     const Eigen::Vector3d motion = g.rotation_sign * axis.cross(conditions.pose.rotate(radial_body));
     const double blade_angle = std::fmod(theta + kTwoPi * 8, kTwoPi);  // the same for every strip of the blade
     context_.inflow->relative_velocities_along_radius(strip_points_, radial_body, blade_angle, conditions,

@@ -97,8 +97,9 @@ Result<OpenWaterPoint> OpenWaterTable::at(double advance_ratio) const {
     return Status::invalid_argument(msg.str());
   }
   if (j >= min_advance_ratio() && j <= max_advance_ratio()) {
-    const std::size_t i = kt_.interval(j);  // KT and KQ share the J column
-    return OpenWaterPoint{kt_.at_interval(i, j), kq_.at_interval(i, j)};
+    const std::size_t i = kt_.interval(j);  // KT and KQ share the J column: one interval, one basis
+    const Pchip::Basis b = kt_.basis(i, j);
+    return OpenWaterPoint{kt_.at_interval(i, b), kq_.at_interval(i, b)};
   }
   if (policy_ == OutOfRange::kLinear) {
     return OpenWaterPoint{extrapolate_linear(kt_, j), extrapolate_linear(kq_, j)};
