@@ -28,10 +28,11 @@ using internal::TeuRuns;
 const std::vector<std::string> kWaveChannels = {"thrust", "torque", "KT",     "KQ",     "speed",
                                                 "n",      "heave",  "heave_m", "pitch", "pitch_rad"};
 
-// The blade-resolved sea state at the default 2° and 20 strips costs ~30 s
-// on one idle core (200 wave components at every strip point); the report
-// runs it at 5° and 10 strips (the verification study bounds the effect of
-// the angle increment) to stay within its time budget.
+// The blade-resolved sea state at the default 2° and 20 strips costs ~6.6 s
+// on one core (200 wave components advanced along every blade; ~30 s when
+// they were evaluated at every strip point); the report runs it at 5° and
+// 10 strips (the verification study bounds the effect of the angle
+// increment) to stay within its time budget.
 const std::vector<std::string> kSeaStateBladeNumerics = {"numerics.angle_increment_deg=5",
                                                          "model.blade_resolved.strips_per_blade=10"};
 
