@@ -39,6 +39,7 @@ void BladeResolvedPropeller::build_strips() {
     const double r = hub + (j + 0.5) * dr;
     const GoldsteinWeights w = goldstein_weights(r, tip, hub);
     radius_m_.push_back(r);
+    circumference_m_.push_back(kTwoPi * r);
     thrust_share_.push_back(w.axial * r * dr);
     torque_share_.push_back(w.tangential * r * r * dr);
     thrust_sum += thrust_share_.back();
@@ -55,6 +56,8 @@ void BladeResolvedPropeller::build_strips() {
   lagged_kq_.assign(n, 0);
   blade_thrust_n_.assign(g.blade_count, 0);
   blade_torque_nm_.assign(g.blade_count, 0);
+  strip_points_ = context_.inflow->radius_points(g.centre_body_m, radius_m_, g.radius_m());
+  strip_velocity_.resize(radius_m_.size());
 }
 
 Eigen::Vector3d BladeResolvedPropeller::strip_position(int blade, int strip, const RigidBodyState& pose) const {
@@ -70,10 +73,11 @@ Eigen::Vector3d BladeResolvedPropeller::strip_position(int blade, int strip, con
   return rotation_origin + propeller * (pose.orientation * (initial_point - g.centre_body_m));
 }
 
-Result<OpenWaterPoint> BladeResolvedPropeller::strip_coefficients(int blade, double advance_ratio) const {
+// The pitch deviation as a shift of the blade's advance ratio, δ·J0 (header).
+double BladeResolvedPropeller::pitch_shift(int blade) const {
   const double deviation =
       blade < static_cast<int>(settings_.pitch_deviation.size()) ? settings_.pitch_deviation[blade] : 0.0;
-  return context_.open_water->at(advance_ratio - deviation * zero_thrust_advance_ratio_);
+  return deviation * zero_thrust_advance_ratio_;
 }
 
 Result<PropellerLoads> BladeResolvedPropeller::solve(const InflowConditions& conditions, const SpeedGovernor& governor,
@@ -87,14 +91,16 @@ Result<PropellerLoads> BladeResolvedPropeller::solve(const InflowConditions& con
   axial.resize(static_cast<std::size_t>(z * ns));
   tangential.resize(axial.size());
   double va_mean = 0;
+  const Eigen::Vector3d starboard = g.starboard_body();
   for (int k = 0; k < z; ++k) {
     const double theta = g.rotation_sign * rotation_angle_rad_ + kTwoPi * k / z;
-    const Eigen::Vector3d radial_body = std::cos(theta) * g.up_body + std::sin(theta) * g.starboard_body();
+    const Eigen::Vector3d radial_body = std::cos(theta) * g.up_body + std::sin(theta) * starboard;
     const Eigen::Vector3d motion = g.rotation_sign * axis.cross(conditions.pose.rotate(radial_body));
     const double blade_angle = std::fmod(theta + kTwoPi * 8, kTwoPi);  // the same for every strip of the blade
+    context_.inflow->relative_velocities_along_radius(strip_points_, radial_body, blade_angle, conditions,
+                                                      strip_velocity_.data());
     for (int j = 0; j < ns; ++j) {
-      const DiskPoint point{g.centre_body_m + radius_m_[j] * radial_body, radius_m_[j] / g.radius_m(), blade_angle};
-      const Eigen::Vector3d v = context_.inflow->relative_velocity_mps(point, conditions);
+      const Eigen::Vector3d& v = strip_velocity_[j];
       axial[k * ns + j] = -v.dot(axis);
       tangential[k * ns + j] = v.dot(motion);
       va_mean += thrust_share_[j] * axial[k * ns + j] / z;
@@ -116,12 +122,15 @@ Result<PropellerLoads> BladeResolvedPropeller::solve(const InflowConditions& con
   // arguments), and pow per strip was ~13 % of a blade-resolved run.
   const double d4 = std::pow(d, 4), d5 = std::pow(d, 5);
   for (int k = 0; k < z; ++k) {
-    blade_thrust_n_[k] = blade_torque_nm_[k] = 0;
+    // Summed in locals, not in the members: the same sums, kept in registers
+    // across the open-water calls.
+    double blade_thrust = 0, blade_torque = 0;
+    const double shift = pitch_shift(k);
     for (int j = 0; j < ns; ++j) {
       const std::size_t i = static_cast<std::size_t>(k * ns + j);
       const double rotational = kTwoPi * n * radius_m_[j] - tangential[i];  // relative in-plane speed
-      const double n_eff = rotational / (kTwoPi * radius_m_[j]);
-      auto c = strip_coefficients(k, axial[i] / (n_eff * d));
+      const double n_eff = rotational / circumference_m_[j];
+      auto c = context_.open_water->at(axial[i] / (n_eff * d) - shift);
       if (!c.is_ok()) return Status::out_of_range("blade " + std::to_string(k) + " strip " + std::to_string(j) + ": " + c.status().message());
       double kt = c->kt, kq = c->kq;
       if (lag) {
@@ -131,11 +140,13 @@ Result<PropellerLoads> BladeResolvedPropeller::solve(const InflowConditions& con
         kt = lagged_kt_[i] += alpha * (kt - lagged_kt_[i]);
         kq = lagged_kq_[i] += alpha * (kq - lagged_kq_[i]);
       }
-      blade_thrust_n_[k] += kt * rho * n_eff * n_eff * d4 * thrust_share_[j] / z;
-      blade_torque_nm_[k] += kq * rho * n_eff * n_eff * d5 * torque_share_[j] / z;
+      blade_thrust += kt * rho * n_eff * n_eff * d4 * thrust_share_[j] / z;
+      blade_torque += kq * rho * n_eff * n_eff * d5 * torque_share_[j] / z;
     }
-    loads.thrust_n += blade_thrust_n_[k];
-    loads.torque_nm += blade_torque_nm_[k];
+    blade_thrust_n_[k] = blade_thrust;
+    blade_torque_nm_[k] = blade_torque;
+    loads.thrust_n += blade_thrust;
+    loads.torque_nm += blade_torque;
   }
   lag_initialised_ = lag_initialised_ || lag;
   loads.rps = n;

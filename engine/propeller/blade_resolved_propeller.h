@@ -74,11 +74,11 @@ class BladeResolvedPropeller final : public PropellerModel {
  private:
   BladeResolvedPropeller(const PropellerModelContext& context, const BladeResolvedSettings& settings);
   void build_strips();
-  Result<OpenWaterPoint> strip_coefficients(int blade, double advance_ratio) const;
+  double pitch_shift(int blade) const;
 
   PropellerModelContext context_;
   BladeResolvedSettings settings_;
-  std::vector<double> radius_m_, thrust_share_, torque_share_;
+  std::vector<double> radius_m_, circumference_m_, thrust_share_, torque_share_;
   double zero_thrust_advance_ratio_ = 1;
   double chord_m_ = 0;
   // State.
@@ -87,6 +87,8 @@ class BladeResolvedPropeller final : public PropellerModel {
   bool lag_initialised_ = false;
   std::vector<double> blade_thrust_n_, blade_torque_nm_;
   std::vector<double> axial_mps_, tangential_mps_;  // per-step scratch, blade × strip
+  PropellerInflow::RadiusPoints strip_points_;        // one blade's strips, for the inflow
+  std::vector<Eigen::Vector3d> strip_velocity_;       // per-blade scratch
 };
 
 }  // namespace seaprop

@@ -83,8 +83,10 @@ Result<std::unique_ptr<OpenWaterTable>> OpenWaterTable::create(std::vector<doubl
   }
   Pchip kt_curve(advance_ratio, std::move(kt));
   Pchip kq_curve(std::move(advance_ratio), std::move(kq));
-  return std::unique_ptr<OpenWaterTable>(
+  std::unique_ptr<OpenWaterTable> table(
       new OpenWaterTable(std::move(kt_curve), std::move(kq_curve), policy, std::move(label)));
+  table->read_thrust_identity_grid();
+  return table;
 }
 
 Result<OpenWaterPoint> OpenWaterTable::at(double advance_ratio) const {
@@ -94,7 +96,11 @@ Result<OpenWaterPoint> OpenWaterTable::at(double advance_ratio) const {
     msg << source() << ": advance ratio J must be finite, got " << j;
     return Status::invalid_argument(msg.str());
   }
-  if (j >= min_advance_ratio() && j <= max_advance_ratio()) return OpenWaterPoint{kt_(j), kq_(j)};
+  if (j >= min_advance_ratio() && j <= max_advance_ratio()) {
+    const std::size_t i = kt_.interval(j);  // KT and KQ share the J column: one interval, one basis
+    const Pchip::Basis b = kt_.basis(i, j);
+    return OpenWaterPoint{kt_.at_interval(i, b), kq_.at_interval(i, b)};
+  }
   if (policy_ == OutOfRange::kLinear) {
     return OpenWaterPoint{extrapolate_linear(kt_, j), extrapolate_linear(kq_, j)};
   }
