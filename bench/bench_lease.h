@@ -32,13 +32,14 @@ struct Lease {
 
 // Leases the next run of model "ad", waiting up to 5 s for one.
 inline Lease acquire(v1::WorkerService::Stub& stub, const std::string& token) {
+  constexpr int kWaitMs = 5000;
   grpc::ClientContext context;
-  client::prepare_context(context, token, 20000);
+  client::prepare_context(context, token, kWaitMs + 5000);  // the long-poll, then the reply
   v1::AcquireJobRequest request;
   request.set_worker_id("bench-pusher");
   request.add_models("ad");
   request.set_physics_version(seaprop::kPhysicsVersion);
-  request.set_wait_ms(5000);
+  request.set_wait_ms(kWaitMs);
   v1::AcquireJobResponse job;
   const grpc::Status status = stub.AcquireJob(&context, request, &job);
   if (!status.ok()) lease_call_failed("AcquireJob", status);
