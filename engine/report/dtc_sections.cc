@@ -209,7 +209,8 @@ void add_dtc_wave_sections(const DtcRuns& runs, ValidationReport& report) {
                         format_number(number_at(env, {"height_m"}), 3) + " m (thesis Table 10)",
                     "Inputs: examples/dtc_waves_case" + std::to_string(c + 1) +
                         ".yaml; free surge by --set operation.surge=SURGE_FREE (balanced in calm water by a towing "
-                        "force, 160 s, analysed from 125 s: 5 time constants after the waves). Encounter period " +
+                        "force, 160 s, analysed from 125 s: 5 time constants after the waves; the blade-resolved model "
+                        "there steps 4°, the verification study's coarse step, instead of 2°). Encounter period " +
                         format_number(number_at(env, {"encounter_period_s"}), 4) + " s.",
                     {wave_table(runs, c, kSurgeFixed), wave_table(runs, c, kSurgeFree)},
                     {},

@@ -80,6 +80,16 @@ struct PlannedIndices {
 };
 
 constexpr const char* kFreeSurgeDuration = "numerics.duration_s=160";
+// The free-surge blade-resolved runs (160 s each) step 4° instead of the
+// default 2°, halving the report's three longest runs. The verification
+// study in this report bounds the effect: on DTC case 3 (surge fixed) the 2°
+// and 4° runs' mean KT and KT first harmonic differ by under 1e-5 of their
+// values, and 4° still samples the blade rate (57.5 Hz) at 1 035 Hz. Measured
+// on the free runs when this was changed: mean speed, KT and KQ moved by
+// under 5e-5 of their values, the blade-rate thrust amplitude by 0.8 %, the
+// shaft-rate torque amplitude (6e-5 of the mean) by 4 %; no trend or
+// toleranced check reads the free runs' spectra.
+const std::vector<std::string> kFreeSurgeBladeNumerics = {"numerics.angle_increment_deg=4"};
 constexpr const char* kFreeSurgeAnalysisStart = "numerics.analysis_start_s=125";
 
 std::string wave_file(int c) { return "dtc_waves_case" + std::to_string(c + 1) + ".yaml"; }
@@ -99,9 +109,9 @@ Result<PlannedIndices> plan(Planner& p) {
           surge ? std::vector<std::string>{"operation.surge=SURGE_FREE", kFreeSurgeDuration, kFreeSurgeAnalysisStart}
                 : std::vector<std::string>{"operation.surge=SURGE_FIXED"};
       auto r = p.add_pair("dtc_waves_case" + std::to_string(c + 1) + (surge ? " free" : " fixed"), wave_file(c), o,
-                          kWaveChannels, true);
+                          kWaveChannels, true, surge ? kFreeSurgeBladeNumerics : std::vector<std::string>{});
       RETURN_IF_ERROR(check(r, at.waves[c][surge]));
-      // The free-surge blade runs (160 s at 2° per step) are the longest:
+      // The free-surge blade runs (160 s at 4° per step) are the longest:
       // started first, they do not trail the others at the end.
       if (surge) p.requests()[at.waves[c][surge] + 1].long_running = true;
     }
