@@ -34,7 +34,7 @@ case "$mode" in
     # transactions), and the multi-process runs (server, workers and
     # CLI each built with TSan), the web monitor's SSE streams among them;
     # the binaries they need, no more.
-    # services_test is left out: it has the gRPC client and server in one
+    # services_test and push_samples_test are left out: they have the gRPC client and server in one
     # process, where a message serialised by the test's thread is parsed by a
     # server thread after a hand-over inside the uninstrumented gRPC, which
     # TSan cannot see (docs/sanitizers.md).

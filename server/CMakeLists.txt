@@ -33,6 +33,8 @@ add_library(seaprop_server_lib STATIC
   series/series_query.cc
   service/case_service_impl.cc
   service/proto_convert.cc
+  service/commit_pool.cc
+  service/push_samples_reactor.cc
   service/run_service_impl.cc
   service/run_streaming.cc
   service/run_submission.cc

@@ -48,12 +48,12 @@ grpc::Status to_grpc(const Status& s) {
   return grpc::Status(code, s.message());
 }
 
-grpc::Status to_grpc(grpc::ServerContext* context, const Status& s) {
+grpc::Status to_grpc(grpc::ServerContextBase* context, const Status& s) {
   if (is_storage_full(s)) context->AddTrailingMetadata(kRetryReasonKey, kRetryReasonStorageFull);
   return to_grpc(s);
 }
 
-grpc::Status check_role(grpc::ServerContext* context, Database& db, std::initializer_list<Role> allowed) {
+grpc::Status check_role(grpc::ServerContextBase* context, Database& db, std::initializer_list<Role> allowed) {
   const auto& md = context->client_metadata();
   auto it = md.find("authorization");
   std::string_view header;

@@ -51,10 +51,10 @@ inline constexpr char kRetryReasonStorageFull[] = "storage-full";
 
 // to_grpc, and the storage-full mark on `context` when `status` is the
 // storage's is_storage_full.
-grpc::Status to_grpc(grpc::ServerContext* context, const Status& status);
+grpc::Status to_grpc(grpc::ServerContextBase* context, const Status& status);
 
 // Checks the call's "authorization" metadata against the allowed roles.
-grpc::Status check_role(grpc::ServerContext* context, Database& db, std::initializer_list<Role> allowed);
+grpc::Status check_role(grpc::ServerContextBase* context, Database& db, std::initializer_list<Role> allowed);
 
 // Connects queue events to the fan-out (events to watchers; final states
 // end their streams).

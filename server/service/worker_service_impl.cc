@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "server/service/proto_convert.h"
+#include "server/service/push_samples_reactor.h"
 #include "server/storage/log_store.h"
 #include "server/storage/run_store.h"
 #include "server/storage/sample_store.h"
@@ -143,61 +144,9 @@ grpc::Status WorkerServiceImpl::Heartbeat(grpc::ServerContext* ctx, const v1::He
   return grpc::Status::OK;
 }
 
-grpc::Status WorkerServiceImpl::PushSamples(
-    grpc::ServerContext* ctx, grpc::ServerReaderWriter<v1::PushSamplesResponse, v1::PushSamplesRequest>* stream) {
-  if (auto a = check_role(ctx, *state_.db, {Role::kWorker}); !a.ok()) return a;
-  v1::PushSamplesRequest req;
-  int64_t run_id = 0;
-  bool first = true;
-  while (stream->Read(&req)) {
-    const v1::SampleBatch& b = req.batch();
-    if (first) run_id = b.run_id();
-    if (b.run_id() != run_id) {
-      return to_grpc(Status::invalid_argument("batch.run_id: a stream carries one run (" + std::to_string(run_id) + ")"));
-    }
-    if (first && req.channels_size() == 0) {
-      return to_grpc(Status::invalid_argument("channels: the first message of a stream must carry the channel list"));
-    }
-    if (req.channels_size() > state_.config.limits.channels) {
-      return to_grpc(Status::resource_exhausted("limits.channels: " + std::to_string(req.channels_size()) + " channels"));
-    }
-    Status s = check_batch(b, state_.config.limits);
-    if (!s.is_ok()) return to_grpc(ctx, s);
-    BatchToIngest batch;
-    batch.run_id = run_id;
-    batch.lease_id = b.lease_id();
-    batch.channels = from_proto(req.channels());
-    SampleRows& rows = batch.rows;
-    rows.first_step = b.first_step();
-    rows.channel_count = b.channel_count();
-    rows.times_s.assign(b.times_s().begin(), b.times_s().end());
-    rows.values.assign(b.values().begin(), b.values().end());
-    // In a transaction shared with other streams' batches (GroupCommit).
-    auto result = ingest_group_.ingest(*state_.db, batch);
-    if (!result.is_ok()) return to_grpc(ctx, result.status());
-    const IngestResult& ingested = *result;
-    first = false;
-    // Committed: acknowledge, then fan out.
-    v1::PushSamplesResponse ack;
-    ack.set_run_id(run_id);
-    const AppendResult& appended = ingested.appended;
-    if (state_.metrics) state_.metrics->ingested_batch(appended.accepted_rows, appended.duplicate_rows);
-    ack.set_durable_steps(appended.stored_steps);
-    ack.set_accepted_rows(static_cast<int32_t>(appended.accepted_rows));
-    ack.set_duplicate_rows(static_cast<int32_t>(appended.duplicate_rows));
-    ack.set_cancel_requested(ingested.cancel_requested);
-    const bool ok = stream->Write(ack);
-    if (appended.accepted_rows > 0) {
-      // The stored rows are this batch's after its duplicates: moved, not copied.
-      const int64_t skip = appended.duplicate_rows;
-      rows.first_step += skip;
-      rows.times_s.erase(rows.times_s.begin(), rows.times_s.begin() + skip);
-      rows.values.erase(rows.values.begin(), rows.values.begin() + skip * rows.channel_count);
-      state_.fanout->publish(run_id, std::make_shared<const SampleRows>(std::move(rows)));
-    }
-    if (!ok) break;
-  }
-  return grpc::Status::OK;
+grpc::ServerBidiReactor<v1::PushSamplesRequest, v1::PushSamplesResponse>* WorkerServiceImpl::PushSamples(
+    grpc::CallbackServerContext* ctx) {
+  return new PushSamplesReactor(ctx, state_, ingest_group_, commit_pool_, batches_awaiting_commit_);  // deletes itself (OnDone)
 }
 
 grpc::Status WorkerServiceImpl::SaveCheckpoint(grpc::ServerContext* ctx, const v1::SaveCheckpointRequest* req,

@@ -5,24 +5,38 @@
 namespace seaprop::server {
 
 Result<IngestResult> GroupCommit::ingest(Database& db, const BatchToIngest& batch) {
-  Waiter self{&batch};
+  return std::move(ingest_all(db, {&batch}).front());
+}
+
+std::vector<Result<IngestResult>> GroupCommit::ingest_all(Database& db,
+                                                          const std::vector<const BatchToIngest*>& batches) {
+  std::vector<Waiter> mine(batches.size());
+  for (std::size_t i = 0; i < batches.size(); ++i) mine[i].batch = batches[i];
+  const auto is_mine = [&](const Waiter* w) {
+    return std::any_of(mine.begin(), mine.end(), [w](const Waiter& m) { return &m == w; });
+  };
   std::unique_lock lock(mu_);
-  queue_.push_back(&self);
-  // Followers wait until a leader has committed them; the batch at the front
-  // leads the next group.
-  cv_.wait(lock, [&] { return self.done || queue_.front() == &self; });
-  if (self.done) return std::move(self.result);
-  const std::size_t n = std::min(queue_.size(), kMaxGroupBatches);
-  std::vector<Waiter*> group(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(n));
-  lock.unlock();
-  commit_group(db, group);  // batches arriving now queue behind this group
-  lock.lock();
-  for (Waiter* w : group) {
-    w->done = true;
-    queue_.pop_front();
+  for (Waiter& w : mine) queue_.push_back(&w);
+  // Groups are taken from the front in order, so the last of mine is done
+  // last. A waiter of mine at the front (not yet done) leads the next group.
+  while (!mine.empty() && !mine.back().done) {
+    cv_.wait(lock, [&] { return mine.back().done || is_mine(queue_.front()); });
+    if (mine.back().done) break;
+    const std::size_t n = std::min(queue_.size(), kMaxGroupBatches);
+    std::vector<Waiter*> group(queue_.begin(), queue_.begin() + static_cast<std::ptrdiff_t>(n));
+    lock.unlock();
+    commit_group(db, group);  // batches arriving now queue behind this group
+    lock.lock();
+    for (Waiter* w : group) {
+      w->done = true;
+      queue_.pop_front();
+    }
+    cv_.notify_all();  // this group's followers, and the next group's leader
   }
-  cv_.notify_all();  // this group's followers, and the next group's leader
-  return std::move(self.result);
+  std::vector<Result<IngestResult>> results;
+  results.reserve(mine.size());
+  for (Waiter& w : mine) results.push_back(std::move(w.result));
+  return results;
 }
 
 void GroupCommit::commit_group(Database& db, const std::vector<Waiter*>& group) {

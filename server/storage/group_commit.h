@@ -41,6 +41,11 @@ class GroupCommit {
   // shared with the batches of other streams that arrive meanwhile; returns
   // once that transaction has committed or failed. Thread-safe.
   Result<IngestResult> ingest(Database& db, const BatchToIngest& batch);
+  // The same for consecutive batches of one stream, queued together so that
+  // they share a transaction (at most kMaxGroupBatches per group): a stream
+  // whose next batches arrived during its last commit pays one fsync for
+  // them all. One result per batch, in order.
+  std::vector<Result<IngestResult>> ingest_all(Database& db, const std::vector<const BatchToIngest*>& batches);
 
   // Groups committed (or tried) and the batches they held, for tests.
   struct Counts {
@@ -53,7 +58,7 @@ class GroupCommit {
 
  private:
   struct Waiter {
-    const BatchToIngest* batch;
+    const BatchToIngest* batch = nullptr;
     Result<IngestResult> result = Status::internal("not ingested");
     bool done = false;
   };

@@ -108,5 +108,26 @@ TEST_F(GroupCommitTest, ABatchWithALostLeaseFailsAloneAndTheRestOfItsGroupIsStor
   EXPECT_EQ(commits_, 3);
 }
 
+TEST_F(GroupCommitTest, ConsecutiveBatchesOfOneStreamShareOneTransactionAndKeepTheirOrder) {
+  const int64_t run = leased_run("l1");
+  std::vector<BatchToIngest> batches;
+  for (int k = 0; k < 3; ++k) {
+    batches.push_back(batch_of(run, "l1"));
+    batches.back().rows = testing::rows_of(10 * k, 10);
+    if (k > 0) batches.back().channels.clear();  // only a stream's first batch names them
+  }
+  commits_ = 0;
+  const auto results = group_.ingest_all(t_.db(), {&batches[0], &batches[1], &batches[2]});
+  ASSERT_EQ(results.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_TRUE(results[k].is_ok()) << k << ": " << results[k].status().message();
+    EXPECT_EQ(results[k]->appended.stored_steps, 10 * (k + 1));
+  }
+  EXPECT_EQ(t_.run(run).stored_steps, 30);
+  EXPECT_EQ(commits_, 1);
+  EXPECT_EQ(group_.counts().groups, 1);
+  EXPECT_EQ(group_.counts().batches, 3);
+}
+
 }  // namespace
 }  // namespace seaprop::server
