@@ -5,6 +5,14 @@
 
 namespace seaprop::server {
 
+namespace {
+
+std::size_t bytes_of(const BatchToIngest& b) {
+  return (b.rows.times_s.size() + b.rows.values.size()) * sizeof(double);
+}
+
+}  // namespace
+
 PushSamplesReactor::PushSamplesReactor(grpc::CallbackServerContext* ctx, ServerState& state, GroupCommit& group,
                                        CommitPool& pool, std::atomic<int64_t>& awaiting_commit)
     : ctx_(ctx), state_(state), group_(group), pool_(pool), awaiting_commit_(awaiting_commit) {
@@ -52,11 +60,12 @@ void PushSamplesReactor::OnReadDone(bool ok) {
     } else if (!finished_ && !reads_over_ && !stopped_locked()) {
       auto batch = take_request_locked();
       if (batch.is_ok()) {
+        pending_bytes_ += bytes_of(*batch);
         pending_.push_back(std::move(*batch));
         ++awaiting_commit_;
-        // Read on while the commit runs, up to kReadAhead batches; the
-        // commit task resumes the reads it paused.
-        if (pending_.size() < kReadAhead) reading_ = actions.read = true;
+        // Read on while the commit runs, up to kReadAhead batches or
+        // kReadAheadBytes; the commit task resumes the reads it paused.
+        if (pending_.size() < kReadAhead && pending_bytes_ < kReadAheadBytes) reading_ = actions.read = true;
       } else {
         read_error_ = to_grpc(ctx_, batch.status());  // after the batches before it
         reads_over_ = true;
@@ -75,6 +84,7 @@ void PushSamplesReactor::commit_pending() {
     ++busy_;  // held through the commit: the stream is not finished under it
     const std::size_t n = std::min(pending_.size(), GroupCommit::kMaxGroupBatches);
     for (std::size_t i = 0; i < n; ++i) {
+      pending_bytes_ -= bytes_of(pending_.front());
       batches.push_back(std::move(pending_.front()));
       pending_.pop_front();
     }
@@ -104,8 +114,7 @@ void PushSamplesReactor::commit_pending() {
     }
     if (committed < results.size() && !commit_error_) {
       commit_error_ = to_grpc(ctx_, results[committed].status());
-      awaiting_commit_ -= static_cast<int64_t>(pending_.size());
-      pending_.clear();
+      drop_pending_locked();
       reads_over_ = true;
     }
     if (!writing_ && !acks_.empty() && !write_failed_) {
@@ -128,6 +137,12 @@ void PushSamplesReactor::commit_pending() {
     state_.fanout->publish(run_id_, std::make_shared<const SampleRows>(std::move(rows)));
   }
   act(actions);
+}
+
+void PushSamplesReactor::drop_pending_locked() {
+  awaiting_commit_ -= static_cast<int64_t>(pending_.size());
+  pending_.clear();
+  pending_bytes_ = 0;
 }
 
 void PushSamplesReactor::OnWriteDone(bool ok) {
@@ -153,8 +168,7 @@ void PushSamplesReactor::OnCancel() {
     std::lock_guard lock(mu_);
     ++busy_;
     cancelled_ = true;
-    awaiting_commit_ -= static_cast<int64_t>(pending_.size());
-    pending_.clear();
+    drop_pending_locked();
   }
   act({});
 }

@@ -30,9 +30,12 @@ namespace seaprop::server {
 class PushSamplesReactor final
     : public grpc::ServerBidiReactor<v1::PushSamplesRequest, v1::PushSamplesResponse> {
  public:
-  // Batches of one stream read and not yet committed, at most. Each is at
-  // most limits.batch_samples rows, so this bounds a stream's memory.
+  // Batches of one stream read and not yet committed, at most; and their
+  // bytes, past which the stream reads no further until the next commit
+  // takes them. A stream holds at most these plus one batch (of at most
+  // limits.batch_samples rows) waiting and as much again committing.
   static constexpr std::size_t kReadAhead = 4;
+  static constexpr std::size_t kReadAheadBytes = 16u << 20;
 
   // `awaiting_commit` counts the batches read and not yet committed, over
   // every stream of the service.
@@ -61,6 +64,7 @@ class PushSamplesReactor final
   Result<BatchToIngest> take_request_locked();
   // Runs on the pool: commits the pending batches, queues their acks.
   void commit_pending();
+  void drop_pending_locked();  // the batches read after a failed commit, or on cancel
   bool stopped_locked() const { return commit_error_ || cancelled_ || write_failed_; }
 
   grpc::CallbackServerContext* ctx_;
@@ -76,6 +80,7 @@ class PushSamplesReactor final
   bool reading_ = false;     // a read in flight
   bool reads_over_ = false;  // the client closed its side, or a batch was refused
   std::deque<BatchToIngest> pending_;
+  std::size_t pending_bytes_ = 0;
   bool committing_ = false;  // a commit task posted or running
   std::deque<v1::PushSamplesResponse> acks_;  // front: being written when writing_
   bool writing_ = false;
