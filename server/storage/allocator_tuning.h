@@ -13,7 +13,11 @@ namespace seaprop::server {
 
 // Buffers below 32 MiB come from the heap and stay there while up to 64 MiB
 // of free memory sits at an arena's top; larger ones are still mmap'ed and
-// returned at once. Call once, before threads are started.
+// returned at once. At most one arena per core (glibc's default is 8 per
+// core): PushSamples' batches are read on gRPC's threads and committed on
+// the commit pool's, and with an arena per thread each kept its own free
+// batches, ~25 MB more peak RSS with 100 watchers (docs/performance.md).
+// Call once, before threads are started.
 void tune_allocator_for_large_buffers();
 
 }  // namespace seaprop::server
