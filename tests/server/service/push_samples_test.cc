@@ -5,17 +5,14 @@
 // the batches before it, a failed commit even while the client keeps its
 // side open. The read-ahead is made certain by a write held open on the
 // database, not by timing.
-#include <atomic>
-#include <thread>
-
+#include "tests/server/held_write.h"
 #include "tests/server/service/services_fixture.h"
 
 namespace seaprop::server {
 namespace {
 
-void wait_for(const std::function<bool()>& condition) {
-  while (!condition()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-}
+using testing::HeldWrite;
+using testing::wait_until;
 
 class PushSamples : public Services {
  protected:
@@ -26,6 +23,19 @@ class PushSamples : public Services {
     EXPECT_EQ(job.lease().run_id(), run.id());
     return {run.id(), job.lease().lease_id()};
   }
+  // A worker's PushSamples stream, with a deadline: a server that stops
+  // answering fails the test instead of hanging it.
+  struct Stream {
+    std::unique_ptr<grpc::ClientContext> ctx;
+    std::unique_ptr<grpc::ClientReaderWriter<v1::PushSamplesRequest, v1::PushSamplesResponse>> rw;
+    grpc::ClientReaderWriter<v1::PushSamplesRequest, v1::PushSamplesResponse>* operator->() { return rw.get(); }
+  };
+  Stream open_stream() {
+    Stream s{as(worker_), nullptr};
+    s.ctx->set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(60));
+    s.rw = worker_stub_->PushSamples(s.ctx.get());
+    return s;
+  }
   static v1::PushSamplesRequest first_batch(int64_t run, const std::string& lease, int rows) {
     v1::PushSamplesRequest r = batch(run, lease, 0, rows);
     for (const char* name : {"thrust_n", "torque_nm"}) r.add_channels()->set_name(name);
@@ -35,27 +45,17 @@ class PushSamples : public Services {
 
 TEST_F(PushSamples, BatchesReadDuringACommitShareTheNextTransaction) {
   const auto [run, lease] = leased_run();
-  std::atomic<bool> held{false}, release{false};
-  std::thread holder([&] {
-    (void)t_.db().write([&](Connection&) {
-      held = true;
-      wait_for([&] { return release.load(); });
-      return Status::ok();
-    });
-  });
-  wait_for([&] { return held.load(); });
+  HeldWrite held(t_.db());
   const GroupCommit::Counts before = workers_.ingest_group().counts();
 
-  auto ctx = as(worker_);
-  auto stream = worker_stub_->PushSamples(ctx.get());
+  Stream stream = open_stream();
   ASSERT_TRUE(stream->Write(first_batch(run, lease, 100)));
   // The first batch's commit waits for the held write; the next three are
   // read meanwhile (kReadAhead is 4) and wait for the one after.
-  wait_for([&] { return workers_.ingest_group().queued() == 1; });
+  wait_until([&] { return workers_.ingest_group().queued() == 1; });
   for (int k = 1; k <= 3; ++k) ASSERT_TRUE(stream->Write(batch(run, lease, 100 * k, 100)));
-  wait_for([&] { return workers_.batches_awaiting_commit() == 3; });
-  release = true;
-  holder.join();
+  wait_until([&] { return workers_.batches_awaiting_commit() == 3; });
+  held.release();
 
   v1::PushSamplesResponse ack;
   for (int k = 1; k <= 4; ++k) {
@@ -75,8 +75,7 @@ TEST_F(PushSamples, BatchesReadDuringACommitShareTheNextTransaction) {
 
 TEST_F(PushSamples, ARefusedBatchEndsTheStreamAfterTheBatchesBeforeItAreAcknowledged) {
   const auto [run, lease] = leased_run();
-  auto ctx = as(worker_);
-  auto stream = worker_stub_->PushSamples(ctx.get());
+  Stream stream = open_stream();
   ASSERT_TRUE(stream->Write(first_batch(run, lease, 100)));
   ASSERT_TRUE(stream->Write(batch(run, lease, 100, 100)));
   (void)stream->Write(batch(run + 1, lease, 200, 100));  // another run on this stream: refused
@@ -93,8 +92,7 @@ TEST_F(PushSamples, ARefusedBatchEndsTheStreamAfterTheBatchesBeforeItAreAcknowle
 
 TEST_F(PushSamples, AFailedCommitEndsTheStreamWhileTheClientKeepsItOpen) {
   const auto [run, lease] = leased_run();
-  auto ctx = as(worker_);
-  auto stream = worker_stub_->PushSamples(ctx.get());
+  Stream stream = open_stream();
   ASSERT_TRUE(stream->Write(first_batch(run, lease + "x", 100)));  // not the run's lease
   // No WritesDone: the server's next read is in flight when it ends the stream.
   v1::PushSamplesResponse ack;

@@ -5,20 +5,18 @@
 // test has queued behind it.
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <thread>
 
 #include "server/storage/group_commit.h"
+#include "tests/server/held_write.h"
 #include "tests/server/server_test_db.h"
 
 namespace seaprop::server {
 namespace {
 
+using testing::HeldWrite;
 using testing::rows_of;
-
-void wait_for(const std::function<bool()>& condition) {
-  while (!condition()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-}
+using testing::wait_until;
 
 class GroupCommitTest : public ::testing::Test {
  protected:
@@ -45,23 +43,14 @@ class GroupCommitTest : public ::testing::Test {
   // Ingests `batches` through group_: the first leads a group alone while
   // a held write keeps it from committing; the rest queue behind it.
   std::vector<Result<IngestResult>> ingest_behind_a_held_write(const std::vector<BatchToIngest>& batches) {
-    std::atomic<bool> held{false}, release{false};
-    std::thread holder([&] {
-      (void)t_.db().write([&](Connection&) {
-        held = true;
-        wait_for([&] { return release.load(); });
-        return Status::ok();
-      });
-    });
-    wait_for([&] { return held.load(); });
+    HeldWrite held(t_.db());
     std::vector<Result<IngestResult>> results(batches.size(), Status::internal("not run"));
     std::vector<std::thread> pushers;
     for (std::size_t i = 0; i < batches.size(); ++i) {
       pushers.emplace_back([&, i] { results[i] = group_.ingest(t_.db(), batches[i]); });
-      wait_for([&] { return group_.queued() == i + 1; });  // in this order
+      wait_until([&] { return group_.queued() == i + 1; });  // in this order
     }
-    release = true;
-    holder.join();
+    held.release();
     for (auto& p : pushers) p.join();
     return results;
   }
